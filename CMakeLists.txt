@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.25)
+project(mcnn VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Modular Cerebellar-like Neural Networks for adaptive robot control")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MCNN_WERROR "Treat warnings in mcnn's own code as errors" OFF)
+option(MCNN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MCNN_BUILD_TESTS "Build the unit tests" ON)
+option(MCNN_BUILD_BENCH "Build the benchmarks" ON)
+option(MCNN_BUILD_APPS "Build the mcnn command-line program" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warning flags for our own targets only (third-party headers come in as SYSTEM includes).
+add_library(mcnn_warnings INTERFACE)
+target_compile_options(mcnn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                       $<$<BOOL:${MCNN_WERROR}>:-Werror>
+                       # GCC 12 reports false positives inside libstdc++ string/algorithm code at -O2/-O3
+                       # (GCC bugs 105329 and 105651); they are not about our code.
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-stringop-overflow>)
+add_library(mcnn_sanitizers INTERFACE)
+if(MCNN_SANITIZE)
+  target_compile_options(mcnn_sanitizers INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(mcnn_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(mcnn
+  src/learning/lwpr_parameters.cpp
+  src/learning/lwpr.cpp
+  src/learning/lwpr_serialization.cpp
+  src/io/atomic_file.cpp
+  src/io/numeric_table.cpp
+  src/io/column_selection.cpp
+  src/learning/lwpr_config_yaml.cpp
+  src/learning/lwpr_benchmarks.cpp
+)
+add_library(mcnn::mcnn ALIAS mcnn)
+target_include_directories(mcnn PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE nlohmann_json::nlohmann_json fmt::fmt
+                      $<BUILD_INTERFACE:mcnn_warnings> $<BUILD_INTERFACE:mcnn_sanitizers>)
+set_target_properties(mcnn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_compile_definitions(mcnn PRIVATE MCNN_VERSION="${PROJECT_VERSION}")
+
+if(MCNN_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps)
+endif()
+if(MCNN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(MCNN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# ---- install: headers, library, CMake package, pkg-config ----
+install(TARGETS mcnn EXPORT mcnnTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/mcnn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mcnnTargets NAMESPACE mcnn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcnn)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mcnnConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mcnnConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcnn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mcnnConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mcnnConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mcnnConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcnn)
+configure_file(cmake/mcnn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/mcnn.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mcnn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

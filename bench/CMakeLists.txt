@@ -1,0 +1,6 @@
+# Accuracy + speed of the LWPR benchmark problems (median of seeds): `mcnn_bench_lwpr`.
+add_executable(mcnn_bench_lwpr lwpr_benchmarks_main.cpp)
+target_link_libraries(mcnn_bench_lwpr PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)
+# Per-call latency with Google Benchmark: `mcnn_bench_lwpr_micro`.
+add_executable(mcnn_bench_lwpr_micro lwpr_micro.cpp)
+target_link_libraries(mcnn_bench_lwpr_micro PRIVATE mcnn::mcnn benchmark::benchmark mcnn_warnings)

@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// Reading numeric text tables (whitespace- or comma-separated, one sample per row), with errors
+/// that name the file, the line and the column.
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace mcnn::io {
+
+/// A rectangular table of finite doubles read from a text file. `data` is rows × cols.
+struct NumericTable {
+  Eigen::MatrixXd data;
+  std::string path;  ///< where it came from, for messages
+};
+
+/// Reads `path`. Fields are separated by spaces, tabs or commas (runs of blanks count as one; a
+/// comma between blanks is one separator). Empty lines and lines starting with '#' are skipped.
+/// Throws std::runtime_error "FILE:LINE: column C: ..." for a non-numeric or non-finite field or a
+/// row whose column count differs from the first row's; "FILE: no data rows" for an empty file.
+NumericTable read_numeric_table(const std::string& path);
+
+}  // namespace mcnn::io

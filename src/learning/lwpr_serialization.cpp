@@ -1,0 +1,496 @@
+// Saving and loading whole LWPR models: a versioned, checksummed binary format and a readable JSON
+// format. Both are produced from one description of the model's contents (`describe_*` below), so
+// the two formats cannot drift apart.
+
+#include "lwpr_state.hpp"
+#include "mcnn/io/atomic_file.hpp"
+#include "mcnn/learning/lwpr.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mcnn::learning {
+
+Lwpr lwpr_from_state(std::unique_ptr<LwprState> state);
+
+namespace {
+
+constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
+constexpr std::uint32_t kBinaryVersion = 1;
+constexpr int kJsonVersion = 1;
+constexpr const char* kJsonFormat = "mcnn-lwpr";
+
+/// Raised by the readers; turned into a runtime_error naming the file by the caller.
+struct FormatError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// ---- one description of the contents, used by all four archives ------------------------------
+// Archive interface: scalar(key, T&), array(key, double*, size), vector(key, VectorXd&, size),
+// matrix(key, MatrixXd&, rows, cols), push(key) / pop() to enter and leave a named object,
+// count(key, int&) before a list, item(i) / end_item() for its elements.
+
+template <class A>
+void describe_parameters(A& a, LwprParameters& p) {
+  a.push("parameters");
+  a.scalar("n_in", p.n_in);
+  a.scalar("n_out", p.n_out);
+  if constexpr (A::reading) {
+    if (p.n_in < 1 || p.n_in > 100000 || p.n_out < 1 || p.n_out > 100000) {
+      throw FormatError(fmt::format("parameters: implausible dimensions n_in={} n_out={}", p.n_in, p.n_out));
+    }
+  }
+  std::string kernel = to_string(p.kernel);
+  a.scalar("kernel", kernel);
+  if constexpr (A::reading) {
+    try {
+      p.kernel = kernel_from_string(kernel);
+    } catch (const std::invalid_argument& e) {
+      throw FormatError(std::string("parameters.kernel: ") + e.what());
+    }
+  }
+  a.scalar("diag_only", p.diag_only);
+  a.scalar("update_D", p.update_D);
+  a.scalar("meta", p.meta);
+  a.scalar("meta_rate", p.meta_rate);
+  a.scalar("penalty", p.penalty);
+  a.scalar("w_gen", p.w_gen);
+  a.scalar("w_prune", p.w_prune);
+  a.scalar("init_lambda", p.init_lambda);
+  a.scalar("final_lambda", p.final_lambda);
+  a.scalar("tau_lambda", p.tau_lambda);
+  a.scalar("init_S2", p.init_S2);
+  a.scalar("add_threshold", p.add_threshold);
+  a.scalar("capacity", p.capacity);
+  a.vector("norm_in", p.norm_in, p.n_in);
+  a.vector("norm_out", p.norm_out, p.n_out);
+  a.matrix("init_D", p.init_D, p.n_in, p.n_in);
+  a.matrix("init_alpha", p.init_alpha, p.n_in, p.n_in);
+  a.pop();
+}
+
+template <class A>
+void describe_field(A& a, LwprState& st, OutputFields& of, int k) {
+  const int n = st.params.n_in;
+  ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
+  a.scalar("n_reg", f.n_reg);
+  if constexpr (A::reading) {
+    if (f.n_reg < 1 || f.n_reg > n) throw FormatError(fmt::format("receptive field {}: n_reg={} not in [1, {}]", k, f.n_reg, n));
+  }
+  a.scalar("trustworthy", f.trustworthy);
+  a.array("center", of.center.data() + static_cast<std::size_t>(k) * n, n);
+  a.array("metric", of.metric.data() + static_cast<std::size_t>(k) * st.n_metric, st.n_metric);
+  a.scalar("beta0", f.beta0);
+  a.scalar("sum_e2", f.sum_e2);
+  a.scalar("SSp", f.SSp);
+  a.vector("mean_x", f.mean_x, n);
+  a.vector("var_x", f.var_x, n);
+  a.vector("slope", f.slope, n);
+  a.matrix("U", f.U, n, n);
+  a.matrix("P", f.P, n, n);
+  a.matrix("SXresYres", f.SXresYres, n, n);
+  a.matrix("SSXres", f.SSXres, n, n);
+  a.vector("beta", f.beta, n);
+  a.vector("SSs2", f.SSs2, n);
+  a.vector("SSYres", f.SSYres, n);
+  a.vector("sum_w", f.sum_w, n);
+  a.vector("sum_e_cv2", f.sum_e_cv2, n);
+  a.vector("n_data", f.n_data, n);
+  a.vector("lambda", f.lambda, n);
+  a.vector("H", f.H, n);
+  a.vector("r", f.r, n);
+  a.vector("alpha", f.alpha, st.n_metric);
+  a.vector("b", f.b, st.n_metric);
+  a.vector("h", f.h, st.n_metric);
+}
+
+template <class A>
+void describe_state(A& a, LwprState& st) {
+  a.push("state");
+  a.scalar("n_data", st.n_data);
+  a.scalar("capacity_growths", st.capacity_growths);
+  a.scalar("field_resets", st.field_resets);
+  a.vector("mean_x", st.mean_x, st.params.n_in);
+  a.vector("var_x", st.var_x, st.params.n_in);
+  int n_out = st.params.n_out;
+  a.count("outputs", n_out);
+  if constexpr (A::reading) {
+    if (n_out != st.params.n_out) throw FormatError(fmt::format("state.outputs: {} entries for n_out={}", n_out, st.params.n_out));
+  }
+  for (int i = 0; i < n_out; ++i) {
+    OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
+    a.item(i);
+    a.scalar("n_pruned", of.n_pruned);
+    a.count("receptive_fields", of.count);
+    if constexpr (A::reading) {
+      if (of.count < 0 || of.count > 10000000) throw FormatError(fmt::format("output {}: implausible field count {}", i, of.count));
+      if (of.count > of.slots()) {
+        const int n = st.params.n_in;
+        of.fields.resize(static_cast<std::size_t>(of.count));
+        for (auto& f : of.fields) {
+          if (f.mean_x.size() != n) f.allocate(n, st.n_metric);
+        }
+        of.center.resize(static_cast<std::size_t>(of.count) * n);
+        of.metric.resize(static_cast<std::size_t>(of.count) * st.n_metric);
+        of.metric_diag.resize(static_cast<std::size_t>(of.count) * n);
+      }
+    }
+    for (int k = 0; k < of.count; ++k) {
+      a.item(k);
+      describe_field(a, st, of, k);
+      a.end_item();
+    }
+    a.end_list();
+    a.end_item();
+  }
+  a.end_list();
+  a.pop();
+}
+
+// ---- binary archives ---------------------------------------------------------------------------
+
+std::uint64_t fnv1a(const char* data, std::size_t size) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (std::size_t i = 0; i < size; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+template <class T>
+void put_le(std::string& out, T v) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &v, sizeof(T));
+  if constexpr (std::endian::native == std::endian::big) std::reverse(bytes, bytes + sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+class BinaryWriter {
+ public:
+  static constexpr bool reading = false;
+  std::string out;
+  void push(const char*) {}
+  void pop() {}
+  void item(int) {}
+  void end_item() {}
+  void end_list() {}
+  void count(const char*, int& n) { put_le<std::int32_t>(out, n); }
+  void scalar(const char*, int& v) { put_le<std::int32_t>(out, v); }
+  void scalar(const char*, std::int64_t& v) { put_le<std::int64_t>(out, v); }
+  void scalar(const char*, bool& v) { put_le<std::uint8_t>(out, v ? 1 : 0); }
+  void scalar(const char*, double& v) { put_le<double>(out, v); }
+  void scalar(const char*, std::string& v) {
+    put_le<std::uint32_t>(out, static_cast<std::uint32_t>(v.size()));
+    out.append(v);
+  }
+  void array(const char*, double* p, int size) {
+    for (int i = 0; i < size; ++i) put_le<double>(out, p[i]);
+  }
+  void vector(const char* key, Eigen::VectorXd& v, int size) { array(key, v.data(), size); }
+  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) { array(key, m.data(), rows * cols); }
+};
+
+class BinaryReader {
+ public:
+  static constexpr bool reading = true;
+  BinaryReader(const char* data, std::size_t size) : data_(data), size_(size) {}
+  void push(const char* key) { where_ = key; }
+  void pop() {}
+  void item(int) {}
+  void end_item() {}
+  void end_list() {}
+  void count(const char* key, int& n) { scalar(key, n); }
+  void scalar(const char* key, int& v) { v = get<std::int32_t>(key); }
+  void scalar(const char* key, std::int64_t& v) { v = get<std::int64_t>(key); }
+  void scalar(const char* key, bool& v) {
+    const auto b = get<std::uint8_t>(key);
+    if (b > 1) throw FormatError(fmt::format("{}: boolean byte {} is neither 0 nor 1", key, b));
+    v = b == 1;
+  }
+  void scalar(const char* key, double& v) { v = finite(key, get<double>(key)); }
+  void scalar(const char* key, std::string& v) {
+    const auto len = get<std::uint32_t>(key);
+    need(len, key);
+    v.assign(data_ + pos_, len);
+    pos_ += len;
+  }
+  void array(const char* key, double* p, int size) {
+    for (int i = 0; i < size; ++i) p[i] = finite(key, get<double>(key));
+  }
+  void vector(const char* key, Eigen::VectorXd& v, int size) {
+    v.resize(size);
+    array(key, v.data(), size);
+  }
+  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) {
+    m.resize(rows, cols);
+    array(key, m.data(), rows * cols);
+  }
+  std::size_t position() const { return pos_; }
+
+ private:
+  void need(std::size_t n, const char* key) const {
+    if (pos_ + n > size_) throw FormatError(fmt::format("truncated data while reading '{}' (offset {})", key, pos_));
+  }
+  template <class T>
+  T get(const char* key) {
+    need(sizeof(T), key);
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, data_ + pos_, sizeof(T));
+    if constexpr (std::endian::native == std::endian::big) std::reverse(bytes, bytes + sizeof(T));
+    pos_ += sizeof(T);
+    T v;
+    std::memcpy(&v, bytes, sizeof(T));
+    return v;
+  }
+  static double finite(const char* key, double v) {
+    if (!std::isfinite(v)) throw FormatError(fmt::format("'{}' holds a non-finite number", key));
+    return v;
+  }
+  const char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+  const char* where_ = "";
+};
+
+// ---- JSON archives -----------------------------------------------------------------------------
+
+class JsonWriter {
+ public:
+  static constexpr bool reading = false;
+  nlohmann::json root = nlohmann::json::object();
+  JsonWriter() { stack_.push_back(&root); }
+  void push(const char* key) { stack_.push_back(&(*stack_.back())[key]); }
+  void pop() { stack_.pop_back(); }
+  void count(const char* key, int&) {
+    nlohmann::json& list = (*stack_.back())[key];
+    list = nlohmann::json::array();
+    stack_.push_back(&list);
+  }
+  void item(int) {
+    nlohmann::json& list = *stack_.back();
+    list.push_back(nlohmann::json::object());
+    stack_.push_back(&list.back());
+  }
+  void end_item() { stack_.pop_back(); }
+  void end_list() { stack_.pop_back(); }
+  template <class T>
+  void scalar(const char* key, T& v) {
+    (*stack_.back())[key] = v;
+  }
+  void array(const char* key, double* p, int size) { (*stack_.back())[key] = std::vector<double>(p, p + size); }
+  void vector(const char* key, Eigen::VectorXd& v, int size) { array(key, v.data(), size); }
+  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) {
+    nlohmann::json rows_json = nlohmann::json::array();
+    for (int i = 0; i < rows; ++i) {
+      std::vector<double> row(static_cast<std::size_t>(cols));
+      for (int j = 0; j < cols; ++j) row[static_cast<std::size_t>(j)] = m(i, j);
+      rows_json.push_back(row);
+    }
+    (*stack_.back())[key] = rows_json;
+  }
+
+ private:
+  std::vector<nlohmann::json*> stack_;
+};
+
+class JsonReader {
+ public:
+  static constexpr bool reading = true;
+  explicit JsonReader(const nlohmann::json& root) { stack_.push_back({&root, ""}); }
+  void push(const char* key) { stack_.push_back({&member(key), path(key)}); }
+  void pop() { stack_.pop_back(); }
+  void count(const char* key, int& n) {
+    const nlohmann::json& list = member(key);
+    if (!list.is_array()) throw FormatError(fmt::format("'{}' must be a list", path(key)));
+    n = static_cast<int>(list.size());
+    stack_.push_back({&list, path(key)});
+  }
+  void item(int i) {
+    const auto& [list, where] = stack_.back();
+    stack_.push_back({&(*list)[static_cast<std::size_t>(i)], fmt::format("{}[{}]", where, i)});
+  }
+  void end_item() { stack_.pop_back(); }
+  void end_list() { stack_.pop_back(); }
+  void scalar(const char* key, int& v) { v = typed<int>(key, &nlohmann::json::is_number_integer, "an integer"); }
+  void scalar(const char* key, std::int64_t& v) {
+    v = typed<std::int64_t>(key, &nlohmann::json::is_number_integer, "an integer");
+  }
+  void scalar(const char* key, bool& v) { v = typed<bool>(key, &nlohmann::json::is_boolean, "true or false"); }
+  void scalar(const char* key, double& v) { v = typed<double>(key, &nlohmann::json::is_number, "a number"); }
+  void scalar(const char* key, std::string& v) { v = typed<std::string>(key, &nlohmann::json::is_string, "a string"); }
+  void array(const char* key, double* p, int size) {
+    const nlohmann::json& a = member(key);
+    numbers(a, path(key), p, size);
+  }
+  void vector(const char* key, Eigen::VectorXd& v, int size) {
+    v.resize(size);
+    array(key, v.data(), size);
+  }
+  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) {
+    const nlohmann::json& a = member(key);
+    if (!a.is_array() || static_cast<int>(a.size()) != rows) {
+      throw FormatError(fmt::format("'{}' must be a list of {} rows", path(key), rows));
+    }
+    m.resize(rows, cols);
+    std::vector<double> row(static_cast<std::size_t>(cols));
+    for (int i = 0; i < rows; ++i) {
+      numbers(a[static_cast<std::size_t>(i)], fmt::format("{}[{}]", path(key), i), row.data(), cols);
+      for (int j = 0; j < cols; ++j) m(i, j) = row[static_cast<std::size_t>(j)];
+    }
+  }
+
+ private:
+  std::string path(const char* key) const {
+    return stack_.back().second.empty() ? std::string(key) : stack_.back().second + "." + key;
+  }
+  const nlohmann::json& member(const char* key) const {
+    const nlohmann::json& obj = *stack_.back().first;
+    if (!obj.is_object() || !obj.contains(key)) throw FormatError(fmt::format("missing key '{}'", path(key)));
+    return obj[key];
+  }
+  template <class T>
+  T typed(const char* key, bool (nlohmann::json::*check)() const noexcept, const char* what) const {
+    const nlohmann::json& v = member(key);
+    if (!(v.*check)()) throw FormatError(fmt::format("'{}' must be {} (got {})", path(key), what, v.dump()));
+    return v.get<T>();
+  }
+  static void numbers(const nlohmann::json& a, const std::string& where, double* p, int size) {
+    if (!a.is_array() || static_cast<int>(a.size()) != size) {
+      throw FormatError(fmt::format("'{}' must be a list of {} numbers", where, size));
+    }
+    for (int i = 0; i < size; ++i) {
+      const auto& v = a[static_cast<std::size_t>(i)];
+      if (!v.is_number()) throw FormatError(fmt::format("'{}[{}]' must be a number (got {})", where, i, v.dump()));
+      p[i] = v.get<double>();
+    }
+  }
+  std::vector<std::pair<const nlohmann::json*, std::string>> stack_;
+};
+
+// ---- loading -----------------------------------------------------------------------------------
+
+template <class Reader>
+std::unique_ptr<LwprState> read_state(Reader& reader) {
+  LwprParameters p;
+  describe_parameters(reader, p);
+  std::unique_ptr<LwprState> st;
+  try {
+    st = std::make_unique<LwprState>(p);
+  } catch (const std::invalid_argument& e) {
+    throw FormatError(e.what());
+  }
+  describe_state(reader, *st);
+  // Derived data.
+  for (auto& of : st->outputs) {
+    if (p.diag_only) {
+      for (std::size_t i = 0; i < static_cast<std::size_t>(of.count) * p.n_in; ++i) {
+        of.metric_diag[i] = of.metric[i] * of.metric[i];
+      }
+    }
+  }
+  return st;
+}
+
+std::unique_ptr<LwprState> parse_model(const std::string& path, const std::string& bytes) {
+  try {
+    if (bytes.size() >= sizeof(kMagic) && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) == 0) {
+      BinaryReader header(bytes.data() + sizeof(kMagic), bytes.size() - sizeof(kMagic));
+      int version = 0;
+      header.scalar("version", version);
+      if (static_cast<std::uint32_t>(version) != kBinaryVersion) {
+        throw FormatError(fmt::format("binary format version {} is not supported (this build reads version {})",
+                                      version, kBinaryVersion));
+      }
+      std::int64_t payload = 0;
+      header.scalar("payload size", payload);
+      const std::size_t start = sizeof(kMagic) + header.position();
+      if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8) {
+        throw FormatError(fmt::format("file size {} does not match the recorded payload size {} (truncated or extended file)",
+                                      bytes.size(), payload));
+      }
+      BinaryReader trailer(bytes.data() + start + static_cast<std::size_t>(payload), 8);
+      std::int64_t checksum = 0;
+      trailer.scalar("checksum", checksum);
+      if (static_cast<std::uint64_t>(checksum) != fnv1a(bytes.data() + start, static_cast<std::size_t>(payload))) {
+        throw FormatError("checksum mismatch: the file is corrupt");
+      }
+      BinaryReader body(bytes.data() + start, static_cast<std::size_t>(payload));
+      auto st = read_state(body);
+      if (body.position() != static_cast<std::size_t>(payload)) throw FormatError("trailing bytes after the model");
+      return st;
+    }
+    nlohmann::json root;
+    try {
+      root = nlohmann::json::parse(bytes);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw FormatError(fmt::format("neither an mcnn binary model nor valid JSON: {}", e.what()));
+    }
+    if (!root.is_object() || root.value("format", std::string()) != kJsonFormat) {
+      throw FormatError(fmt::format("JSON document is not an mcnn LWPR model (key 'format' must be \"{}\")", kJsonFormat));
+    }
+    if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<int>() != kJsonVersion) {
+      throw FormatError(fmt::format("JSON format version {} is not supported (this build reads version {})",
+                                    root.contains("version") ? root["version"].dump() : "missing", kJsonVersion));
+    }
+    JsonReader reader(root);
+    return read_state(reader);
+  } catch (const FormatError& e) {
+    throw std::runtime_error(fmt::format("cannot load LWPR model '{}': {}", path, e.what()));
+  }
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+void Lwpr::save_binary(const std::string& path) const {
+  BinaryWriter body;
+  describe_parameters(body, state_->params);
+  describe_state(body, *state_);
+  std::string file(kMagic, sizeof(kMagic));
+  put_le<std::int32_t>(file, static_cast<std::int32_t>(kBinaryVersion));
+  put_le<std::int64_t>(file, static_cast<std::int64_t>(body.out.size()));
+  file += body.out;
+  put_le<std::uint64_t>(file, fnv1a(body.out.data(), body.out.size()));
+  io::write_file_atomically(path, file);
+}
+
+void Lwpr::save_json(const std::string& path) const {
+  JsonWriter w;
+  w.root["format"] = kJsonFormat;
+  w.root["version"] = kJsonVersion;
+  describe_parameters(w, state_->params);
+  describe_state(w, *state_);
+  io::write_file_atomically(path, w.root.dump(1) + "\n");
+}
+
+void Lwpr::save(const std::string& path) const {
+  if (ends_with(path, ".json")) {
+    save_json(path);
+  } else {
+    save_binary(path);
+  }
+}
+
+Lwpr Lwpr::load(const std::string& path) { return lwpr_from_state(parse_model(path, io::read_file(path))); }
+
+void Lwpr::load_into(const std::string& path) {
+  auto st = parse_model(path, io::read_file(path));
+  if (st->params.n_in != n_in() || st->params.n_out != n_out()) {
+    throw std::runtime_error(fmt::format("cannot load LWPR model '{}': it has {} inputs and {} outputs, this model {} and {}",
+                                         path, st->params.n_in, st->params.n_out, n_in(), n_out()));
+  }
+  state_ = std::move(st);
+}
+
+}  // namespace mcnn::learning
