@@ -54,6 +54,8 @@ target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE nlohmann_json::
                       $<BUILD_INTERFACE:mcnn_warnings> $<BUILD_INTERFACE:mcnn_sanitizers>)
 set_target_properties(mcnn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_compile_definitions(mcnn PRIVATE MCNN_VERSION="${PROJECT_VERSION}")
+# We never read errno after maths calls; without this, every sqrt() carries a branch to the errno path.
+target_compile_options(mcnn PRIVATE -fno-math-errno)
 
 if(MCNN_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -6,9 +6,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 namespace mcnn::learning {
@@ -28,35 +30,10 @@ const char* describe(LwprStatus s) noexcept {
 // ---------------------------------------------------------------------------------------------
 // State construction
 
-void ReceptiveField::allocate(int n_in, int n_metric) {
-  mean_x = Eigen::VectorXd::Zero(n_in);
-  var_x = Eigen::VectorXd::Zero(n_in);
-  slope = Eigen::VectorXd::Zero(n_in);
-  U = Eigen::MatrixXd::Zero(n_in, n_in);
-  P = Eigen::MatrixXd::Zero(n_in, n_in);
-  SXresYres = Eigen::MatrixXd::Zero(n_in, n_in);
-  SSXres = Eigen::MatrixXd::Zero(n_in, n_in);
-  for (Eigen::VectorXd* v : {&beta, &SSs2, &SSYres, &sum_w, &sum_e_cv2, &n_data, &lambda, &H, &r}) {
-    *v = Eigen::VectorXd::Zero(n_in);
-  }
-  alpha = Eigen::VectorXd::Zero(n_metric);
-  b = Eigen::VectorXd::Zero(n_metric);
-  h = Eigen::VectorXd::Zero(n_metric);
-}
-
 namespace {
 
 /// Start of row r of a packed upper-triangular n × n matrix (row r holds columns r..n−1).
 inline int packed_row(int r, int n) { return r * n - r * (r - 1) / 2; }
-
-void allocate_slots(OutputFields& of, int slots, int n_in, int n_metric) {
-  const int old = of.slots();
-  of.fields.resize(static_cast<std::size_t>(slots));
-  for (int k = old; k < slots; ++k) of.fields[static_cast<std::size_t>(k)].allocate(n_in, n_metric);
-  of.center.resize(static_cast<std::size_t>(slots) * n_in, 0.0);
-  of.metric.resize(static_cast<std::size_t>(slots) * n_metric, 0.0);
-  of.metric_diag.resize(static_cast<std::size_t>(slots) * n_in, 0.0);
-}
 
 }  // namespace
 
@@ -67,12 +44,13 @@ LwprState::LwprState(LwprParameters p) : params(std::move(p)) {
   // Upper-triangular factor M with MᵀM = init_D.
   init_M = params.init_D.llt().matrixU();
   outputs.resize(static_cast<std::size_t>(params.n_out));
-  for (auto& of : outputs) allocate_slots(of, params.capacity, n, n_metric);
+  layout = FieldLayout(n, n_metric);
+  for (auto& of : outputs) allocate_slots(of, params.capacity);
   mean_x = Eigen::VectorXd::Zero(n);
   var_x = Eigen::VectorXd::Zero(n);
   ws.xn = Eigen::VectorXd::Zero(n);
   ws.yn = Eigen::VectorXd::Zero(params.n_out);
-  for (Eigen::VectorXd* v : {&ws.z, &ws.dx, &ws.xu, &ws.s, &ws.e_cv, &ws.ytarget, &ws.Ps, &ws.Pse, &ws.Dz, &ws.Mz,
+  for (Eigen::VectorXd* v : {&ws.z, &ws.dx, &ws.xu, &ws.s, &ws.e_cv, &ws.ytarget, &ws.Ps, &ws.Pse, &ws.inv_SSs2, &ws.Dz, &ws.Mz,
                              &ws.sum_dwdx, &ws.sum_ydwdx}) {
     *v = Eigen::VectorXd::Zero(n);
   }
@@ -82,6 +60,20 @@ LwprState::LwprState(LwprParameters p) : params(std::move(p)) {
   ws.ddJdMdM = Eigen::VectorXd::Zero(n_metric);
   ws.dwdM = Eigen::VectorXd::Zero(n_metric);
   ws.deriv_ok.assign(static_cast<std::size_t>(n), 0);
+}
+
+void LwprState::allocate_slots(OutputFields& of, int slots) const {
+  if (slots <= of.slots) return;
+  const auto sz = static_cast<std::size_t>(slots);
+  of.blocks.resize(sz * static_cast<std::size_t>(layout.stride), 0.0);
+  of.center.resize(sz * static_cast<std::size_t>(params.n_in), 0.0);
+  of.metric.resize(sz * static_cast<std::size_t>(n_metric), 0.0);
+  of.metric_diag.resize(sz * static_cast<std::size_t>(params.n_in), 0.0);
+  of.slots = slots;
+  if (ws.q.size() < sz) {
+    ws.q.resize(sz);
+    ws.active.resize(sz);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -120,12 +112,23 @@ inline double q_limit(Kernel kernel, double threshold) {
   return q * (1.0 + 1e-9) + 1e-12;
 }
 
+/// Input dimension as a compile-time constant when N > 0 (the hot loops then unroll), else at run time.
+template <int N>
+constexpr int dim(int runtime_n) {
+  if constexpr (N > 0) {
+    return N;
+  } else {
+    return runtime_n;
+  }
+}
+
 /// The fixed activation threshold of the reference algorithm for updating a field.
 constexpr double kUpdateActivation = 0.001;
 
 /// q = (x − c)ᵀ D (x − c) of field k.
+template <int N>
 inline double squared_distance(const LwprState& st, const OutputFields& of, int k, const double* xn) {
-  const int n = st.params.n_in;
+  const int n = dim<N>(st.params.n_in);
   const double* c = of.center.data() + static_cast<std::size_t>(k) * n;
   double q = 0.0;
   if (st.params.diag_only) {
@@ -155,38 +158,45 @@ inline double metric_trace(const LwprState& st, const OutputFields& of, int k) {
 }
 
 /// Number of projections used for prediction: the last one only once it has seen > 2 n_in samples.
-inline int prediction_projections(const ReceptiveField& f, int n_in) {
-  const int R = f.n_reg;
-  return (R == 1 || f.n_data[R - 1] > 2.0 * n_in) ? R : R - 1;
+inline int prediction_projections(const ConstField& f, int n_in) {
+  const int R = f.n_reg();
+  return (R == 1 || f.n_data()[R - 1] > 2.0 * n_in) ? R : R - 1;
 }
 
 /// slope = a with ŷ_k − β0 = aᵀ(x − x̄): backward recursion a ← a + (β_r − aᵀp_r) u_r over r = R'−1 … 0.
-void refresh_slope(ReceptiveField& f, int n_in) {
-  const int Rp = prediction_projections(f, n_in);
-  f.slope.setZero();
+template <int N>
+void refresh_slope(const Field& f, int n_runtime) {
+  const int n = dim<N>(n_runtime);
+  const int Rp = prediction_projections(ConstField{f.base, f.L}, n);
+  double* a = f.slope();
+  for (int j = 0; j < n; ++j) a[j] = 0.0;
   for (int r = Rp - 1; r >= 0; --r) {
-    const double coef = f.beta[r] - f.slope.dot(f.P.col(r));
-    f.slope += coef * f.U.col(r);
+    const double* u = f.U(r);
+    const double* pr = f.P(r);
+    double ap = 0.0;
+    for (int j = 0; j < n; ++j) ap += a[j] * pr[j];
+    const double coef = f.beta()[r] - ap;
+    for (int j = 0; j < n; ++j) a[j] += coef * u[j];
   }
 }
 
 /// Puts projection r of field f in its initial state (unit direction e_r, empty statistics).
-void init_projection(ReceptiveField& f, int r, const LwprParameters& p) {
-  f.U.col(r).setZero();
-  f.P.col(r).setZero();
-  f.U(r, r) = 1.0;
-  f.P(r, r) = 1.0;
-  f.SXresYres.col(r).setZero();
-  f.SSXres.col(r).setZero();
-  f.beta[r] = 0.0;
-  f.SSs2[r] = p.init_S2;
-  f.SSYres[r] = 0.0;
-  f.sum_w[r] = 1e-10;
-  f.sum_e_cv2[r] = 0.0;
-  f.n_data[r] = 0.0;
-  f.lambda[r] = p.init_lambda;
-  f.H[r] = 0.0;
-  f.r[r] = 0.0;
+void init_projection(const Field& f, int r, const LwprParameters& p) {
+  const int n = f.L->n;
+  for (double* col : {f.U(r), f.P(r), f.SXresYres(r), f.SSXres(r)}) {
+    for (int j = 0; j < n; ++j) col[j] = 0.0;
+  }
+  f.U(r)[r] = 1.0;
+  f.P(r)[r] = 1.0;
+  f.beta()[r] = 0.0;
+  f.SSs2()[r] = p.init_S2;
+  f.SSYres()[r] = 0.0;
+  f.sum_w()[r] = 1e-10;
+  f.sum_e_cv2()[r] = 0.0;
+  f.n_data()[r] = 0.0;
+  f.lambda()[r] = p.init_lambda;
+  f.H()[r] = 0.0;
+  f.r()[r] = 0.0;
 }
 
 /// Initialises slot k as a new field centred at xn, either fresh (template_k < 0: init_D,
@@ -195,31 +205,35 @@ void init_field(LwprState& st, OutputFields& of, int k, const double* xn, double
   const LwprParameters& p = st.params;
   const int n = p.n_in;
   const int nm = st.n_metric;
-  ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
+  const Field f = st.field(of, k);
   double* m = of.metric.data() + static_cast<std::size_t>(k) * nm;
+  // Everything starts at zero; then the non-zero initial values.
+  std::fill(f.base, f.base + st.layout.stride, 0.0);
   if (template_k >= 0) {
-    const ReceptiveField& t = of.fields[static_cast<std::size_t>(template_k)];
+    const ConstField t = st.field(static_cast<const OutputFields&>(of), template_k);
     const double* mt = of.metric.data() + static_cast<std::size_t>(template_k) * nm;
-    std::copy(mt, mt + nm, m);
-    f.alpha = t.alpha;
-    f.n_reg = t.n_reg;
-    f.beta0 = t.beta0;
+    for (int i = 0; i < nm; ++i) {
+      m[i] = mt[i];
+      f.alpha()[i] = t.alpha()[i];
+    }
+    set_n_reg(f, t.n_reg());
+    f.beta0() = t.beta0();
   } else {
     if (p.diag_only) {
       for (int j = 0; j < n; ++j) {
         m[j] = st.init_M(j, j);
-        f.alpha[j] = p.init_alpha(j, j);
+        f.alpha()[j] = p.init_alpha(j, j);
       }
     } else {
       for (int r = 0; r < n; ++r) {
         for (int l = r; l < n; ++l) {
           m[packed_row(r, n) + l - r] = st.init_M(r, l);
-          f.alpha[packed_row(r, n) + l - r] = p.init_alpha(r, l);
+          f.alpha()[packed_row(r, n) + l - r] = p.init_alpha(r, l);
         }
       }
     }
-    f.n_reg = n > 1 ? 2 : 1;
-    f.beta0 = yn;
+    set_n_reg(f, n > 1 ? 2 : 1);
+    f.beta0() = yn;
   }
   if (p.diag_only) {
     double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
@@ -228,92 +242,100 @@ void init_field(LwprState& st, OutputFields& of, int k, const double* xn, double
   double* c = of.center.data() + static_cast<std::size_t>(k) * n;
   for (int j = 0; j < n; ++j) c[j] = xn[j];
   for (int r = 0; r < n; ++r) init_projection(f, r, p);
-  for (int r = 0; r < f.n_reg; ++r) f.n_data[r] = 1e-10;
-  f.b = (f.alpha.array() + 1e-10).log().matrix();
-  f.h.setZero();
-  f.trustworthy = false;
-  f.sum_e2 = 0.0;
-  f.SSp = 0.0;
-  f.mean_x.setZero();
-  f.var_x.setZero();
-  f.slope.setZero();
+  for (int r = 0; r < f.n_reg(); ++r) f.n_data()[r] = 1e-10;
+  for (int i = 0; i < nm; ++i) f.b()[i] = std::log(f.alpha()[i] + 1e-10);
+  set_trustworthy(f, false);
 }
 
 /// Gradient step (and optional IDBD step) on the metric of field k; see the file comment of lwpr.hpp.
+/// `s` holds the projections of the current sample with the updated PLS model.
+template <int N>
 void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, const KernelValue& kv, double e_cv,
-                   double e) {
+                   double e, const double* s, const double* inv_SSs2) {
   const LwprParameters& p = st.params;
   LwprWorkspace& ws = st.ws;
-  ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
-  const int n = p.n_in;
-  const int R = f.n_reg;
+  const Field f = st.field(of, k);
+  const int n = dim<N>(p.n_in);
+  const int R = f.n_reg();
   const double w = kv.w;
+  const double* n_data = f.n_data();
+  const double* lambda = f.lambda();
+  const double* sum_e_cv2 = f.sum_e_cv2();
+  double* H = f.H();
+  double* rr = f.r();
+  constexpr int kLocal = N > 0 ? N + 1 : 1;  // one spare entry: the compiler cannot see that R ≤ N
+  std::array<double, kLocal> Ps_l, Pse_l, dx_l, dJdM_l;
+  std::array<char, kLocal> ok_l{};
+  double* Ps = N > 0 ? Ps_l.data() : ws.Ps.data();
+  double* Pse = N > 0 ? Pse_l.data() : ws.Pse.data();
+  char* ok = N > 0 ? ok_l.data() : ws.deriv_ok.data();
 
-  for (int r = 0; r < R; ++r) ws.deriv_ok[static_cast<std::size_t>(r)] = f.n_data[r] * (1.0 - f.lambda[0]) > 0.1;
-  if (!ws.deriv_ok[0]) return;
+  for (int r = 0; r < R; ++r) ok[r] = n_data[r] * (1.0 - lambda[0]) > 0.1;
+  if (!ok[0]) return;
 
   double h = 0.0;
   for (int r = 0; r < R; ++r) {
-    if (ws.deriv_ok[static_cast<std::size_t>(r)]) h += ws.s[r] * ws.s[r] / f.SSs2[r];
+    if (ok[r]) {
+      Ps[r] = s[r] * inv_SSs2[r];
+      Pse[r] = e * Ps[r];
+      h += s[r] * Ps[r];
+    } else {
+      Ps[r] = 0.0;
+      Pse[r] = 0.0;
+    }
   }
   h *= w;
-  const double W = f.sum_w[0];
+  const double W = f.sum_w()[0];
+  const double inv_W = 1.0 / W;
   double E;
   if (R == 1) {
-    E = f.sum_e_cv2[0];
+    E = sum_e_cv2[0];
   } else {
-    E = f.n_data[R - 1] > 2.0 * n ? f.sum_e_cv2[R - 1] : f.sum_e_cv2[R - 2];
+    E = n_data[R - 1] > 2.0 * n ? sum_e_cv2[R - 1] : sum_e_cv2[R - 2];
   }
   // Transient multiplier: damps metric learning while the fitted error is still small relative to E.
-  double tm = f.sum_e2 / (E + 1e-10);
+  double tm = f.sum_e2() / (E + 1e-10);
   tm *= tm;
   tm *= tm;
   tm = std::min(tm, 1.0);
 
   const double e2 = e * e;
   const double e_cv2 = e_cv * e_cv;
-  double dJ1dw = -E / W + e_cv2;
-  for (int r = 0; r < R; ++r) {
-    if (ws.deriv_ok[static_cast<std::size_t>(r)]) {
-      ws.Ps[r] = ws.s[r] / f.SSs2[r];
-      ws.Pse[r] = e * ws.Ps[r];
-      dJ1dw -= 2.0 * ws.Pse[r] * f.H[r] + 2.0 * ws.Ps[r] * ws.Ps[r] * f.r[r];
-    } else {
-      ws.Ps[r] = 0.0;
-      ws.Pse[r] = 0.0;
-    }
-  }
-  dJ1dw /= W;
-  const double wW = w / W;
+  double dJ1dw = -E * inv_W + e_cv2;
+  for (int r = 0; r < R; ++r) dJ1dw -= 2.0 * Pse[r] * H[r] + 2.0 * Ps[r] * Ps[r] * rr[r];
+  dJ1dw *= inv_W;
+  const double wW = w * inv_W;
   const double pen = 2.0 * p.penalty / n;
 
   double ddJ1dwdw = 0.0;
   if (p.meta) {
     double sPse = 0.0;
-    for (int r = 0; r < R; ++r) sPse += ws.s[r] * ws.Pse[r];
-    ddJ1dwdw = 2.0 * (e2 * h / w - e_cv2 / W) + E / (W * W);
-    for (int r = 0; r < R; ++r) ddJ1dwdw += 4.0 * (ws.Pse[r] / W + ws.Ps[r] * sPse) * f.H[r];
-    ddJ1dwdw /= W;
+    for (int r = 0; r < R; ++r) sPse += s[r] * Pse[r];
+    ddJ1dwdw = 2.0 * (e2 * h / w - e_cv2 * inv_W) + E * inv_W * inv_W;
+    for (int r = 0; r < R; ++r) ddJ1dwdw += 4.0 * (Pse[r] * inv_W + Ps[r] * sPse) * H[r];
+    ddJ1dwdw *= inv_W;
   }
 
   const double* c = of.center.data() + static_cast<std::size_t>(k) * n;
-  for (int j = 0; j < n; ++j) ws.dx[j] = xn[j] - c[j];
+  double* dx = N > 0 ? dx_l.data() : ws.dx.data();
+  for (int j = 0; j < n; ++j) dx[j] = xn[j] - c[j];
   double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
+  double* dJdM = (N > 0 && p.diag_only) ? dJdM_l.data() : ws.dJdM.data();
+  double* ddJdMdM = ws.ddJdMdM.data();
 
   // dJ/dM (and ∂²J/∂M² for meta) for every metric parameter.
   if (p.diag_only) {
     const double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
     for (int j = 0; j < n; ++j) {
       const double a = 2.0 * m[j];
-      const double dx2 = ws.dx[j] * ws.dx[j];
+      const double dx2 = dx[j] * dx[j];
       const double dqdM = dx2 * a;
       const double dwdM = dqdM * kv.dwdq;
-      ws.dwdM[j] = dwdM;
-      ws.dJdM[j] = wW * pen * d[j] * a + dwdM * dJ1dw;
+      dJdM[j] = wW * pen * d[j] * a + dwdM * dJ1dw;
       if (p.meta) {
         const double ddwdMdM = kv.ddwdqdq * dqdM * dqdM + 2.0 * kv.dwdq * dx2;
         const double ddJ2 = pen * (2.0 * d[j] + a * a);
-        ws.ddJdMdM[j] = wW * ddJ2 + ddwdMdM * dJ1dw + dwdM * dwdM * ddJ1dwdw;
+        ddJdMdM[j] = wW * ddJ2 + ddwdMdM * dJ1dw + dwdM * dwdM * ddJ1dwdw;
       }
     }
   } else {
@@ -328,7 +350,7 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
     }
     for (int r = 0; r < n; ++r) {
       double mz = 0.0;
-      for (int l = r; l < n; ++l) mz += m[packed_row(r, n) + l - r] * ws.dx[l];
+      for (int l = r; l < n; ++l) mz += m[packed_row(r, n) + l - r] * dx[l];
       ws.Mz[r] = mz;
     }
     for (int r = 0; r < n; ++r) {
@@ -339,14 +361,13 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
         const int idx = packed_row(r, n) + l - r;
         double MD = 0.0;
         for (int i = r; i < n; ++i) MD += row[i - r] * ws.D(i, l);
-        const double dqdM = 2.0 * ws.dx[l] * ws.Mz[r];
+        const double dqdM = 2.0 * dx[l] * ws.Mz[r];
         const double dwdM = dqdM * kv.dwdq;
-        ws.dwdM[idx] = dwdM;
-        ws.dJdM[idx] = wW * 2.0 * pen * MD + dwdM * dJ1dw;
+        dJdM[idx] = wW * 2.0 * pen * MD + dwdM * dJ1dw;
         if (p.meta) {
-          const double ddwdMdM = kv.ddwdqdq * dqdM * dqdM + 2.0 * kv.dwdq * ws.dx[l] * ws.dx[l];
+          const double ddwdMdM = kv.ddwdqdq * dqdM * dqdM + 2.0 * kv.dwdq * dx[l] * dx[l];
           const double ddJ2 = 2.0 * pen * (ws.D(l, l) + row_sq + row[l - r] * row[l - r]);
-          ws.ddJdMdM[idx] = wW * ddJ2 + ddwdMdM * dJ1dw + dwdM * dwdM * ddJ1dwdw;
+          ddJdMdM[idx] = wW * ddJ2 + ddwdMdM * dJ1dw + dwdM * dwdM * ddJ1dwdw;
         }
       }
     }
@@ -355,19 +376,22 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
   double maxM = 0.0;
   for (int i = 0; i < st.n_metric; ++i) maxM = std::max(maxM, std::abs(m[i]));
 
+  double* alpha = f.alpha();
+  double* b = f.b();
+  double* hh = f.h();
   for (int i = 0; i < st.n_metric; ++i) {
-    const double g = ws.dJdM[i];
+    const double g = dJdM[i];
     if (p.meta) {
       // Incremental delta-bar-delta (Sutton 1992) on log α, with the reference's safety limits.
-      const double aux = std::clamp(p.meta_rate * tm * g * f.h[i], -0.1, 0.1);
-      f.b[i] = std::clamp(f.b[i] - aux, -10.0, 10.0);
-      f.alpha[i] = std::exp(f.b[i]);
-      const double decay = std::max(0.0, 1.0 - f.alpha[i] * ws.ddJdMdM[i] * tm);
-      f.h[i] = f.h[i] * decay - f.alpha[i] * tm * g;
+      const double aux = std::clamp(p.meta_rate * tm * g * hh[i], -0.1, 0.1);
+      b[i] = std::clamp(b[i] - aux, -10.0, 10.0);
+      alpha[i] = std::exp(b[i]);
+      const double decay = std::max(0.0, 1.0 - alpha[i] * ddJdMdM[i] * tm);
+      hh[i] = hh[i] * decay - alpha[i] * tm * g;
     }
-    const double step = f.alpha[i] * tm * g;
+    const double step = alpha[i] * tm * g;
     if (std::abs(step) > 0.1 * maxM) {
-      f.alpha[i] *= 0.5;  // too large a step: skip it and halve this rate
+      alpha[i] *= 0.5;  // too large a step: skip it and halve this rate
     } else {
       m[i] -= step;
     }
@@ -381,158 +405,230 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
   if (h < 1.0) {
     const double inv1h = 1.0 / (1.0 - h);
     for (int r = 0; r < R; ++r) {
-      if (!ws.deriv_ok[static_cast<std::size_t>(r)]) continue;
-      f.H[r] = f.lambda[r] * f.H[r] + w * inv1h * ws.s[r] * e_cv * tm;
-      f.r[r] = f.lambda[r] * f.r[r] + w * w * e_cv2 * inv1h * ws.s[r] * ws.s[r] * tm;
+      if (!ok[r]) continue;
+      H[r] = lambda[r] * H[r] + w * inv1h * s[r] * e_cv * tm;
+      rr[r] = lambda[r] * rr[r] + w * w * e_cv2 * inv1h * s[r] * s[r] * tm;
     }
   }
 }
 
 /// Adds projection R when the leave-one-out error with R projections is below add_threshold × that with R−1.
-void maybe_add_projection(const LwprParameters& p, ReceptiveField& f) {
-  const int R = f.n_reg;
+void maybe_add_projection(const LwprParameters& p, const Field& f) {
+  const int R = f.n_reg();
   if (R >= p.n_in) return;
-  const double mse_R = f.sum_e_cv2[R - 1] / f.sum_w[R - 1] + 1e-10;
-  const double mse_R1 = f.sum_e_cv2[R - 2] / f.sum_w[R - 2] + 1e-10;
-  if (mse_R < p.add_threshold * mse_R1 && f.n_data[R - 1] > 0.99 * f.n_data[0] &&
-      f.n_data[R - 1] * (1.0 - f.lambda[R - 1]) > 0.5) {
+  const double mse_R = f.sum_e_cv2()[R - 1] / f.sum_w()[R - 1] + 1e-10;
+  const double mse_R1 = f.sum_e_cv2()[R - 2] / f.sum_w()[R - 2] + 1e-10;
+  const double nd = f.n_data()[R - 1];
+  if (mse_R < p.add_threshold * mse_R1 && nd > 0.99 * f.n_data()[0] && nd * (1.0 - f.lambda()[R - 1]) > 0.5) {
     init_projection(f, R, p);
-    f.n_reg = R + 1;
-    f.SSp = 0.0;
+    set_n_reg(f, R + 1);
+    f.SSp() = 0.0;
   }
 }
 
-bool field_is_finite(const ReceptiveField& f, const double* metric, int n_metric) {
-  double sum = f.beta0 + f.sum_e2 + f.SSp + f.slope.sum() + f.mean_x.sum() + f.beta.sum() + f.SSs2.sum() +
-               f.sum_e_cv2.sum() + f.H.sum() + f.r.sum() + f.alpha.sum();
-  for (int i = 0; i < n_metric; ++i) sum += metric[i];
-  return std::isfinite(sum);
+/// 0 if what predictions, confidences and the scan read of field f (β0, slope, metric, leave-one-out
+/// error, SSp) is finite, NaN otherwise (x·0 is NaN exactly when x is NaN or ±Inf). A non-finite
+/// intermediate anywhere else in an update reaches these within that update or the next one.
+template <int N>
+double field_nonfinite_marker(const ConstField& f, const double* metric, int n_metric) {
+  const int n = dim<N>(f.L->n);
+  const int R = f.n_reg();
+  double acc0 = (f.beta0() + f.SSp()) * 0.0, acc1 = f.sum_e_cv2()[R - 1] * 0.0;
+  for (int j = 0; j < n; ++j) acc0 += f.slope()[j] * 0.0;
+  for (int i = 0; i < n_metric; ++i) acc1 += metric[i] * 0.0;
+  return acc0 + acc1;
 }
 
 /// One update of field k with activation kv: means, PLS regression, metric, projections, forgetting.
+template <int N>
 void update_field(LwprState& st, OutputFields& of, int k, const double* xn, double yn, const KernelValue& kv) {
   const LwprParameters& p = st.params;
   LwprWorkspace& ws = st.ws;
-  ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
-  const int n = p.n_in;
+  const Field f = st.field(of, k);
+  const int n = dim<N>(p.n_in);
   const double w = kv.w;
+  // Per-sample scratch: local arrays when the dimension is known at compile time (the compiler can
+  // keep them in registers), else the preallocated workspace.
+  constexpr int kLocal = N > 0 ? N + 1 : 1;  // one spare entry: the compiler cannot see that R ≤ N
+  std::array<double, kLocal> z_l, s_l, e_cv_l, ytarget_l, inv_ss_l, xu_l;
+  std::array<double, kLocal * kLocal> xres_l;
+  double* z = N > 0 ? z_l.data() : ws.z.data();
+  double* mean_x = f.mean_x();
+  double* var_x = f.var_x();
+  double* lam = f.lambda();
+  double* sum_w = f.sum_w();
+  double* beta = f.beta();
+  double* SSs2 = f.SSs2();
+  double* SSYres = f.SSYres();
+  double* s = N > 0 ? s_l.data() : ws.s.data();
+  double* e_cv = N > 0 ? e_cv_l.data() : ws.e_cv.data();
+  double* ytarget = N > 0 ? ytarget_l.data() : ws.ytarget.data();
+  double* inv_SSs2 = N > 0 ? inv_ss_l.data() : ws.inv_SSs2.data();
 
   // Weighted means (with the forgetting of the first projection).
-  const double swl = f.sum_w[0] * f.lambda[0];
+  const double swl = sum_w[0] * lam[0];
   const double inv = 1.0 / (swl + w);
   for (int j = 0; j < n; ++j) {
-    const double mx = (swl * f.mean_x[j] + w * xn[j]) * inv;
-    f.mean_x[j] = mx;
-    const double z = xn[j] - mx;
-    ws.z[j] = z;
-    f.var_x[j] = (swl * f.var_x[j] + w * z * z) * inv;
+    const double mx = (swl * mean_x[j] + w * xn[j]) * inv;
+    mean_x[j] = mx;
+    const double d = xn[j] - mx;
+    z[j] = d;
+    var_x[j] = (swl * var_x[j] + w * d * d) * inv;
   }
-  f.beta0 = (swl * f.beta0 + w * yn) * inv;
-  const double ymz = yn - f.beta0;
+  f.beta0() = (swl * f.beta0() + w * yn) * inv;
+  const double ymz = yn - f.beta0();
 
   // Projections with the current directions, and the leave-one-out errors of 1..R projections.
-  const int R = f.n_reg;
-  ws.xres.col(0) = ws.z;
+  const int R = f.n_reg();
+  double* xres = N > 0 ? xres_l.data() : ws.xres.data();
+  for (int j = 0; j < n; ++j) xres[j] = z[j];
   for (int r = 0; r < R; ++r) {
-    ws.s[r] = f.U.col(r).dot(ws.xres.col(r));
-    if (r + 1 < R) ws.xres.col(r + 1) = ws.xres.col(r) - ws.s[r] * f.P.col(r);
+    const double* u = f.U(r);
+    const double* xr = xres + r * n;
+    double sr = 0.0;
+    for (int j = 0; j < n; ++j) sr += u[j] * xr[j];
+    s[r] = sr;
+    if (r + 1 < R) {
+      const double* pr = f.P(r);
+      double* xnext = xres + (r + 1) * n;
+      for (int j = 0; j < n; ++j) xnext[j] = xr[j] - sr * pr[j];
+    }
   }
   double yacc = 0.0;
   for (int r = 0; r < R; ++r) {
-    yacc += f.beta[r] * ws.s[r];
-    ws.e_cv[r] = ymz - yacc;
-    f.sum_w[r] = f.sum_w[r] * f.lambda[r] + w;
+    yacc += beta[r] * s[r];
+    e_cv[r] = ymz - yacc;
+    sum_w[r] = sum_w[r] * lam[r] + w;
   }
-  ws.ytarget[0] = ymz;
-  for (int r = 0; r + 1 < R; ++r) ws.ytarget[r + 1] = ws.e_cv[r];
+  ytarget[0] = ymz;
+  for (int r = 0; r + 1 < R; ++r) ytarget[r + 1] = e_cv[r];
 
   // Incremental PLS statistics.
   double ws2_SSs2 = 0.0;
   for (int r = 0; r < R; ++r) {
-    const double lambda = f.lambda[r];
+    const double lambda = lam[r];
     const double lambda_slow = 0.9 + 0.1 * lambda;  // directions forget ten times slower
-    f.SXresYres.col(r) = lambda_slow * f.SXresYres.col(r) + (w * ws.ytarget[r]) * ws.xres.col(r);
-    const double norm2 = f.SXresYres.col(r).squaredNorm();
-    if (norm2 > 1e-24) f.U.col(r) = f.SXresYres.col(r) / std::sqrt(norm2);
-    const double wsr = w * ws.s[r];
-    f.SSs2[r] = std::max(lambda * f.SSs2[r] + ws.s[r] * wsr, 1e-300);
-    f.SSYres[r] = lambda * f.SSYres[r] + ws.ytarget[r] * wsr;
-    f.SSXres.col(r) = lambda * f.SSXres.col(r) + wsr * ws.xres.col(r);
-    const double inv_ss = 1.0 / f.SSs2[r];
-    f.beta[r] = f.SSYres[r] * inv_ss;
-    f.P.col(r) = f.SSXres.col(r) * inv_ss;
+    const double* xr = xres + r * n;
+    double* sxy = f.SXresYres(r);
+    double* ssx = f.SSXres(r);
+    double* u = f.U(r);
+    double* pr = f.P(r);
+    const double wy = w * ytarget[r];
+    const double wsr = w * s[r];
+    double norm2 = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double v = lambda_slow * sxy[j] + wy * xr[j];
+      sxy[j] = v;
+      norm2 += v * v;
+      ssx[j] = lambda * ssx[j] + wsr * xr[j];
+    }
+    if (norm2 > 1e-24) {
+      const double inv_norm = 1.0 / std::sqrt(norm2);
+      for (int j = 0; j < n; ++j) u[j] = sxy[j] * inv_norm;
+    }
+    SSs2[r] = std::max(lambda * SSs2[r] + s[r] * wsr, 1e-300);
+    SSYres[r] = lambda * SSYres[r] + ytarget[r] * wsr;
+    const double inv_ss = 1.0 / SSs2[r];
+    inv_SSs2[r] = inv_ss;
+    beta[r] = SSYres[r] * inv_ss;
+    for (int j = 0; j < n; ++j) pr[j] = ssx[j] * inv_ss;
     ws2_SSs2 += wsr * wsr * inv_ss;
   }
-  f.SSp = f.lambda[R - 1] * f.SSp + ws2_SSs2;
+  f.SSp() = lam[R - 1] * f.SSp() + ws2_SSs2;
 
   // Projections with the updated model, and the fitted error.
-  ws.xu = ws.z;
+  double* xu = N > 0 ? xu_l.data() : ws.xu.data();
+  for (int j = 0; j < n; ++j) xu[j] = z[j];
   for (int r = 0; r < R; ++r) {
-    ws.s[r] = f.U.col(r).dot(ws.xu);
-    if (r + 1 < R) ws.xu -= ws.s[r] * f.P.col(r);
+    const double* u = f.U(r);
+    double sr = 0.0;
+    for (int j = 0; j < n; ++j) sr += u[j] * xu[j];
+    s[r] = sr;
+    if (r + 1 < R) {
+      const double* pr = f.P(r);
+      for (int j = 0; j < n; ++j) xu[j] -= sr * pr[j];
+    }
   }
-  const int Rp = prediction_projections(f, n);
+  double* n_data = f.n_data();
+  const int Rp = (R == 1 || n_data[R - 1] > 2.0 * n) ? R : R - 1;
   double ypred = 0.0;
-  for (int r = 0; r < Rp; ++r) ypred += f.beta[r] * ws.s[r];
-  const double e_cv = ws.e_cv[Rp - 1];
+  for (int r = 0; r < Rp; ++r) ypred += beta[r] * s[r];
+  const double e_cv_R = e_cv[Rp - 1];
   const double e = ymz - ypred;
-  if (f.n_data[0] * (1.0 - f.lambda[0]) > 0.1) {
-    f.sum_e2 = f.sum_e2 * f.lambda[R - 1] + w * e * e;
-    for (int r = 0; r < R; ++r) f.sum_e_cv2[r] = f.sum_e_cv2[r] * f.lambda[r] + w * ws.e_cv[r] * ws.e_cv[r];
+  if (n_data[0] * (1.0 - lam[0]) > 0.1) {
+    f.sum_e2() = f.sum_e2() * lam[R - 1] + w * e * e;
+    double* sum_e_cv2 = f.sum_e_cv2();
+    for (int r = 0; r < R; ++r) sum_e_cv2[r] = sum_e_cv2[r] * lam[r] + w * e_cv[r] * e_cv[r];
   }
-  if (f.n_data[0] > 2.0 * n) f.trustworthy = true;
+  if (n_data[0] > 2.0 * n) set_trustworthy(f, true);
 
-  if (p.update_D) update_metric(st, of, k, xn, kv, e_cv, e);
+  if (p.update_D) update_metric<N>(st, of, k, xn, kv, e_cv_R, e, s, inv_SSs2);
   maybe_add_projection(p, f);
 
-  for (int r = 0; r < f.n_reg; ++r) {
-    f.n_data[r] = f.n_data[r] * f.lambda[r] + 1.0;
-    f.lambda[r] = p.tau_lambda * f.lambda[r] + p.final_lambda * (1.0 - p.tau_lambda);
+  for (int r = 0; r < f.n_reg(); ++r) {
+    n_data[r] = n_data[r] * lam[r] + 1.0;
+    lam[r] = p.tau_lambda * lam[r] + p.final_lambda * (1.0 - p.tau_lambda);
   }
-  refresh_slope(f, n);
+  refresh_slope<N>(f, n);
 
-  const double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
-  if (!field_is_finite(f, m, st.n_metric)) {
-    // Only reachable with inputs near the limits of double: start this field afresh at its centre.
-    ws.dx = Eigen::Map<const Eigen::VectorXd>(of.center.data() + static_cast<std::size_t>(k) * n, n);
-    init_field(st, of, k, ws.dx.data(), std::isfinite(yn) ? yn : 0.0, -1);
+}
+
+/// Re-initialises every field among `fields` whose statistics became non-finite (only reachable with
+/// inputs near the limits of double): the field starts afresh at its centre.
+template <int N>
+void repair_fields(LwprState& st, OutputFields& of, const int* fields, int count, double yn) {
+  const int n = st.params.n_in;
+  for (int a = 0; a < count; ++a) {
+    const int k = fields[a];
+    const double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
+    if (field_nonfinite_marker<N>(st.field(static_cast<const OutputFields&>(of), k), m, st.n_metric) == 0.0) continue;
+    for (int j = 0; j < n; ++j) st.ws.dx[j] = of.center[static_cast<std::size_t>(k) * n + j];
+    init_field(st, of, k, st.ws.dx.data(), yn, -1);
     ++st.field_resets;
   }
 }
 
 /// Makes room for one more field in `of`; returns true if that needed an allocation.
 bool ensure_room(LwprState& st, OutputFields& of) {
-  if (of.count < of.slots()) return false;
-  allocate_slots(of, std::max(1, 2 * of.slots()), st.params.n_in, st.n_metric);
+  if (of.count < of.slots) return false;
+  st.allocate_slots(of, std::max(1, 2 * of.slots));
   ++st.capacity_growths;
   return true;
 }
 
 void remove_field(LwprState& st, OutputFields& of, int k) {
   const int last = of.count - 1;
-  const int n = st.params.n_in;
-  const int nm = st.n_metric;
+  const auto copy_row = [&](std::vector<double>& v, int width) {
+    std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(last) * width, width, v.begin() + static_cast<std::ptrdiff_t>(k) * width);
+  };
   if (k != last) {
-    std::swap(of.fields[static_cast<std::size_t>(k)], of.fields[static_cast<std::size_t>(last)]);
-    std::copy_n(of.center.begin() + static_cast<std::ptrdiff_t>(last) * n, n,
-                of.center.begin() + static_cast<std::ptrdiff_t>(k) * n);
-    std::copy_n(of.metric.begin() + static_cast<std::ptrdiff_t>(last) * nm, nm,
-                of.metric.begin() + static_cast<std::ptrdiff_t>(k) * nm);
-    std::copy_n(of.metric_diag.begin() + static_cast<std::ptrdiff_t>(last) * n, n,
-                of.metric_diag.begin() + static_cast<std::ptrdiff_t>(k) * n);
+    copy_row(of.blocks, st.layout.stride);
+    copy_row(of.center, st.params.n_in);
+    copy_row(of.metric, st.n_metric);
+    copy_row(of.metric_diag, st.params.n_in);
   }
   --of.count;
   ++of.n_pruned;
 }
 
 /// One update of the fields of one output with the normalised sample (xn, yn). Returns true if the store grew.
+template <int N>
 bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn) {
   const LwprParameters& p = st.params;
   const double q_active = q_limit(p.kernel, kUpdateActivation);
-  double q_max = std::numeric_limits<double>::infinity(), q_sec = q_max;  // two smallest distances
+  // Pass 1 (no unpredictable branches): all distances, the two nearest fields (w decreases with q;
+  // a new running minimum is rare, so those branches predict well), and the indices of the fields
+  // the sample activates, compacted branch-free.
+  double* q_all = st.ws.q.data();
+  int* active = st.ws.active.data();
+  int n_active = 0;
+  double q_max = std::numeric_limits<double>::infinity(), q_sec = q_max;
   int i_max = -1, i_sec = -1;
+  for (int k = 0; k < of.count; ++k) q_all[k] = squared_distance<N>(st, of, k, xn);  // vectorisable
   for (int k = 0; k < of.count; ++k) {
-    const double q = squared_distance(st, of, k, xn);
+    const double q = q_all[k];
+    active[n_active] = k;
+    n_active += q < q_active ? 1 : 0;
     if (q < q_sec) {
       if (q < q_max) {
         q_sec = q_max;
@@ -544,18 +640,28 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
         i_sec = k;
       }
     }
-    if (q < q_active) {
-      const KernelValue kv = kernel_value(p.kernel, q);
-      if (kv.w > kUpdateActivation) update_field(st, of, k, xn, yn, kv);
+  }
+  // Pass 2: update the activated fields in index order (each update touches only its own field).
+  double w_max = i_max >= 0 ? -1.0 : 0.0, w_sec = i_sec >= 0 ? -1.0 : 0.0;  // < 0: not computed yet
+  double nonfinite = 0.0;  // becomes NaN if any updated field went non-finite
+  for (int a = 0; a < n_active; ++a) {
+    const int k = active[a];
+    const KernelValue kv = kernel_value(p.kernel, q_all[k]);
+    if (k == i_max) w_max = kv.w;
+    if (k == i_sec) w_sec = kv.w;
+    if (kv.w > kUpdateActivation) {
+      update_field<N>(st, of, k, xn, yn, kv);
+      nonfinite += field_nonfinite_marker<N>(st.field(static_cast<const OutputFields&>(of), k),
+                                             of.metric.data() + static_cast<std::size_t>(k) * st.n_metric, st.n_metric);
     }
   }
-  const double w_max = i_max >= 0 ? kernel_value(p.kernel, q_max).w : 0.0;
-  const double w_sec = i_sec >= 0 ? kernel_value(p.kernel, q_sec).w : 0.0;
+  if (!(nonfinite == 0.0)) repair_fields<N>(st, of, active, n_active, yn);
+  if (w_max < 0.0) w_max = kernel_value(p.kernel, q_max).w;
+  if (w_sec < 0.0) w_sec = kernel_value(p.kernel, q_sec).w;
 
   if (w_max <= p.w_gen) {
     const bool grew = ensure_room(st, of);
-    const int template_k =
-        (i_max >= 0 && w_max > 0.1 * p.w_gen && of.fields[static_cast<std::size_t>(i_max)].trustworthy) ? i_max : -1;
+    const int template_k = (i_max >= 0 && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
     init_field(st, of, of.count, xn, yn, template_k);
     ++of.count;
     return grew;
@@ -566,6 +672,45 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
     remove_field(st, of, victim);
   }
   return false;
+}
+
+/// Calls f(std::integral_constant<int, N>) with N = n for the dimensions that get unrolled code, else N = 0.
+template <class F>
+decltype(auto) with_dimension(int n, F&& f) {
+  switch (n) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    case 7: return f(std::integral_constant<int, 7>{});
+    case 8: return f(std::integral_constant<int, 8>{});
+    case 12: return f(std::integral_constant<int, 12>{});
+    default: return f(std::integral_constant<int, 0>{});
+  }
+}
+
+/// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff.
+template <int N>
+double predict_output(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim) {
+  const int n = dim<N>(st.params.n_in);
+  double sum_w = 0.0, sum_wy = 0.0;
+  for (int k = 0; k < of.count; ++k) {
+    const double q = squared_distance<N>(st, of, k, xn);
+    if (!(q < q_lim)) continue;
+    const ConstField f = st.field(of, k);
+    if (!f.trustworthy()) continue;
+    const double w = kernel_value(st.params.kernel, q).w;
+    if (!(w > cutoff)) continue;
+    double yk = f.beta0();
+    const double* slope = f.slope();
+    const double* mean_x = f.mean_x();
+    for (int j = 0; j < n; ++j) yk += slope[j] * (xn[j] - mean_x[j]);
+    sum_w += w;
+    sum_wy += w * yk;
+  }
+  return sum_w > 0.0 ? sum_wy / sum_w : 0.0;
 }
 
 bool all_finite(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -638,9 +783,11 @@ LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen:
   ++st.n_data;
 
   bool grew = false;
-  for (int i = 0; i < st.params.n_out; ++i) {
-    grew |= update_output(st, st.outputs[static_cast<std::size_t>(i)], ws.xn.data(), ws.yn[i]);
-  }
+  with_dimension(st.params.n_in, [&](auto N) {
+    for (int i = 0; i < st.params.n_out; ++i) {
+      grew |= update_output<N.value>(st, st.outputs[static_cast<std::size_t>(i)], ws.xn.data(), ws.yn[i]);
+    }
+  });
   return grew ? LwprStatus::capacity_grown : LwprStatus::ok;
 }
 
@@ -650,25 +797,13 @@ LwprStatus Lwpr::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<
   if (y.size() != st.params.n_out) return LwprStatus::wrong_output_size;
   if (const LwprStatus s = normalise_input(st, x); s != LwprStatus::ok) return s;
   const double* xn = st.ws.xn.data();
-  const int n = st.params.n_in;
   const double q_lim = q_limit(st.params.kernel, cutoff);
-  for (int i = 0; i < st.params.n_out; ++i) {
-    const OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
-    double sum_w = 0.0, sum_wy = 0.0;
-    for (int k = 0; k < of.count; ++k) {
-      const double q = squared_distance(st, of, k, xn);
-      if (!(q < q_lim)) continue;
-      const ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
-      if (!f.trustworthy) continue;
-      const double w = kernel_value(st.params.kernel, q).w;
-      if (!(w > cutoff)) continue;
-      double yk = f.beta0;
-      for (int j = 0; j < n; ++j) yk += f.slope[j] * (xn[j] - f.mean_x[j]);
-      sum_w += w;
-      sum_wy += w * yk;
+  with_dimension(st.params.n_in, [&](auto N) {
+    for (int i = 0; i < st.params.n_out; ++i) {
+      y[i] = predict_output<N.value>(st, st.outputs[static_cast<std::size_t>(i)], xn, cutoff, q_lim) *
+             st.params.norm_out[i];
     }
-    y[i] = (sum_w > 0.0 ? sum_wy / sum_w : 0.0) * st.params.norm_out[i];
-  }
+  });
   return LwprStatus::ok;
 }
 
@@ -681,7 +816,7 @@ LwprStatus Lwpr::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<
   for (int i = 0; i < st.params.n_out; ++i) {
     const OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
     double q_min = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < of.count; ++k) q_min = std::min(q_min, squared_distance(st, of, k, xn));
+    for (int k = 0; k < of.count; ++k) q_min = std::min(q_min, squared_distance<0>(st, of, k, xn));
     max_w[i] = of.count > 0 ? kernel_value(st.params.kernel, q_min).w : 0.0;
   }
   return LwprStatus::ok;
@@ -700,23 +835,29 @@ LwprStatus Lwpr::predict_with_confidence(const Eigen::Ref<const Eigen::VectorXd>
     const OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
     double sum_w = 0.0, sum_wy = 0.0, sum_wyy = 0.0, sum_conf = 0.0;
     for (int k = 0; k < of.count; ++k) {
-      const double q = squared_distance(st, of, k, xn);
+      const double q = squared_distance<0>(st, of, k, xn);
       if (!(q < q_lim)) continue;
-      const ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
-      if (!f.trustworthy) continue;
+      const ConstField f = st.field(of, k);
+      if (!f.trustworthy()) continue;
       const double w = kernel_value(st.params.kernel, q).w;
       if (!(w > cutoff)) continue;
       const int Rp = prediction_projections(f, n);
-      for (int j = 0; j < n; ++j) ws.xu[j] = xn[j] - f.mean_x[j];
-      double yk = f.beta0, s_ss = 0.0;
+      double* xu = ws.xu.data();
+      for (int j = 0; j < n; ++j) xu[j] = xn[j] - f.mean_x()[j];
+      double yk = f.beta0(), s_ss = 0.0;
       for (int r = 0; r < Rp; ++r) {
-        const double s = f.U.col(r).dot(ws.xu);
-        if (r + 1 < Rp) ws.xu -= s * f.P.col(r);
-        yk += f.beta[r] * s;
-        s_ss += s * s / f.SSs2[r];
+        const double* u = f.U(r);
+        double s = 0.0;
+        for (int j = 0; j < n; ++j) s += u[j] * xu[j];
+        if (r + 1 < Rp) {
+          const double* pr = f.P(r);
+          for (int j = 0; j < n; ++j) xu[j] -= s * pr[j];
+        }
+        yk += f.beta()[r] * s;
+        s_ss += s * s / f.SSs2()[r];
       }
-      const double dof = std::max(f.sum_w[Rp - 1] - f.SSp, 1e-10);
-      const double sigma2 = f.sum_e_cv2[Rp - 1] / dof * (1.0 + w * s_ss);
+      const double dof = std::max(f.sum_w()[Rp - 1] - f.SSp(), 1e-10);
+      const double sigma2 = f.sum_e_cv2()[Rp - 1] / dof * (1.0 + w * s_ss);
       sum_w += w;
       sum_wy += w * yk;
       sum_wyy += w * yk * yk;
@@ -752,10 +893,10 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
     ws.sum_dwdx.setZero();
     ws.sum_ydwdx.setZero();
     for (int k = 0; k < of.count; ++k) {
-      const double q = squared_distance(st, of, k, xn);
+      const double q = squared_distance<0>(st, of, k, xn);
       if (!(q < q_lim)) continue;
-      const ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
-      if (!f.trustworthy) continue;
+      const ConstField f = st.field(of, k);
+      if (!f.trustworthy()) continue;
       const KernelValue kv = kernel_value(st.params.kernel, q);
       if (!(kv.w > cutoff)) continue;
       // D (x − c): ∂q/∂x = 2 D (x − c).
@@ -776,13 +917,13 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
           ws.Dz[l] = dz;
         }
       }
-      double yk = f.beta0;
-      for (int j = 0; j < n; ++j) yk += f.slope[j] * (xn[j] - f.mean_x[j]);
+      double yk = f.beta0();
+      for (int j = 0; j < n; ++j) yk += f.slope()[j] * (xn[j] - f.mean_x()[j]);
       const double g = 2.0 * kv.dwdq;
       sum_w += kv.w;
       sum_wy += kv.w * yk;
       ws.sum_dwdx += g * ws.Dz;
-      ws.sum_ydwdx += (yk * g) * ws.Dz + kv.w * f.slope;
+      ws.sum_ydwdx += (yk * g) * ws.Dz + kv.w * Eigen::Map<const Eigen::VectorXd>(f.slope(), n);
     }
     const double scale = st.params.norm_out[i];
     if (sum_w > 0.0) {
@@ -804,7 +945,7 @@ ReceptiveFieldSummary Lwpr::receptive_field(int out, int k) const {
   const int count = num_receptive_fields(out);
   if (k < 0 || k >= count) throw std::out_of_range(fmt::format("receptive field {} out of range [0, {})", k, count));
   const OutputFields& of = st.outputs[static_cast<std::size_t>(out)];
-  const ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
+  const ConstField f = st.field(of, k);
   const int n = st.params.n_in;
   const Eigen::VectorXd& ni = st.params.norm_in;
   const double no = st.params.norm_out[out];
@@ -821,12 +962,12 @@ ReceptiveFieldSummary Lwpr::receptive_field(int out, int k) const {
   }
   const Eigen::VectorXd inv_ni = ni.cwiseInverse();
   s.metric = inv_ni.asDiagonal() * (M.transpose() * M) * inv_ni.asDiagonal();
-  s.slope = f.slope.cwiseProduct(inv_ni) * no;
-  s.offset = f.beta0 * no;
-  s.mean_x = f.mean_x.cwiseProduct(ni);
-  s.projections = f.n_reg;
-  s.n_data = f.n_data[0];
-  s.trustworthy = f.trustworthy;
+  s.slope = Eigen::Map<const Eigen::VectorXd>(f.slope(), n).cwiseProduct(inv_ni) * no;
+  s.offset = f.beta0() * no;
+  s.mean_x = Eigen::Map<const Eigen::VectorXd>(f.mean_x(), n).cwiseProduct(ni);
+  s.projections = f.n_reg();
+  s.n_data = f.n_data()[0];
+  s.trustworthy = f.trustworthy();
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -38,35 +39,43 @@ void check(LwprStatus s) {
   if (!succeeded(s)) throw std::runtime_error(describe(s));
 }
 
-/// Trains on (X, y) column by column (timed), then tests on (Xt, yt) (timed).
-LwprBenchmarkResult train_and_test(Lwpr& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
-                                   const Eigen::MatrixXd& Xt, const Eigen::VectorXd& yt) {
+/// Trains a fresh model on (X, y) column by column and tests it on (Xt, yt), `repetitions` times on
+/// the same data; accuracy is that of the (identical, deterministic) runs, timings are the fastest
+/// pass, which removes most of the noise of a shared machine.
+LwprBenchmarkResult train_and_test(const LwprParameters& params, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                   const Eigen::MatrixXd& Xt, const Eigen::VectorXd& yt, int repetitions, Lwpr* out) {
   LwprBenchmarkResult r;
+  r.update_us = r.predict_us = std::numeric_limits<double>::infinity();
   Eigen::VectorXd yi(1), yp(1);
-  const auto t0 = Clock::now();
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
-    yi[0] = y[i];
-    check(model.update(X.col(i), yi));
+  for (int rep = 0; rep < std::max(1, repetitions); ++rep) {
+    Lwpr model(params);
+    const auto t0 = Clock::now();
+    for (Eigen::Index i = 0; i < X.cols(); ++i) {
+      yi[0] = y[i];
+      check(model.update(X.col(i), yi));
+    }
+    const auto t1 = Clock::now();
+    double sse = 0.0;
+    for (Eigen::Index i = 0; i < Xt.cols(); ++i) {
+      check(model.predict(Xt.col(i), yp));
+      sse += (yp[0] - yt[i]) * (yp[0] - yt[i]);
+    }
+    const auto t2 = Clock::now();
+    r.test_mse = sse / static_cast<double>(Xt.cols());
+    const double mean = yt.mean();
+    const double var = (yt.array() - mean).square().mean();
+    r.test_nmse = r.test_mse / var;
+    r.receptive_fields = model.num_receptive_fields(0);
+    r.update_us = std::min(r.update_us, std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(X.cols()));
+    r.predict_us =
+        std::min(r.predict_us, std::chrono::duration<double, std::micro>(t2 - t1).count() / static_cast<double>(Xt.cols()));
+    if (out && rep + 1 >= repetitions) *out = std::move(model);
   }
-  const auto t1 = Clock::now();
-  double sse = 0.0;
-  for (Eigen::Index i = 0; i < Xt.cols(); ++i) {
-    check(model.predict(Xt.col(i), yp));
-    sse += (yp[0] - yt[i]) * (yp[0] - yt[i]);
-  }
-  const auto t2 = Clock::now();
-  r.test_mse = sse / static_cast<double>(Xt.cols());
-  const double mean = yt.mean();
-  const double var = (yt.array() - mean).square().mean();
-  r.test_nmse = r.test_mse / var;
-  r.receptive_fields = model.num_receptive_fields(0);
-  r.update_us = std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(X.cols());
-  r.predict_us = std::chrono::duration<double, std::micro>(t2 - t1).count() / static_cast<double>(Xt.cols());
   return r;
 }
 }  // namespace
 
-LwprBenchmarkResult run_cross_benchmark(std::uint64_t seed, const LwprParameters& params, Lwpr* out) {
+LwprBenchmarkResult run_cross_benchmark(std::uint64_t seed, const LwprParameters& params, Lwpr* out, int repetitions) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(-1.0, 1.0), unoise(-0.05, 0.05);
   const int n_train = 20 * 1000;
@@ -87,13 +96,11 @@ LwprBenchmarkResult run_cross_benchmark(std::uint64_t seed, const LwprParameters
       yt[i] = cross_function(Xt(0, i), Xt(1, i));
     }
   }
-  Lwpr model(params);
-  const LwprBenchmarkResult r = train_and_test(model, X, y, Xt, yt);
-  if (out) *out = std::move(model);
-  return r;
+  return train_and_test(params, X, y, Xt, yt, repetitions, out);
 }
 
-LwprBenchmarkResult run_six_input_benchmark(std::uint64_t seed, const LwprParameters& params, int n_train, Lwpr* out) {
+LwprBenchmarkResult run_six_input_benchmark(std::uint64_t seed, const LwprParameters& params, int n_train, Lwpr* out,
+                                            int repetitions) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(-1.0, 1.0);
   std::normal_distribution<double> noise(0.0, 0.05);
@@ -110,10 +117,7 @@ LwprBenchmarkResult run_six_input_benchmark(std::uint64_t seed, const LwprParame
     for (int j = 0; j < 6; ++j) Xt(j, i) = ux(rng);
     yt[i] = six_input_function(Xt.col(i));
   }
-  Lwpr model(params);
-  const LwprBenchmarkResult r = train_and_test(model, X, y, Xt, yt);
-  if (out) *out = std::move(model);
-  return r;
+  return train_and_test(params, X, y, Xt, yt, repetitions, out);
 }
 
 }  // namespace mcnn::learning

@@ -79,36 +79,34 @@ void describe_parameters(A& a, LwprParameters& p) {
 template <class A>
 void describe_field(A& a, LwprState& st, OutputFields& of, int k) {
   const int n = st.params.n_in;
-  ReceptiveField& f = of.fields[static_cast<std::size_t>(k)];
-  a.scalar("n_reg", f.n_reg);
+  const int nm = st.n_metric;
+  const Field f = st.field(of, k);
+  const FieldLayout& L = st.layout;
+  int n_reg = f.n_reg();
+  bool trustworthy = f.trustworthy();
+  a.scalar("n_reg", n_reg);
   if constexpr (A::reading) {
-    if (f.n_reg < 1 || f.n_reg > n) throw FormatError(fmt::format("receptive field {}: n_reg={} not in [1, {}]", k, f.n_reg, n));
+    if (n_reg < 1 || n_reg > n) throw FormatError(fmt::format("receptive field {}: n_reg={} not in [1, {}]", k, n_reg, n));
+    set_n_reg(f, n_reg);
   }
-  a.scalar("trustworthy", f.trustworthy);
+  a.scalar("trustworthy", trustworthy);
+  if constexpr (A::reading) set_trustworthy(f, trustworthy);
   a.array("center", of.center.data() + static_cast<std::size_t>(k) * n, n);
-  a.array("metric", of.metric.data() + static_cast<std::size_t>(k) * st.n_metric, st.n_metric);
-  a.scalar("beta0", f.beta0);
-  a.scalar("sum_e2", f.sum_e2);
-  a.scalar("SSp", f.SSp);
-  a.vector("mean_x", f.mean_x, n);
-  a.vector("var_x", f.var_x, n);
-  a.vector("slope", f.slope, n);
-  a.matrix("U", f.U, n, n);
-  a.matrix("P", f.P, n, n);
-  a.matrix("SXresYres", f.SXresYres, n, n);
-  a.matrix("SSXres", f.SSXres, n, n);
-  a.vector("beta", f.beta, n);
-  a.vector("SSs2", f.SSs2, n);
-  a.vector("SSYres", f.SSYres, n);
-  a.vector("sum_w", f.sum_w, n);
-  a.vector("sum_e_cv2", f.sum_e_cv2, n);
-  a.vector("n_data", f.n_data, n);
-  a.vector("lambda", f.lambda, n);
-  a.vector("H", f.H, n);
-  a.vector("r", f.r, n);
-  a.vector("alpha", f.alpha, st.n_metric);
-  a.vector("b", f.b, st.n_metric);
-  a.vector("h", f.h, st.n_metric);
+  a.array("metric", of.metric.data() + static_cast<std::size_t>(k) * nm, nm);
+  a.scalar("beta0", f.beta0());
+  a.scalar("sum_e2", f.sum_e2());
+  a.scalar("SSp", f.SSp());
+  const struct {
+    const char* name;
+    int offset, size;
+  } segments[] = {
+      {"mean_x", L.mean_x, n},  {"var_x", L.var_x, n},         {"slope", L.slope, n},        {"U", L.U, n * n},
+      {"P", L.P, n * n},        {"SXresYres", L.SXresYres, n * n}, {"SSXres", L.SSXres, n * n}, {"beta", L.beta, n},
+      {"SSs2", L.SSs2, n},      {"SSYres", L.SSYres, n},       {"sum_w", L.sum_w, n},        {"sum_e_cv2", L.sum_e_cv2, n},
+      {"n_data", L.n_data, n},  {"lambda", L.lambda, n},       {"H", L.H, n},                {"r", L.r, n},
+      {"alpha", L.alpha, nm},   {"b", L.b, nm},                {"h", L.h, nm},
+  };
+  for (const auto& seg : segments) a.array(seg.name, f.base + seg.offset, seg.size);
 }
 
 template <class A>
@@ -131,16 +129,7 @@ void describe_state(A& a, LwprState& st) {
     a.count("receptive_fields", of.count);
     if constexpr (A::reading) {
       if (of.count < 0 || of.count > 10000000) throw FormatError(fmt::format("output {}: implausible field count {}", i, of.count));
-      if (of.count > of.slots()) {
-        const int n = st.params.n_in;
-        of.fields.resize(static_cast<std::size_t>(of.count));
-        for (auto& f : of.fields) {
-          if (f.mean_x.size() != n) f.allocate(n, st.n_metric);
-        }
-        of.center.resize(static_cast<std::size_t>(of.count) * n);
-        of.metric.resize(static_cast<std::size_t>(of.count) * st.n_metric);
-        of.metric_diag.resize(static_cast<std::size_t>(of.count) * n);
-      }
+      st.allocate_slots(of, of.count);
     }
     for (int k = 0; k < of.count; ++k) {
       a.item(k);

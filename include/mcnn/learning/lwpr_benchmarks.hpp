@@ -30,16 +30,18 @@ struct LwprBenchmarkResult {
   double test_mse = 0.0;      ///< mean squared error on the clean test set
   double test_nmse = 0.0;     ///< test_mse / variance of the clean test targets
   int receptive_fields = 0;   ///< fields at the end of training
-  double update_us = 0.0;     ///< mean wall time of one update (µs)
-  double predict_us = 0.0;    ///< mean wall time of one predict over the test set (µs)
+  double update_us = 0.0;     ///< mean wall time of one update over the training stream (µs), fastest repetition
+  double predict_us = 0.0;    ///< mean wall time of one predict over the test set (µs), fastest repetition
 };
 
 /// Cross: 20 rounds of 1000 samples, x ~ U[−1, 1]², noise ~ U[−0.05, 0.05]; test on the clean
-/// 41 × 41 grid of step 0.05. `model`, if given, receives the trained model.
-LwprBenchmarkResult run_cross_benchmark(std::uint64_t seed, const LwprParameters& params, Lwpr* model = nullptr);
+/// 41 × 41 grid of step 0.05. `model`, if given, receives the trained model. The whole training and
+/// test is run `repetitions` times from scratch on the same data; timings are the fastest repetition.
+LwprBenchmarkResult run_cross_benchmark(std::uint64_t seed, const LwprParameters& params, Lwpr* model = nullptr,
+                                        int repetitions = 1);
 
 /// 6-input: `n_train` online updates, x ~ U[−1, 1]⁶, noise ~ N(0, 0.05²); test on 5000 fresh clean points.
 LwprBenchmarkResult run_six_input_benchmark(std::uint64_t seed, const LwprParameters& params, int n_train = 50000,
-                                            Lwpr* model = nullptr);
+                                            Lwpr* model = nullptr, int repetitions = 1);
 
 }  // namespace mcnn::learning
