@@ -1,1 +1,50 @@
+include(GoogleTest)
 
+# Unit tests of the library (white-box tests may include the private headers under src/).
+add_executable(mcnn_unit_tests
+  learning/lwpr_local_model_test.cpp
+  learning/lwpr_structure_test.cpp
+  learning/lwpr_prediction_test.cpp
+  learning/lwpr_accuracy_test.cpp
+  learning/lwpr_numerics_test.cpp
+  learning/lwpr_serialization_test.cpp
+  learning/lwpr_config_yaml_test.cpp
+  io/numeric_table_test.cpp
+  io/column_selection_test.cpp
+  io/atomic_file_test.cpp
+)
+target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp mcnn_warnings mcnn_sanitizers)
+target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Allocation test: its own program, because it replaces the global operator new to count allocations.
+add_executable(mcnn_allocation_tests learning/lwpr_allocation_test.cpp)
+target_include_directories(mcnn_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(mcnn_allocation_tests PRIVATE mcnn::mcnn GTest::gtest_main mcnn_warnings mcnn_sanitizers)
+gtest_discover_tests(mcnn_allocation_tests DISCOVERY_TIMEOUT 60)
+
+# The command-line front end, run as a user would.
+if(TARGET mcnn_cli)
+  set(ICUB ${PROJECT_SOURCE_DIR}/data/icubdyn)
+  add_test(NAME cli.learn_json_keys
+           COMMAND mcnn_cli learn --train ${ICUB}/icubdyn_hyper.dat --test ${ICUB}/icubdyn_hyper.dat --inputs 1-12
+                   --outputs 13-15 --config ${PROJECT_SOURCE_DIR}/examples/lwpr/icubdyn.yaml --json)
+  set_tests_properties(cli.learn_json_keys PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"online_nmse\":\\[[^]]+\\].*\"predict_us\":[0-9.e-]+.*\"receptive_fields\":\\[[0-9]+,[0-9]+,[0-9]+\\].*\"test_nmse\":\\[[^]]+\\].*\"update_us\":")
+  add_test(NAME cli.learn_saves_model
+           COMMAND mcnn_cli learn --train ${ICUB}/icubdyn_hyper.dat --inputs 1,2,3-4 --outputs 13
+                   --save ${CMAKE_CURRENT_BINARY_DIR}/cli_model.json)
+  set_tests_properties(cli.learn_saves_model PROPERTIES PASS_REGULAR_EXPRESSION "model saved to")
+  add_test(NAME cli.learn_rejects_bad_column COMMAND mcnn_cli learn --train ${ICUB}/icubdyn_hyper.dat --inputs 1-19 --outputs 13)
+  set_tests_properties(cli.learn_rejects_bad_column PROPERTIES PASS_REGULAR_EXPRESSION "column 19 does not exist")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ragged.txt "1 2 3\n4 5 6\n7 8\n")
+  add_test(NAME cli.learn_rejects_ragged_file COMMAND mcnn_cli learn --train ${CMAKE_CURRENT_BINARY_DIR}/ragged.txt --inputs 1-2 --outputs 3)
+  set_tests_properties(cli.learn_rejects_ragged_file PROPERTIES PASS_REGULAR_EXPRESSION "ragged.txt:3: row has 2 columns, expected 3")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_config.yaml "init_D: 2\nw_gen: 0.2\nwgen: 0.3\n")
+  add_test(NAME cli.learn_rejects_unknown_config_key
+           COMMAND mcnn_cli learn --train ${ICUB}/icubdyn_hyper.dat --inputs 1-2 --outputs 13 --config ${CMAKE_CURRENT_BINARY_DIR}/bad_config.yaml)
+  set_tests_properties(cli.learn_rejects_unknown_config_key PROPERTIES PASS_REGULAR_EXPRESSION "bad_config.yaml:3: key 'wgen': unknown key")
+  add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)
+  set_tests_properties(cli.demo_cross PROPERTIES PASS_REGULAR_EXPRESSION "test MSE 0\\.00[0-3][0-9]+")
+endif()

@@ -386,7 +386,10 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
       const double aux = std::clamp(p.meta_rate * tm * g * hh[i], -0.1, 0.1);
       b[i] = std::clamp(b[i] - aux, -10.0, 10.0);
       alpha[i] = std::exp(b[i]);
-      const double decay = std::max(0.0, 1.0 - alpha[i] * ddJdMdM[i] * tm);
+      // The trace decays by 1 − α ∂²J/∂M²; where the cost is locally concave (∂²J/∂M² < 0) that factor
+      // exceeds 1 and the trace would grow exponentially until it overflows. The reference library
+      // clamps it below at 0 only; we clamp it to [0, 1].
+      const double decay = std::clamp(1.0 - alpha[i] * ddJdMdM[i] * tm, 0.0, 1.0);
       hh[i] = hh[i] * decay - alpha[i] * tm * g;
     }
     const double step = alpha[i] * tm * g;
@@ -691,18 +694,23 @@ decltype(auto) with_dimension(int n, F&& f) {
   }
 }
 
-/// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff.
+/// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff; where
+/// there is none, 0 or (untrusted_offsets) the w-weighted mean of the active fields' offsets β0.
 template <int N>
 double predict_output(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim) {
   const int n = dim<N>(st.params.n_in);
-  double sum_w = 0.0, sum_wy = 0.0;
+  double sum_w = 0.0, sum_wy = 0.0, sum_w_untrusted = 0.0, sum_wb_untrusted = 0.0;
   for (int k = 0; k < of.count; ++k) {
     const double q = squared_distance<N>(st, of, k, xn);
     if (!(q < q_lim)) continue;
     const ConstField f = st.field(of, k);
-    if (!f.trustworthy()) continue;
     const double w = kernel_value(st.params.kernel, q).w;
     if (!(w > cutoff)) continue;
+    if (!f.trustworthy()) {
+      sum_w_untrusted += w;
+      sum_wb_untrusted += w * f.beta0();
+      continue;
+    }
     double yk = f.beta0();
     const double* slope = f.slope();
     const double* mean_x = f.mean_x();
@@ -710,7 +718,9 @@ double predict_output(const LwprState& st, const OutputFields& of, const double*
     sum_w += w;
     sum_wy += w * yk;
   }
-  return sum_w > 0.0 ? sum_wy / sum_w : 0.0;
+  if (sum_w > 0.0) return sum_wy / sum_w;
+  if (st.params.untrusted_offsets && sum_w_untrusted > 0.0) return sum_wb_untrusted / sum_w_untrusted;
+  return 0.0;
 }
 
 bool all_finite(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -869,7 +879,7 @@ LwprStatus Lwpr::predict_with_confidence(const Eigen::Ref<const Eigen::VectorXd>
       y[i] = yhat * scale;
       sigma[i] = std::sqrt(std::abs(sum_conf + sum_wyy - sum_wy * yhat)) / sum_w * scale;
     } else {
-      y[i] = 0.0;
+      y[i] = predict_output<0>(st, of, xn, cutoff, q_lim) * scale;  // 0, or the untrusted-offset fallback
       sigma[i] = std::numeric_limits<double>::infinity();
     }
   }
@@ -933,7 +943,7 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
         jacobian(i, j) = (ws.sum_ydwdx[j] - yhat * ws.sum_dwdx[j]) / sum_w * scale / st.params.norm_in[j];
       }
     } else {
-      y[i] = 0.0;
+      y[i] = predict_output<0>(st, of, xn, cutoff, q_lim) * scale;  // 0, or the untrusted-offset fallback
       jacobian.row(i).setZero();
     }
   }

@@ -132,6 +132,8 @@ void apply_lwpr_yaml(const YAML::Node& node, LwprParameters& p, const std::strin
       p.add_threshold = rd.number(v, key);
     } else if (key == "init_S2") {
       p.init_S2 = rd.number(v, key);
+    } else if (key == "untrusted_offsets") {
+      p.untrusted_offsets = rd.boolean(v, key);
     } else if (key == "capacity") {
       p.capacity = rd.integer(v, key);
     } else if (allowed_extra.count(key) == 0) {

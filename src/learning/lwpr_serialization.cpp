@@ -68,6 +68,7 @@ void describe_parameters(A& a, LwprParameters& p) {
   a.scalar("tau_lambda", p.tau_lambda);
   a.scalar("init_S2", p.init_S2);
   a.scalar("add_threshold", p.add_threshold);
+  a.scalar("untrusted_offsets", p.untrusted_offsets);
   a.scalar("capacity", p.capacity);
   a.vector("norm_in", p.norm_in, p.n_in);
   a.vector("norm_out", p.norm_out, p.n_out);

@@ -22,6 +22,8 @@
 ///  - Pruning removes the *narrower* field of the pair (larger trace of D), as the library's
 ///    documentation and Matlab code say; its C code removes the wider one.
 ///  - The metric-step limit is applied to |ΔM| (the C code checks only positive steps).
+///  - The decay factor of the IDBD trace, 1 − α ∂²J/∂M², is clamped to [0, 1] (the C code clamps it at
+///    0 only; above 1, where the cost is locally concave, the trace grows until it overflows).
 ///  - Far fields cost no exp(): the kernel is evaluated only where it can exceed the cutoff.
 ///  - Each field caches its effective slope, so prediction is one dot product per active field.
 ///  - A field whose statistics became non-finite (only possible with inputs near the limits of

@@ -2,7 +2,8 @@
 /// @file
 /// LWPR settings from YAML, with the reference library's parameter names as keys:
 /// init_D, init_alpha, w_gen, w_prune, diag_only, update_D, meta, meta_rate, penalty, init_lambda,
-/// tau_lambda, final_lambda, add_threshold, init_S2, kernel, norm_in, norm_out, capacity.
+/// tau_lambda, final_lambda, add_threshold, init_S2, kernel, norm_in, norm_out, and the mcnn additions
+/// untrusted_offsets and capacity.
 ///
 /// init_D: a number d (d·I), a list of n_in numbers (diagonal) or an n_in × n_in nested list.
 /// init_alpha: a number or an n_in × n_in nested list. norm_in / norm_out: a number (all entries)

@@ -82,6 +82,12 @@ struct LwprParameters {
   /// add_threshold × the error with r − 1 (default 0.5).
   double add_threshold = 0.5;
 
+  /// What an output predicts where no *trustworthy* field (more than 2·n_in updates) is active.
+  /// false (the reference library): 0. true (an mcnn extension): the activation-weighted mean of the
+  /// offsets β0 (local output means) of the active untrustworthy fields, so a young model predicts
+  /// the local mean instead of 0; 0 only where no field is active at all. Default false.
+  bool untrusted_offsets = false;
+
   /// Receptive fields preallocated per output. Updates allocate nothing while every output has at
   /// most this many fields; beyond it the store grows (a heap allocation, reported by the model).
   int capacity = 64;

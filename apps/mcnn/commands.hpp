@@ -1,0 +1,18 @@
+#pragma once
+// Sub-commands of the `mcnn` program. Each registers its options on the CLI11 app and returns the
+// function to run once the command line is parsed.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace mcnn::apps {
+
+/// `mcnn learn`: stream a numeric text file through an LWPR model (predict, then update) and report.
+std::function<int()> add_learn_command(CLI::App& app);
+
+/// `mcnn demo-cross`: train LWPR on the 2-D cross function and write the learned surface and the
+/// receptive fields as CSV files (scripts/plot_cross.py turns them into a picture).
+std::function<int()> add_cross_demo_command(CLI::App& app);
+
+}  // namespace mcnn::apps

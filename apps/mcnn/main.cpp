@@ -1,0 +1,31 @@
+// The `mcnn` command-line program: one sub-command per task (learn, demo-cross, ...).
+#include "commands.hpp"
+
+#include <fmt/format.h>
+
+#include <exception>
+#include <functional>
+
+int main(int argc, char** argv) {
+  CLI::App app{"mcnn — Modular Cerebellar-like Neural Networks for adaptive robot control"};
+  app.set_version_flag("--version", std::string("mcnn ") + MCNN_VERSION_STRING);
+  app.require_subcommand(1);
+  std::function<int()> run;
+  const auto learn = mcnn::apps::add_learn_command(app);
+  const auto demo = mcnn::apps::add_cross_demo_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const CLI::App* sub : app.get_subcommands()) {
+      if (sub->get_name() == "learn") return learn();
+      if (sub->get_name() == "demo-cross") return demo();
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "mcnn: error: {}\n", e.what());
+    return 1;
+  }
+  return 1;
+}

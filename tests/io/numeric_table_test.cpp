@@ -1,0 +1,47 @@
+#include "mcnn/io/numeric_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace mcnn::io {
+namespace {
+
+std::string write(const std::string& name, const std::string& content) {
+  const auto path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << content;
+  return path;
+}
+
+std::string error_of(const std::string& content) {
+  const std::string path = write("mcnn_table_error.txt", content);
+  try {
+    (void)read_numeric_table(path);
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    return msg.substr(msg.find(':') + 1);  // drop the (temporary) path
+  }
+  return "(no error)";
+}
+
+TEST(NumericTable, ReadsWhitespaceAndCommaSeparatedRowsSkippingCommentsAndBlankLines) {
+  const auto t = read_numeric_table(write("mcnn_table.txt", "# header\n1 2\t3\n\n4,5 , 6\n  -7.5e-1 8 9  \n"));
+  ASSERT_EQ(t.data.rows(), 3);
+  ASSERT_EQ(t.data.cols(), 3);
+  EXPECT_EQ(t.data(1, 1), 5.0);
+  EXPECT_EQ(t.data(2, 0), -0.75);
+}
+
+TEST(NumericTable, ErrorsNameLineAndColumn) {
+  EXPECT_EQ(error_of("1 2 3\n4 x 6\n"), "2: column 2: 'x' is not a number");
+  EXPECT_EQ(error_of("1 2 3\n4 5\n"), "2: row has 2 columns, expected 3 (as in the first data row)");
+  EXPECT_EQ(error_of("1,,3\n"), "1: column 2: empty field");
+  EXPECT_EQ(error_of("1 nan 3\n"), "1: column 2: 'nan' is not a finite number");
+  EXPECT_EQ(error_of("1 2 1e999\n"), "1: column 3: '1e999' is not a finite number");
+  EXPECT_EQ(error_of("# only a comment\n"), " no data rows");
+  EXPECT_THROW((void)read_numeric_table("/nonexistent/file.txt"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mcnn::io

@@ -1,0 +1,80 @@
+// Real-time contract: update and the predict calls allocate nothing while every output stays within
+// its preallocated capacity. This program replaces the global operator new to count allocations.
+#include "mcnn/learning/lwpr.hpp"
+#include "mcnn/learning/lwpr_benchmarks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mcnn::learning {
+namespace {
+
+/// Runs `steps` update/predict rounds on a 2-D stream and returns the allocations counted.
+long allocations_during(Lwpr& m, int steps, bool* grew) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x(2), y(1), yp(1), sigma(1), w(1);
+  Eigen::MatrixXd J(1, 2);
+  *grew = false;
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < steps; ++i) {
+    x << u(rng), u(rng);
+    y << cross_function(x[0], x[1]);
+    const LwprStatus s = m.update(x, y);
+    *grew |= s == LwprStatus::capacity_grown;
+    (void)m.predict(x, yp);
+    (void)m.predict(x, yp, w, 0.001);
+    (void)m.predict_with_confidence(x, yp, sigma);
+    (void)m.predict_with_jacobian(x, yp, J);
+  }
+  g_counting = false;
+  return g_allocations.load();
+}
+
+TEST(LwprRealTime, UpdateAndPredictAllocateNothingWithinCapacity) {
+  for (const bool diag_only : {true, false}) {
+    LwprParameters p = cross_benchmark_parameters();
+    p.diag_only = diag_only;
+    p.meta = !diag_only;
+    p.capacity = 256;  // more than the ~60 fields this stream needs
+    Lwpr m(p);
+    bool grew = false;
+    EXPECT_EQ(allocations_during(m, 20000, &grew), 0) << "diag_only=" << diag_only;
+    EXPECT_FALSE(grew);
+    EXPECT_GT(m.num_receptive_fields(0), 20);
+  }
+}
+
+TEST(LwprRealTime, ExceedingTheCapacityAllocatesAndIsReported) {
+  LwprParameters p = cross_benchmark_parameters();
+  p.capacity = 4;
+  Lwpr m(p);
+  bool grew = false;
+  EXPECT_GT(allocations_during(m, 2000, &grew), 0);
+  EXPECT_TRUE(grew);
+  EXPECT_GE(m.capacity_growths(), 1);
+}
+
+}  // namespace
+}  // namespace mcnn::learning

@@ -1,0 +1,149 @@
+// Save/load of whole models: exact round trips in both formats, and clear errors that leave the
+// caller's model untouched.
+#include "learning/lwpr_test_support.hpp"
+#include "mcnn/io/atomic_file.hpp"
+#include "mcnn/learning/lwpr_benchmarks.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace mcnn::learning {
+namespace {
+using testing::predict1;
+
+std::string temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "mcnn_serialization_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+Lwpr trained(LwprParameters p, int steps, std::uint64_t seed) {
+  Lwpr m(p);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x(2), y(1);
+  for (int i = 0; i < steps; ++i) {
+    x << u(rng), u(rng);
+    y << cross_function(x[0], x[1]);
+    EXPECT_TRUE(succeeded(m.update(x, y)));
+  }
+  return m;
+}
+
+/// Continues both models on the same stream and checks they stay bit-identical.
+void expect_identical_futures(Lwpr& a, Lwpr& b) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x(2), y(1);
+  for (int i = 0; i < 1000; ++i) {
+    x << u(rng), u(rng);
+    ASSERT_EQ(predict1(a, x), predict1(b, x)) << i;
+    y << cross_function(x[0], x[1]);
+    ASSERT_TRUE(succeeded(a.update(x, y)));
+    ASSERT_TRUE(succeeded(b.update(x, y)));
+  }
+  EXPECT_EQ(a.num_receptive_fields(0), b.num_receptive_fields(0));
+}
+
+class LwprRoundTrip : public ::testing::TestWithParam<std::tuple<bool, bool, std::string>> {};
+
+TEST_P(LwprRoundTrip, ReloadedModelPredictsAndLearnsBitForBit) {
+  const auto [diag_only, meta, extension] = GetParam();
+  LwprParameters p = cross_benchmark_parameters();
+  p.diag_only = diag_only;
+  p.meta = meta;
+  p.norm_in << 1.5, 0.75;
+  p.capacity = 16;  // forces growth before saving
+  Lwpr original = trained(p, 2000, 3);
+  const std::string path = temp_path("model" + extension);
+  original.save(path);
+  Lwpr loaded = Lwpr::load(path);
+  EXPECT_EQ(loaded.n_data(), original.n_data());
+  EXPECT_EQ(loaded.capacity_growths(), original.capacity_growths());
+  expect_identical_futures(original, loaded);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, LwprRoundTrip,
+                         ::testing::Values(std::make_tuple(true, false, ".bin"), std::make_tuple(true, false, ".json"),
+                                           std::make_tuple(false, true, ".bin"), std::make_tuple(false, true, ".json")));
+
+/// Expects load_into(path) to throw a message containing `what`, and `m` to be unchanged.
+void expect_rejected(Lwpr& m, const std::string& path, const std::string& what) {
+  const Eigen::VectorXd probe = testing::vec({0.2, -0.4});
+  const double before = predict1(m, probe);
+  const auto fields = m.num_receptive_fields(0);
+  try {
+    m.load_into(path);
+    ADD_FAILURE() << "loading " << path << " should have failed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << "the message must name the file: " << e.what();
+  }
+  EXPECT_EQ(predict1(m, probe), before);
+  EXPECT_EQ(m.num_receptive_fields(0), fields);
+}
+
+TEST(LwprSerialization, DamagedFilesGiveClearErrorsAndLeaveTheModelUntouched) {
+  Lwpr source = trained(cross_benchmark_parameters(), 500, 1);
+  Lwpr target = trained(cross_benchmark_parameters(), 300, 2);
+  const std::string good = temp_path("good.bin");
+  source.save(good);
+  const std::string bytes = io::read_file(good);
+
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x5a);
+  io::write_file_atomically(temp_path("flipped.bin"), flipped);
+  expect_rejected(target, temp_path("flipped.bin"), "checksum mismatch");
+
+  io::write_file_atomically(temp_path("truncated.bin"), bytes.substr(0, bytes.size() - 100));
+  expect_rejected(target, temp_path("truncated.bin"), "truncated");
+
+  std::string version = bytes;
+  version[8] = 7;  // the version field follows the 8-byte magic
+  io::write_file_atomically(temp_path("version.bin"), version);
+  expect_rejected(target, temp_path("version.bin"), "version 7 is not supported");
+
+  io::write_file_atomically(temp_path("garbage.bin"), "hello world");
+  expect_rejected(target, temp_path("garbage.bin"), "neither an mcnn binary model nor valid JSON");
+
+  expect_rejected(target, temp_path("does_not_exist.bin"), "cannot open");
+
+  LwprParameters other = LwprParameters::defaults(3, 1);
+  Lwpr three_inputs(other);
+  three_inputs.save(temp_path("three.bin"));
+  expect_rejected(target, temp_path("three.bin"), "it has 3 inputs and 1 outputs, this model 2 and 1");
+
+  const std::string json_path = temp_path("good.json");
+  source.save(json_path);
+  std::string json = io::read_file(json_path);
+  const auto pos = json.find("\"beta0\"");
+  ASSERT_NE(pos, std::string::npos);
+  std::string renamed = json;
+  renamed.replace(pos, 7, "\"betaX\"");
+  io::write_file_atomically(temp_path("missing_key.json"), renamed);
+  expect_rejected(target, temp_path("missing_key.json"), "missing key 'state.outputs[0].receptive_fields[0].beta0'");
+  std::string wrong_type = json;
+  const auto pos2 = wrong_type.find("\"n_reg\": ");
+  wrong_type.replace(pos2, 9, "\"n_reg\": \"two\", \"x\": ");
+  io::write_file_atomically(temp_path("wrong_type.json"), wrong_type);
+  expect_rejected(target, temp_path("wrong_type.json"), "'state.outputs[0].receptive_fields[0].n_reg' must be an integer");
+}
+
+TEST(LwprSerialization, SavingIsAtomic) {
+  Lwpr m = trained(cross_benchmark_parameters(), 200, 4);
+  const auto dir = std::filesystem::path(temp_path("atomic_dir"));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "model.bin").string();
+  io::write_file_atomically(path, "previous content");
+  m.save(path);
+  EXPECT_NO_THROW((void)Lwpr::load(path));
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "no temporary file may be left behind";
+  EXPECT_THROW(m.save((dir / "missing_subdir" / "model.bin").string()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mcnn::learning
