@@ -10,6 +10,10 @@
 #include <new>
 #include <random>
 
+// GCC sees these replacements inlined next to their callers and warns that free() receives memory
+// from operator new; here operator new *is* malloc, so the pairing is correct.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
