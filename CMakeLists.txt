@@ -29,11 +29,11 @@ target_compile_options(mcnn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        # GCC 12 reports false positives inside libstdc++ string/algorithm code at -O2/-O3
                        # (GCC bugs 105329 and 105651); they are not about our code.
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-stringop-overflow>)
-add_library(mcnn_sanitizers INTERFACE)
+# Sanitizers apply to every target of the build: mixing instrumented and plain translation units is
+# not safe (e.g. Eigen switches to its own aligned allocator under AddressSanitizer).
 if(MCNN_SANITIZE)
-  target_compile_options(mcnn_sanitizers INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=undefined)
-  target_link_options(mcnn_sanitizers INTERFACE -fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_library(mcnn
@@ -51,7 +51,7 @@ target_include_directories(mcnn PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE nlohmann_json::nlohmann_json fmt::fmt
-                      $<BUILD_INTERFACE:mcnn_warnings> $<BUILD_INTERFACE:mcnn_sanitizers>)
+                      $<BUILD_INTERFACE:mcnn_warnings>)
 set_target_properties(mcnn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_compile_definitions(mcnn PRIVATE MCNN_VERSION="${PROJECT_VERSION}")
 # We never read errno after maths calls; without this, every sqrt() carries a branch to the errno path.
