@@ -84,5 +84,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mcnnConfigVersion.c
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mcnnConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mcnnConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcnn)
+# The .pc file locates the prefix relative to itself, so an installed tree can be moved.
+file(RELATIVE_PATH MCNN_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/mcnn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/mcnn.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mcnn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -46,8 +46,6 @@ LwprState::LwprState(LwprParameters p) : params(std::move(p)) {
   outputs.resize(static_cast<std::size_t>(params.n_out));
   layout = FieldLayout(n, n_metric);
   for (auto& of : outputs) allocate_slots(of, params.capacity);
-  mean_x = Eigen::VectorXd::Zero(n);
-  var_x = Eigen::VectorXd::Zero(n);
   ws.xn = Eigen::VectorXd::Zero(n);
   ws.yn = Eigen::VectorXd::Zero(params.n_out);
   for (Eigen::VectorXd* v : {&ws.z, &ws.dx, &ws.xu, &ws.s, &ws.e_cv, &ws.ytarget, &ws.Ps, &ws.Pse, &ws.inv_SSs2, &ws.Dz, &ws.Mz,
@@ -782,14 +780,6 @@ LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen:
   ws.xn = x.cwiseQuotient(st.params.norm_in);
   ws.yn = y.cwiseQuotient(st.params.norm_out);
 
-  // Running input statistics of the model.
-  const double nd = static_cast<double>(st.n_data);
-  const double inv_n1 = 1.0 / (nd + 1.0);
-  for (int j = 0; j < st.params.n_in; ++j) {
-    st.mean_x[j] = (st.mean_x[j] * nd + ws.xn[j]) * inv_n1;
-    const double d = ws.xn[j] - st.mean_x[j];
-    st.var_x[j] = (st.var_x[j] * nd + d * d) * inv_n1;
-  }
   ++st.n_data;
 
   bool grew = false;

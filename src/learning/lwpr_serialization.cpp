@@ -116,8 +116,6 @@ void describe_state(A& a, LwprState& st) {
   a.scalar("n_data", st.n_data);
   a.scalar("capacity_growths", st.capacity_growths);
   a.scalar("field_resets", st.field_resets);
-  a.vector("mean_x", st.mean_x, st.params.n_in);
-  a.vector("var_x", st.var_x, st.params.n_in);
   int n_out = st.params.n_out;
   a.count("outputs", n_out);
   if constexpr (A::reading) {

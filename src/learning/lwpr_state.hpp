@@ -115,7 +115,6 @@ struct LwprState {
   Eigen::MatrixXd init_M;            ///< Cholesky factor of init_D (upper triangular)
   std::vector<OutputFields> outputs;
   std::int64_t n_data = 0;
-  Eigen::VectorXd mean_x, var_x;     ///< running statistics of the normalised inputs
   std::int64_t capacity_growths = 0;
   std::int64_t field_resets = 0;
   mutable LwprWorkspace ws;
