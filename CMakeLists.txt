@@ -43,6 +43,7 @@ add_library(mcnn
   src/io/atomic_file.cpp
   src/io/numeric_table.cpp
   src/io/column_selection.cpp
+  src/io/yaml_reader.cpp
   src/learning/lwpr_config_yaml.cpp
   src/learning/lwpr_benchmarks.cpp
 )

@@ -1,79 +1,17 @@
 #include "mcnn/learning/lwpr_config_yaml.hpp"
 
+#include "mcnn/io/yaml_reader.hpp"
+
 #include <fmt/format.h>
 
 #include <stdexcept>
 
 namespace mcnn::learning {
 
-namespace {
-
-struct Reader {
-  const std::string& where;
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& problem) const {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    std::string got;
-    try {
-      got = YAML::Dump(node);
-    } catch (...) {
-      got = "?";
-    }
-    throw std::invalid_argument(fmt::format("{}:{}: key '{}': {} (got {})", where, line, key, problem, got));
-  }
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key, "expected a number");
-    try {
-      return node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "expected a number");
-    }
-  }
-  int integer(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key, "expected an integer");
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "expected an integer");
-    }
-  }
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key, "expected true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(node, key, "expected true or false");
-    }
-  }
-  /// A number broadcast to `size` entries, or a list of exactly `size` numbers.
-  Eigen::VectorXd vector(const YAML::Node& node, const std::string& key, int size) const {
-    if (node.IsScalar()) return Eigen::VectorXd::Constant(size, number(node, key));
-    if (!node.IsSequence() || static_cast<int>(node.size()) != size) {
-      fail(node, key, fmt::format("expected a number or a list of {} numbers", size));
-    }
-    Eigen::VectorXd v(size);
-    for (int i = 0; i < size; ++i) v[i] = number(node[static_cast<std::size_t>(i)], key);
-    return v;
-  }
-  Eigen::MatrixXd matrix(const YAML::Node& node, const std::string& key, int n) const {
-    if (!node.IsSequence() || static_cast<int>(node.size()) != n) fail(node, key, fmt::format("expected {} rows", n));
-    Eigen::MatrixXd m(n, n);
-    for (int i = 0; i < n; ++i) {
-      const YAML::Node row = node[static_cast<std::size_t>(i)];
-      if (!row.IsSequence() || static_cast<int>(row.size()) != n) {
-        fail(row, key, fmt::format("row {} must be a list of {} numbers", i + 1, n));
-      }
-      for (int j = 0; j < n; ++j) m(i, j) = number(row[static_cast<std::size_t>(j)], key);
-    }
-    return m;
-  }
-};
-
-}  // namespace
 
 void apply_lwpr_yaml(const YAML::Node& node, LwprParameters& p, const std::string& where,
                      const std::set<std::string>& allowed_extra) {
-  Reader rd{where};
+  const io::YamlReader rd(where);
   if (!node.IsMap()) {
     if (node.IsNull()) {
       p.validate();
@@ -100,7 +38,7 @@ void apply_lwpr_yaml(const YAML::Node& node, LwprParameters& p, const std::strin
     } else if (key == "norm_out") {
       p.norm_out = rd.vector(v, key, p.n_out);
     } else if (key == "kernel") {
-      const std::string k = v.IsScalar() ? v.as<std::string>() : "";
+      const std::string k = rd.scalar<std::string>(v, key, "gaussian or bisquare");
       if (k == "gaussian") {
         p.kernel = Kernel::gaussian;
       } else if (k == "bisquare") {
@@ -160,7 +98,7 @@ LwprConfigFile load_lwpr_config_file(const std::string& path, int n_in, int n_ou
   cfg.params = LwprParameters::defaults(n_in, n_out);
   apply_lwpr_yaml(root, cfg.params, path, {"epochs"});
   if (root.IsMap() && root["epochs"]) {
-    Reader rd{path};
+    const io::YamlReader rd(path);
     cfg.epochs = rd.integer(root["epochs"], "epochs");
     if (cfg.epochs < 1) rd.fail(root["epochs"], "epochs", "must be >= 1");
   }

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// Typed reading of YAML values with errors that name the file, the line, the key and the value:
+/// "FILE:LINE: key 'K': expected a number (got fast)". Used by every configuration reader.
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace mcnn::io {
+
+/// Reads values from nodes of one YAML document; `where` (usually the file name) prefixes messages.
+class YamlReader {
+ public:
+  explicit YamlReader(std::string where) : where_(std::move(where)) {}
+
+  /// Throws std::invalid_argument "WHERE:LINE: key 'KEY': PROBLEM (got NODE)".
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& problem) const;
+
+  /// A scalar convertible to T (double, int, bool, std::string); `what` describes it for the message.
+  template <class T>
+  T scalar(const YAML::Node& node, const std::string& key, const char* what) const {
+    if (!node.IsScalar()) fail(node, key, std::string("expected ") + what);
+    try {
+      return node.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(node, key, std::string("expected ") + what);
+    }
+  }
+  double number(const YAML::Node& node, const std::string& key) const { return scalar<double>(node, key, "a number"); }
+  int integer(const YAML::Node& node, const std::string& key) const { return scalar<int>(node, key, "an integer"); }
+  bool boolean(const YAML::Node& node, const std::string& key) const { return scalar<bool>(node, key, "true or false"); }
+
+  /// A number broadcast to `size` entries, or a list of exactly `size` numbers.
+  Eigen::VectorXd vector(const YAML::Node& node, const std::string& key, int size) const;
+  /// An n × n nested list of numbers.
+  Eigen::MatrixXd matrix(const YAML::Node& node, const std::string& key, int n) const;
+
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
+}  // namespace mcnn::io

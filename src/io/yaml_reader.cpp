@@ -1,0 +1,43 @@
+#include "mcnn/io/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace mcnn::io {
+
+void YamlReader::fail(const YAML::Node& node, const std::string& key, const std::string& problem) const {
+  const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  std::string got;
+  try {
+    got = YAML::Dump(node);
+  } catch (...) {
+    got = "?";
+  }
+  throw std::invalid_argument(fmt::format("{}:{}: key '{}': {} (got {})", where_, line, key, problem, got));
+}
+
+Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int size) const {
+  if (node.IsScalar()) return Eigen::VectorXd::Constant(size, number(node, key));
+  if (!node.IsSequence() || static_cast<int>(node.size()) != size) {
+    fail(node, key, fmt::format("expected a number or a list of {} numbers", size));
+  }
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i) v[i] = number(node[static_cast<std::size_t>(i)], key);
+  return v;
+}
+
+Eigen::MatrixXd YamlReader::matrix(const YAML::Node& node, const std::string& key, int n) const {
+  if (!node.IsSequence() || static_cast<int>(node.size()) != n) fail(node, key, fmt::format("expected {} rows", n));
+  Eigen::MatrixXd m(n, n);
+  for (int i = 0; i < n; ++i) {
+    const YAML::Node row = node[static_cast<std::size_t>(i)];
+    if (!row.IsSequence() || static_cast<int>(row.size()) != n) {
+      fail(row, key, fmt::format("row {} must be a list of {} numbers", i + 1, n));
+    }
+    for (int j = 0; j < n; ++j) m(i, j) = number(row[static_cast<std::size_t>(j)], key);
+  }
+  return m;
+}
+
+}  // namespace mcnn::io
