@@ -64,9 +64,19 @@ void LwprState::allocate_slots(OutputFields& of, int slots) const {
   if (slots <= of.slots) return;
   const auto sz = static_cast<std::size_t>(slots);
   of.blocks.resize(sz * static_cast<std::size_t>(layout.stride), 0.0);
-  of.center.resize(sz * static_cast<std::size_t>(params.n_in), 0.0);
   of.metric.resize(sz * static_cast<std::size_t>(n_metric), 0.0);
-  of.metric_diag.resize(sz * static_cast<std::size_t>(params.n_in), 0.0);
+  // Dimension-major arrays: move each dimension's row to its new place.
+  const auto relayout = [&](std::vector<double>& v) {
+    std::vector<double> grown(sz * static_cast<std::size_t>(params.n_in), 0.0);
+    for (int j = 0; j < params.n_in; ++j) {
+      for (int k = 0; k < of.slots; ++k) {
+        grown[static_cast<std::size_t>(j) * sz + k] = v[static_cast<std::size_t>(j) * of.slots + k];
+      }
+    }
+    v.swap(grown);
+  };
+  relayout(of.center);
+  relayout(of.metric_diag);
   of.slots = slots;
   if (ws.q.size() < sz) {
     ws.q.resize(sz);
@@ -127,24 +137,44 @@ constexpr double kUpdateActivation = 0.001;
 template <int N>
 inline double squared_distance(const LwprState& st, const OutputFields& of, int k, const double* xn) {
   const int n = dim<N>(st.params.n_in);
-  const double* c = of.center.data() + static_cast<std::size_t>(k) * n;
   double q = 0.0;
   if (st.params.diag_only) {
-    const double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
     for (int j = 0; j < n; ++j) {
-      const double z = xn[j] - c[j];
-      q += d[j] * z * z;
+      const double z = xn[j] - of.center_at(k, j);
+      q += of.diag_at(k, j) * z * z;
     }
   } else {
     const double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
     for (int r = 0; r < n; ++r) {
       const double* row = m + packed_row(r, n);
       double mz = 0.0;
-      for (int l = r; l < n; ++l) mz += row[l - r] * (xn[l] - c[l]);
+      for (int l = r; l < n; ++l) mz += row[l - r] * (xn[l] - of.center_at(k, l));
       q += mz * mz;
     }
   }
   return q;
+}
+
+/// q_k for every field k of `of` into q[0..count). For a diagonal metric the loops run over the
+/// fields for one dimension at a time (contiguous memory, vectorisable, no branches).
+template <int N>
+void all_squared_distances(const LwprState& st, const OutputFields& of, const double* xn, double* q) {
+  const int count = of.count;
+  if (!st.params.diag_only) {
+    for (int k = 0; k < count; ++k) q[k] = squared_distance<N>(st, of, k, xn);
+    return;
+  }
+  const int n = dim<N>(st.params.n_in);
+  for (int k = 0; k < count; ++k) q[k] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double* c = of.center.data() + static_cast<std::size_t>(j) * of.slots;
+    const double* d = of.metric_diag.data() + static_cast<std::size_t>(j) * of.slots;
+    const double x = xn[j];
+    for (int k = 0; k < count; ++k) {
+      const double z = x - c[k];
+      q[k] += d[k] * z * z;
+    }
+  }
 }
 
 /// Trace of D of field k (= Σ M_ij², since D = MᵀM).
@@ -234,11 +264,9 @@ void init_field(LwprState& st, OutputFields& of, int k, const double* xn, double
     f.beta0() = yn;
   }
   if (p.diag_only) {
-    double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
-    for (int j = 0; j < n; ++j) d[j] = m[j] * m[j];
+    for (int j = 0; j < n; ++j) of.diag_at(k, j) = m[j] * m[j];
   }
-  double* c = of.center.data() + static_cast<std::size_t>(k) * n;
-  for (int j = 0; j < n; ++j) c[j] = xn[j];
+  for (int j = 0; j < n; ++j) of.center_at(k, j) = xn[j];
   for (int r = 0; r < n; ++r) init_projection(f, r, p);
   for (int r = 0; r < f.n_reg(); ++r) f.n_data()[r] = 1e-10;
   for (int i = 0; i < nm; ++i) f.b()[i] = std::log(f.alpha()[i] + 1e-10);
@@ -314,25 +342,24 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
     ddJ1dwdw *= inv_W;
   }
 
-  const double* c = of.center.data() + static_cast<std::size_t>(k) * n;
   double* dx = N > 0 ? dx_l.data() : ws.dx.data();
-  for (int j = 0; j < n; ++j) dx[j] = xn[j] - c[j];
+  for (int j = 0; j < n; ++j) dx[j] = xn[j] - of.center_at(k, j);
   double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
   double* dJdM = (N > 0 && p.diag_only) ? dJdM_l.data() : ws.dJdM.data();
   double* ddJdMdM = ws.ddJdMdM.data();
 
   // dJ/dM (and ∂²J/∂M² for meta) for every metric parameter.
   if (p.diag_only) {
-    const double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
     for (int j = 0; j < n; ++j) {
+      const double dj = of.diag_at(k, j);
       const double a = 2.0 * m[j];
       const double dx2 = dx[j] * dx[j];
       const double dqdM = dx2 * a;
       const double dwdM = dqdM * kv.dwdq;
-      dJdM[j] = wW * pen * d[j] * a + dwdM * dJ1dw;
+      dJdM[j] = wW * pen * dj * a + dwdM * dJ1dw;
       if (p.meta) {
         const double ddwdMdM = kv.ddwdqdq * dqdM * dqdM + 2.0 * kv.dwdq * dx2;
-        const double ddJ2 = pen * (2.0 * d[j] + a * a);
+        const double ddJ2 = pen * (2.0 * dj + a * a);
         ddJdMdM[j] = wW * ddJ2 + ddwdMdM * dJ1dw + dwdM * dwdM * ddJ1dwdw;
       }
     }
@@ -398,8 +425,7 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
     }
   }
   if (p.diag_only) {
-    double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
-    for (int j = 0; j < n; ++j) d[j] = m[j] * m[j];
+    for (int j = 0; j < n; ++j) of.diag_at(k, j) = m[j] * m[j];
   }
 
   // Memory traces of the leave-one-out derivative.
@@ -583,7 +609,7 @@ void repair_fields(LwprState& st, OutputFields& of, const int* fields, int count
     const int k = fields[a];
     const double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
     if (field_nonfinite_marker<N>(st.field(static_cast<const OutputFields&>(of), k), m, st.n_metric) == 0.0) continue;
-    for (int j = 0; j < n; ++j) st.ws.dx[j] = of.center[static_cast<std::size_t>(k) * n + j];
+    for (int j = 0; j < n; ++j) st.ws.dx[j] = of.center_at(k, j);
     init_field(st, of, k, st.ws.dx.data(), yn, -1);
     ++st.field_resets;
   }
@@ -604,9 +630,11 @@ void remove_field(LwprState& st, OutputFields& of, int k) {
   };
   if (k != last) {
     copy_row(of.blocks, st.layout.stride);
-    copy_row(of.center, st.params.n_in);
     copy_row(of.metric, st.n_metric);
-    copy_row(of.metric_diag, st.params.n_in);
+    for (int j = 0; j < st.params.n_in; ++j) {
+      of.center_at(k, j) = of.center_at(last, j);
+      of.diag_at(k, j) = of.diag_at(last, j);
+    }
   }
   --of.count;
   ++of.n_pruned;
@@ -625,7 +653,7 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
   int n_active = 0;
   double q_max = std::numeric_limits<double>::infinity(), q_sec = q_max;
   int i_max = -1, i_sec = -1;
-  for (int k = 0; k < of.count; ++k) q_all[k] = squared_distance<N>(st, of, k, xn);  // vectorisable
+  all_squared_distances<N>(st, of, xn, q_all);
   for (int k = 0; k < of.count; ++k) {
     const double q = q_all[k];
     active[n_active] = k;
@@ -697,10 +725,19 @@ decltype(auto) with_dimension(int n, F&& f) {
 template <int N>
 double predict_output(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim) {
   const int n = dim<N>(st.params.n_in);
-  double sum_w = 0.0, sum_wy = 0.0, sum_w_untrusted = 0.0, sum_wb_untrusted = 0.0;
+  // All distances (vectorised), then the indices of the fields within reach, compacted branch-free.
+  double* q_all = st.ws.q.data();
+  int* near = st.ws.active.data();
+  all_squared_distances<N>(st, of, xn, q_all);
+  int n_near = 0;
   for (int k = 0; k < of.count; ++k) {
-    const double q = squared_distance<N>(st, of, k, xn);
-    if (!(q < q_lim)) continue;
+    near[n_near] = k;
+    n_near += q_all[k] < q_lim ? 1 : 0;
+  }
+  double sum_w = 0.0, sum_wy = 0.0, sum_w_untrusted = 0.0, sum_wb_untrusted = 0.0;
+  for (int a = 0; a < n_near; ++a) {
+    const int k = near[a];
+    const double q = q_all[k];
     const ConstField f = st.field(of, k);
     const double w = kernel_value(st.params.kernel, q).w;
     if (!(w > cutoff)) continue;
@@ -900,15 +937,13 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
       const KernelValue kv = kernel_value(st.params.kernel, q);
       if (!(kv.w > cutoff)) continue;
       // D (x − c): ∂q/∂x = 2 D (x − c).
-      const double* c = of.center.data() + static_cast<std::size_t>(k) * n;
       if (st.params.diag_only) {
-        const double* d = of.metric_diag.data() + static_cast<std::size_t>(k) * n;
-        for (int j = 0; j < n; ++j) ws.Dz[j] = d[j] * (xn[j] - c[j]);
+        for (int j = 0; j < n; ++j) ws.Dz[j] = of.diag_at(k, j) * (xn[j] - of.center_at(k, j));
       } else {
         const double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
         for (int r = 0; r < n; ++r) {
           double mz = 0.0;
-          for (int l = r; l < n; ++l) mz += m[packed_row(r, n) + l - r] * (xn[l] - c[l]);
+          for (int l = r; l < n; ++l) mz += m[packed_row(r, n) + l - r] * (xn[l] - of.center_at(k, l));
           ws.Mz[r] = mz;
         }
         for (int l = 0; l < n; ++l) {
@@ -950,7 +985,8 @@ ReceptiveFieldSummary Lwpr::receptive_field(int out, int k) const {
   const Eigen::VectorXd& ni = st.params.norm_in;
   const double no = st.params.norm_out[out];
   ReceptiveFieldSummary s;
-  s.center = Eigen::Map<const Eigen::VectorXd>(of.center.data() + static_cast<std::size_t>(k) * n, n).cwiseProduct(ni);
+  s.center.resize(n);
+  for (int j = 0; j < n; ++j) s.center[j] = of.center_at(k, j) * ni[j];
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
   const double* m = of.metric.data() + static_cast<std::size_t>(k) * st.n_metric;
   for (int r = 0; r < n; ++r) {

@@ -92,7 +92,12 @@ void describe_field(A& a, LwprState& st, OutputFields& of, int k) {
   }
   a.scalar("trustworthy", trustworthy);
   if constexpr (A::reading) set_trustworthy(f, trustworthy);
-  a.array("center", of.center.data() + static_cast<std::size_t>(k) * n, n);
+  double* center = st.ws.dx.data();  // the centre is stored dimension-major: gather it
+  for (int j = 0; j < n; ++j) center[j] = of.center_at(k, j);
+  a.array("center", center, n);
+  if constexpr (A::reading) {
+    for (int j = 0; j < n; ++j) of.center_at(k, j) = center[j];
+  }
   a.array("metric", of.metric.data() + static_cast<std::size_t>(k) * nm, nm);
   a.scalar("beta0", f.beta0());
   a.scalar("sum_e2", f.sum_e2());
@@ -379,8 +384,11 @@ std::unique_ptr<LwprState> read_state(Reader& reader) {
   // Derived data.
   for (auto& of : st->outputs) {
     if (p.diag_only) {
-      for (std::size_t i = 0; i < static_cast<std::size_t>(of.count) * p.n_in; ++i) {
-        of.metric_diag[i] = of.metric[i] * of.metric[i];
+      for (int k = 0; k < of.count; ++k) {
+        for (int j = 0; j < p.n_in; ++j) {
+          const double m = of.metric[static_cast<std::size_t>(k) * p.n_in + j];
+          of.diag_at(k, j) = m * m;
+        }
       }
     }
   }

@@ -88,9 +88,16 @@ struct OutputFields {
   std::int64_t n_pruned = 0;
   int slots = 0;                   ///< allocated fields
   std::vector<double> blocks;      ///< slots × stride: per-field statistics
-  std::vector<double> center;      ///< slots × n_in
+  std::vector<double> center;      ///< n_in × slots, dimension-major (see center_at)
   std::vector<double> metric;      ///< slots × n_metric: M (diag: M_jj; full: rows of the upper triangle)
-  std::vector<double> metric_diag; ///< slots × n_in: D_jj = M_jj² (diagonal metric only)
+  std::vector<double> metric_diag; ///< n_in × slots, dimension-major: D_jj = M_jj² (diagonal metric only)
+
+  // Centres and diagonal metrics are stored dimension by dimension, so that the distance scan over
+  // all fields runs over contiguous memory (and vectorises) for each input dimension.
+  double& center_at(int k, int j) { return center[static_cast<std::size_t>(j) * slots + k]; }
+  double center_at(int k, int j) const { return center[static_cast<std::size_t>(j) * slots + k]; }
+  double& diag_at(int k, int j) { return metric_diag[static_cast<std::size_t>(j) * slots + k]; }
+  double diag_at(int k, int j) const { return metric_diag[static_cast<std::size_t>(j) * slots + k]; }
 };
 
 /// Scratch buffers, allocated once.

@@ -39,7 +39,7 @@ TEST(LwprStructure, NewFieldCopiesTheMetricOfTheNearestTrustworthyField) {
   // White box: make field 0 narrower, M = 2 (D = 4).
   OutputFields& of = m.state().outputs[0];
   of.metric[0] = 2.0;
-  of.metric_diag[0] = 4.0;
+  of.diag_at(0, 0) = 4.0;
   // x = 0.7: w = exp(−0.5·4·0.49) = 0.375 ∈ (0.1·w_gen, w_gen] → the new field copies D = 4.
   update1(m, vec({0.7}), 0.0);
   ASSERT_EQ(m.num_receptive_fields(0), 2);
@@ -61,7 +61,7 @@ Lwpr two_overlapping_fields(int narrow) {
   EXPECT_EQ(m.num_receptive_fields(0), 2);
   OutputFields& of = m.state().outputs[0];
   of.metric[static_cast<std::size_t>(narrow)] = 1.1;
-  of.metric_diag[static_cast<std::size_t>(narrow)] = 1.21;
+  of.diag_at(narrow, 0) = 1.21;
   update1(m, vec({0.6}), 0.0);
   return m;
 }
