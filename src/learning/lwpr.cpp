@@ -720,12 +720,10 @@ decltype(auto) with_dimension(int n, F&& f) {
   }
 }
 
-/// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff; where
-/// there is none, 0 or (untrusted_offsets) the w-weighted mean of the active fields' offsets β0.
+/// Computes q_k for all fields into ws.q and writes the indices of those with q_k < q_lim, in
+/// increasing order, to ws.active (branch-free compaction); returns their number.
 template <int N>
-double predict_output(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim) {
-  const int n = dim<N>(st.params.n_in);
-  // All distances (vectorised), then the indices of the fields within reach, compacted branch-free.
+int fields_within(const LwprState& st, const OutputFields& of, const double* xn, double q_lim) {
   double* q_all = st.ws.q.data();
   int* near = st.ws.active.data();
   all_squared_distances<N>(st, of, xn, q_all);
@@ -734,6 +732,17 @@ double predict_output(const LwprState& st, const OutputFields& of, const double*
     near[n_near] = k;
     n_near += q_all[k] < q_lim ? 1 : 0;
   }
+  return n_near;
+}
+
+/// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff; where
+/// there is none, 0 or (untrusted_offsets) the w-weighted mean of the active fields' offsets β0.
+template <int N>
+double predict_output(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim) {
+  const int n = dim<N>(st.params.n_in);
+  const double* q_all = st.ws.q.data();
+  const int* near = st.ws.active.data();
+  const int n_near = fields_within<N>(st, of, xn, q_lim);
   double sum_w = 0.0, sum_wy = 0.0, sum_w_untrusted = 0.0, sum_wb_untrusted = 0.0;
   for (int a = 0; a < n_near; ++a) {
     const int k = near[a];
@@ -853,7 +862,8 @@ LwprStatus Lwpr::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<
   for (int i = 0; i < st.params.n_out; ++i) {
     const OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
     double q_min = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < of.count; ++k) q_min = std::min(q_min, squared_distance<0>(st, of, k, xn));
+    all_squared_distances<0>(st, of, xn, st.ws.q.data());
+    for (int k = 0; k < of.count; ++k) q_min = std::min(q_min, st.ws.q[static_cast<std::size_t>(k)]);
     max_w[i] = of.count > 0 ? kernel_value(st.params.kernel, q_min).w : 0.0;
   }
   return LwprStatus::ok;
@@ -871,9 +881,10 @@ LwprStatus Lwpr::predict_with_confidence(const Eigen::Ref<const Eigen::VectorXd>
   for (int i = 0; i < st.params.n_out; ++i) {
     const OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
     double sum_w = 0.0, sum_wy = 0.0, sum_wyy = 0.0, sum_conf = 0.0;
-    for (int k = 0; k < of.count; ++k) {
-      const double q = squared_distance<0>(st, of, k, xn);
-      if (!(q < q_lim)) continue;
+    const int n_near = fields_within<0>(st, of, xn, q_lim);
+    for (int a = 0; a < n_near; ++a) {
+      const int k = ws.active[static_cast<std::size_t>(a)];
+      const double q = ws.q[static_cast<std::size_t>(k)];
       const ConstField f = st.field(of, k);
       if (!f.trustworthy()) continue;
       const double w = kernel_value(st.params.kernel, q).w;
@@ -929,9 +940,10 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
     double sum_w = 0.0, sum_wy = 0.0;
     ws.sum_dwdx.setZero();
     ws.sum_ydwdx.setZero();
-    for (int k = 0; k < of.count; ++k) {
-      const double q = squared_distance<0>(st, of, k, xn);
-      if (!(q < q_lim)) continue;
+    const int n_near = fields_within<0>(st, of, xn, q_lim);
+    for (int a = 0; a < n_near; ++a) {
+      const int k = ws.active[static_cast<std::size_t>(a)];
+      const double q = ws.q[static_cast<std::size_t>(k)];
       const ConstField f = st.field(of, k);
       if (!f.trustworthy()) continue;
       const KernelValue kv = kernel_value(st.params.kernel, q);
