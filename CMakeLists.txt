@@ -46,11 +46,19 @@ add_library(mcnn
   src/io/yaml_reader.cpp
   src/learning/lwpr_config_yaml.cpp
   src/learning/lwpr_benchmarks.cpp
+  src/cerebellum/circuit_parameters.cpp
+  src/cerebellum/circuit.cpp
+  src/cerebellum/circuit_config_yaml.cpp
+  src/cerebellum/circuit_serialization.cpp
+  src/cerebellum/replay.cpp
+  src/cerebellum/network.cpp
+  src/io/csv_table.cpp
 )
 add_library(mcnn::mcnn ALIAS mcnn)
 target_include_directories(mcnn PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE nlohmann_json::nlohmann_json fmt::fmt
                       $<BUILD_INTERFACE:mcnn_warnings>)
 set_target_properties(mcnn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION} SOVERSION 0)

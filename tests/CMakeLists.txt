@@ -12,10 +12,14 @@ add_executable(mcnn_unit_tests
   io/numeric_table_test.cpp
   io/column_selection_test.cpp
   io/atomic_file_test.cpp
+  cerebellum/plasticity_rules_test.cpp
+  cerebellum/circuit_test.cpp
+  cerebellum/circuit_config_yaml_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp mcnn_warnings)
-target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           MCNN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Allocation test: its own program, because it replaces the global operator new to count allocations.
@@ -45,6 +49,22 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.learn_rejects_unknown_config_key
            COMMAND mcnn_cli learn --train ${ICUB}/icubdyn_hyper.dat --inputs 1-2 --outputs 13 --config ${CMAKE_CURRENT_BINARY_DIR}/bad_config.yaml)
   set_tests_properties(cli.learn_rejects_unknown_config_key PROPERTIES PASS_REGULAR_EXPRESSION "bad_config.yaml:3: key 'wgen': unknown key")
+  set(CEREB ${CMAKE_CURRENT_SOURCE_DIR}/data/cerebellum)
+  add_test(NAME cli.replay COMMAND mcnn_cli replay --config ${CEREB}/circuit_2x2_external.yaml --input ${CEREB}/stream_2x2.csv
+                                   --output ${CMAKE_CURRENT_BINARY_DIR}/replay_out.csv)
+  set_tests_properties(cli.replay PROPERTIES PASS_REGULAR_EXPRESSION "replayed 50 ticks")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_missing.csv "mf1,mf2,teach1,teach2,e1_1,e1_2,e2_1,e2_2,pf1\n0,0,0,0,0,0,0,0,0\n")
+  add_test(NAME cli.replay_missing_column COMMAND mcnn_cli replay --config ${CEREB}/circuit_2x2_external.yaml
+           --input ${CMAKE_CURRENT_BINARY_DIR}/stream_missing.csv --output ${CMAKE_CURRENT_BINARY_DIR}/x.csv)
+  set_tests_properties(cli.replay_missing_column PROPERTIES PASS_REGULAR_EXPRESSION "stream_missing.csv: missing column 'pf2'")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_bad.csv "mf1,mf2,teach1,teach2,e1_1,e1_2,e2_1,e2_2,pf1,pf2\n0,0,0,0,0,0,0,0,0,0\n0,0,0,x,0,0,0,0,0,0\n")
+  add_test(NAME cli.replay_bad_value COMMAND mcnn_cli replay --config ${CEREB}/circuit_2x2_external.yaml
+           --input ${CMAKE_CURRENT_BINARY_DIR}/stream_bad.csv --output ${CMAKE_CURRENT_BINARY_DIR}/x.csv)
+  set_tests_properties(cli.replay_bad_value PROPERTIES PASS_REGULAR_EXPRESSION "stream_bad.csv:3: column 4 \\('teach2'\\): 'x' is not a number")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stream_nan.csv "mf1,mf2,teach1,teach2,e1_1,e1_2,e2_1,e2_2,pf1,pf2\n0,0,0,0,0,nan,0,0,0,0\n")
+  add_test(NAME cli.replay_nan COMMAND mcnn_cli replay --config ${CEREB}/circuit_2x2_external.yaml
+           --input ${CMAKE_CURRENT_BINARY_DIR}/stream_nan.csv --output ${CMAKE_CURRENT_BINARY_DIR}/x.csv)
+  set_tests_properties(cli.replay_nan PROPERTIES PASS_REGULAR_EXPRESSION "stream_nan.csv:2: column 6 \\('e1_2'\\): 'nan' is not a finite number")
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)
   set_tests_properties(cli.demo_cross PROPERTIES PASS_REGULAR_EXPRESSION "test MSE 0\\.00[0-3][0-9]+")
 endif()

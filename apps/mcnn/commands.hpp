@@ -15,4 +15,7 @@ std::function<int()> add_learn_command(CLI::App& app);
 /// receptive fields as CSV files (scripts/plot_cross.py turns them into a picture).
 std::function<int()> add_cross_demo_command(CLI::App& app);
 
+/// `mcnn replay`: drive one cerebellar circuit from a recorded CSV stream, write all its signals.
+std::function<int()> add_replay_command(CLI::App& app);
+
 }  // namespace mcnn::apps

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   const auto learn = mcnn::apps::add_learn_command(app);
   const auto demo = mcnn::apps::add_cross_demo_command(app);
+  const auto replay = mcnn::apps::add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     for (const CLI::App* sub : app.get_subcommands()) {
       if (sub->get_name() == "learn") return learn();
       if (sub->get_name() == "demo-cross") return demo();
+      if (sub->get_name() == "replay") return replay();
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "mcnn: error: {}\n", e.what());

@@ -2,6 +2,7 @@
 // format. Both are produced from one description of the model's contents (`describe_*` below), so
 // the two formats cannot drift apart.
 
+#include "io/binary_archive.hpp"
 #include "lwpr_state.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/learning/lwpr.hpp"
@@ -22,15 +23,16 @@ Lwpr lwpr_from_state(std::unique_ptr<LwprState> state);
 
 namespace {
 
+using io::detail::BinaryReader;
+using io::detail::BinaryWriter;
+using io::detail::FormatError;
+using io::detail::fnv1a;
+using io::detail::put_le;
+
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
 constexpr std::uint32_t kBinaryVersion = 1;
 constexpr int kJsonVersion = 1;
 constexpr const char* kJsonFormat = "mcnn-lwpr";
-
-/// Raised by the readers; turned into a runtime_error naming the file by the caller.
-struct FormatError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // ---- one description of the contents, used by all four archives ------------------------------
 // Archive interface: scalar(key, T&), array(key, double*, size), vector(key, VectorXd&, size),
@@ -146,112 +148,6 @@ void describe_state(A& a, LwprState& st) {
   a.end_list();
   a.pop();
 }
-
-// ---- binary archives ---------------------------------------------------------------------------
-
-std::uint64_t fnv1a(const char* data, std::size_t size) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-template <class T>
-void put_le(std::string& out, T v) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &v, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big) std::reverse(bytes, bytes + sizeof(T));
-  out.append(bytes, sizeof(T));
-}
-
-class BinaryWriter {
- public:
-  static constexpr bool reading = false;
-  std::string out;
-  void push(const char*) {}
-  void pop() {}
-  void item(int) {}
-  void end_item() {}
-  void end_list() {}
-  void count(const char*, int& n) { put_le<std::int32_t>(out, n); }
-  void scalar(const char*, int& v) { put_le<std::int32_t>(out, v); }
-  void scalar(const char*, std::int64_t& v) { put_le<std::int64_t>(out, v); }
-  void scalar(const char*, bool& v) { put_le<std::uint8_t>(out, v ? 1 : 0); }
-  void scalar(const char*, double& v) { put_le<double>(out, v); }
-  void scalar(const char*, std::string& v) {
-    put_le<std::uint32_t>(out, static_cast<std::uint32_t>(v.size()));
-    out.append(v);
-  }
-  void array(const char*, double* p, int size) {
-    for (int i = 0; i < size; ++i) put_le<double>(out, p[i]);
-  }
-  void vector(const char* key, Eigen::VectorXd& v, int size) { array(key, v.data(), size); }
-  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) { array(key, m.data(), rows * cols); }
-};
-
-class BinaryReader {
- public:
-  static constexpr bool reading = true;
-  BinaryReader(const char* data, std::size_t size) : data_(data), size_(size) {}
-  void push(const char* key) { where_ = key; }
-  void pop() {}
-  void item(int) {}
-  void end_item() {}
-  void end_list() {}
-  void count(const char* key, int& n) { scalar(key, n); }
-  void scalar(const char* key, int& v) { v = get<std::int32_t>(key); }
-  void scalar(const char* key, std::int64_t& v) { v = get<std::int64_t>(key); }
-  void scalar(const char* key, bool& v) {
-    const auto b = get<std::uint8_t>(key);
-    if (b > 1) throw FormatError(fmt::format("{}: boolean byte {} is neither 0 nor 1", key, b));
-    v = b == 1;
-  }
-  void scalar(const char* key, double& v) { v = finite(key, get<double>(key)); }
-  void scalar(const char* key, std::string& v) {
-    const auto len = get<std::uint32_t>(key);
-    need(len, key);
-    v.assign(data_ + pos_, len);
-    pos_ += len;
-  }
-  void array(const char* key, double* p, int size) {
-    for (int i = 0; i < size; ++i) p[i] = finite(key, get<double>(key));
-  }
-  void vector(const char* key, Eigen::VectorXd& v, int size) {
-    v.resize(size);
-    array(key, v.data(), size);
-  }
-  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) {
-    m.resize(rows, cols);
-    array(key, m.data(), rows * cols);
-  }
-  std::size_t position() const { return pos_; }
-
- private:
-  void need(std::size_t n, const char* key) const {
-    if (pos_ + n > size_) throw FormatError(fmt::format("truncated data while reading '{}' (offset {})", key, pos_));
-  }
-  template <class T>
-  T get(const char* key) {
-    need(sizeof(T), key);
-    char bytes[sizeof(T)];
-    std::memcpy(bytes, data_ + pos_, sizeof(T));
-    if constexpr (std::endian::native == std::endian::big) std::reverse(bytes, bytes + sizeof(T));
-    pos_ += sizeof(T);
-    T v;
-    std::memcpy(&v, bytes, sizeof(T));
-    return v;
-  }
-  static double finite(const char* key, double v) {
-    if (!std::isfinite(v)) throw FormatError(fmt::format("'{}' holds a non-finite number", key));
-    return v;
-  }
-  const char* data_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
-  const char* where_ = "";
-};
 
 // ---- JSON archives -----------------------------------------------------------------------------
 
@@ -449,7 +345,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-void Lwpr::save_binary(const std::string& path) const {
+std::string Lwpr::to_binary() const {
   BinaryWriter body;
   describe_parameters(body, state_->params);
   describe_state(body, *state_);
@@ -458,8 +354,14 @@ void Lwpr::save_binary(const std::string& path) const {
   put_le<std::int64_t>(file, static_cast<std::int64_t>(body.out.size()));
   file += body.out;
   put_le<std::uint64_t>(file, fnv1a(body.out.data(), body.out.size()));
-  io::write_file_atomically(path, file);
+  return file;
 }
+
+Lwpr Lwpr::from_binary(const std::string& bytes, const std::string& where) {
+  return lwpr_from_state(parse_model(where, bytes));
+}
+
+void Lwpr::save_binary(const std::string& path) const { io::write_file_atomically(path, to_binary()); }
 
 void Lwpr::save_json(const std::string& path) const {
   JsonWriter w;

@@ -126,6 +126,10 @@ class Lwpr {
   void save_binary(const std::string& path) const;
   /// Writes the readable JSON format atomically; doubles round-trip exactly.
   void save_json(const std::string& path) const;
+  /// The binary format as bytes (what save_binary writes), e.g. to embed a model in another file.
+  std::string to_binary() const;
+  /// Parses bytes from `to_binary` (or a JSON document); `where` names the source in error messages.
+  static Lwpr from_binary(const std::string& bytes, const std::string& where);
   /// Reads a model written by `save*` (format detected from the content). Throws std::runtime_error
   /// naming the file and the problem for a missing, truncated or corrupt file or a wrong version.
   static Lwpr load(const std::string& path);

@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// Inferior-olive → deep-cerebellar-nuclei plasticity (SPEC §5.3 step 6; thesis II.2.9).
+
+#include <cmath>
+
+namespace mcnn::cerebellum {
+
+/// Δw_iodcn = MTP · |io| − MTD / (1 + |io|)^α. With MTP = 1e−4, MTD = 1e−5, α = 100 the change is
+/// positive for |io| > ≈ 0.0176: a persistent error grows the error-driven DCN input, no error shrinks it.
+/// (The thesis prints MTP and MTD with a minus sign in one footnote; Table C.1 and the authors' code
+/// use positive values, as here.)
+struct IoDcnRule {
+  double mtp = 1e-4;   ///< potentiation modulating term (Appendix B)
+  double mtd = 1e-5;   ///< depression modulating term (Appendix B)
+  double alpha = 100;  ///< (Appendix B)
+
+  double delta(double io) const {
+    const double a = std::abs(io);
+    return mtp * a - mtd / std::pow(1.0 + a, alpha);
+  }
+};
+
+}  // namespace mcnn::cerebellum

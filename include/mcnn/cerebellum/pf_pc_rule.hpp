@@ -1,0 +1,23 @@
+#pragma once
+/// @file
+/// Parallel-fibre → Purkinje-cell plasticity (SPEC §5.3 step 2; thesis II.2.5–6, Eq. B.14–B.15).
+
+#include <cmath>
+
+namespace mcnn::cerebellum {
+
+/// Δw_pfpc = LTP / (1 + |io|)^α − LTD · |io|, io ∈ [−1, 1] the normalised inferior-olive signal.
+/// With LTP = LTD and α = 170 the change is positive while |io| < ≈ 0.0226 and negative above:
+/// small errors potentiate, larger ones depress.
+struct PfPcRule {
+  double ltp = 1e-3;   ///< long-term potentiation maximum (Appendix B)
+  double ltd = 1e-3;   ///< long-term depression maximum (Appendix B)
+  double alpha = 170;  ///< decay exponent α ≥ 0 (Appendix B)
+
+  double delta(double io) const {
+    const double a = std::abs(io);
+    return ltp / std::pow(1.0 + a, alpha) - ltd * a;
+  }
+};
+
+}  // namespace mcnn::cerebellum

@@ -1,0 +1,179 @@
+#include "mcnn/cerebellum/circuit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace mcnn::cerebellum {
+
+const char* describe(CircuitStatus s) noexcept {
+  switch (s) {
+    case CircuitStatus::ok: return "ok";
+    case CircuitStatus::granular_capacity_grown: return "ok (the granular layer's receptive-field store grew)";
+    case CircuitStatus::wrong_mossy_size: return "mossy-fibre vector has the wrong number of entries (expected D)";
+    case CircuitStatus::wrong_teach_size: return "teaching vector has the wrong number of entries (expected N)";
+    case CircuitStatus::wrong_error_size: return "error matrix has the wrong shape (expected N x C)";
+    case CircuitStatus::wrong_output_size: return "output vector has the wrong number of entries (expected N)";
+    case CircuitStatus::missing_granular_signal: return "an external granular layer needs the parallel-fibre signal (N entries)";
+    case CircuitStatus::non_finite_input: return "an input contains NaN or Inf";
+    case CircuitStatus::granular_rejected: return "the granular layer rejected the tick";
+  }
+  return "unknown status";
+}
+
+void CircuitState::resize(int joints, int channels) {
+  for (Eigen::MatrixXd* m : {&w_pfpc, &w_pcdcn, &w_mfdcn, &w_iodcn, &io, &x_pc, &p, &d, &x_pcdcn, &x_mfdcn, &x_iodcn}) {
+    *m = Eigen::MatrixXd::Zero(joints, channels);
+  }
+  for (Eigen::VectorXd* v : {&x_pf, &dcn_pc, &dcn_mf, &dcn_io, &x_dcn, &output}) *v = Eigen::VectorXd::Zero(joints);
+  receptive_fields = Eigen::VectorXi::Zero(joints);
+  ticks = 0;
+}
+
+learning::LwprStatus LwprGranularLayer::step(const Eigen::Ref<const Eigen::VectorXd>& mf,
+                                             const Eigen::Ref<const Eigen::VectorXd>& teach, bool learn,
+                                             Eigen::Ref<Eigen::VectorXd> x_pf) noexcept {
+  learning::LwprStatus s = learning::LwprStatus::ok;
+  if (learn) {
+    s = model_.update(mf, teach);
+    if (!learning::succeeded(s)) return s;
+  }
+  const learning::LwprStatus p = model_.predict(mf, x_pf);
+  return learning::succeeded(p) ? s : p;
+}
+
+void LwprGranularLayer::load_bytes(const std::string& bytes, const std::string& where) {
+  learning::Lwpr loaded = learning::Lwpr::from_binary(bytes, where);
+  if (loaded.n_in() != model_.n_in() || loaded.n_out() != model_.n_out()) {
+    throw std::runtime_error(where + ": granular LWPR has other dimensions than this circuit's");
+  }
+  model_ = std::move(loaded);
+}
+
+Circuit::Circuit(CircuitParameters params) : params_(std::move(params)) {
+  params_.validate();
+  state_.resize(params_.joints, params_.channels);
+  if (params_.granular == GranularKind::lwpr) layer_ = std::make_unique<LwprGranularLayer>(params_.lwpr);
+  x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
+}
+
+Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer) : params_(std::move(params)) {
+  if (!layer) throw std::invalid_argument("circuit: the granular layer must not be null");
+  params_.granular = GranularKind::lwpr;
+  params_.lwpr = learning::LwprParameters::defaults(params_.inputs, params_.joints);  // not used; keeps validate() meaningful
+  params_.validate();
+  state_.resize(params_.joints, params_.channels);
+  layer_ = std::move(layer);
+  x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
+}
+
+Circuit::Circuit(const Circuit& other)
+    : params_(other.params_), state_(other.state_), layer_(other.layer_ ? other.layer_->clone() : nullptr),
+      x_pf_external_(other.x_pf_external_) {}
+
+Circuit& Circuit::operator=(const Circuit& other) {
+  if (this != &other) *this = Circuit(other);
+  return *this;
+}
+
+namespace {
+bool finite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      if (!std::isfinite(m(i, j))) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+CircuitStatus Circuit::tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
+                            const Eigen::Ref<const Eigen::MatrixXd>& errors, Eigen::Ref<Eigen::VectorXd> output) noexcept {
+  if (!layer_) return CircuitStatus::missing_granular_signal;
+  return run(mf, teach, errors, nullptr, output);
+}
+
+CircuitStatus Circuit::tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
+                            const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::Ref<const Eigen::VectorXd>& x_pf,
+                            Eigen::Ref<Eigen::VectorXd> output) noexcept {
+  if (x_pf.size() != params_.joints) return CircuitStatus::missing_granular_signal;
+  if (!finite(x_pf)) return CircuitStatus::non_finite_input;
+  x_pf_external_ = x_pf;
+  return run(mf, teach, errors, &x_pf_external_, output);
+}
+
+CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
+                           const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::VectorXd* x_pf_external,
+                           Eigen::Ref<Eigen::VectorXd> output) noexcept {
+  const CircuitParameters& P = params_;
+  CircuitState& S = state_;
+  const int N = P.joints, C = P.channels;
+  if (mf.size() != P.inputs) return CircuitStatus::wrong_mossy_size;
+  if (teach.size() != N) return CircuitStatus::wrong_teach_size;
+  if (errors.rows() != N || errors.cols() != C) return CircuitStatus::wrong_error_size;
+  if (output.size() != N) return CircuitStatus::wrong_output_size;
+  if (!finite(mf) || !finite(teach) || !finite(errors)) return CircuitStatus::non_finite_input;
+
+  // (1) Granular layer: learn, then predict.
+  CircuitStatus status = CircuitStatus::ok;
+  if (x_pf_external) {
+    S.x_pf = *x_pf_external;
+  } else {
+    const learning::LwprStatus g = layer_->step(mf, teach, P.learn_granular, S.x_pf);
+    if (!learning::succeeded(g)) return CircuitStatus::granular_rejected;
+    if (g == learning::LwprStatus::capacity_grown) status = CircuitStatus::granular_capacity_grown;
+  }
+
+  const bool learn = P.learn_synapses;
+  const auto clip = [&](double w) { return P.clip_weights ? std::clamp(w, P.weight_min, P.weight_max) : w; };
+
+  // (2) Microcircuits, joint by joint, channel by channel, in the order of SPEC §5.3.
+  for (int n = 0; n < N; ++n) {
+    const SignalRange& range_sig = P.joint[static_cast<std::size_t>(n)].range_signal;
+    const double d_prev = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
+    double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
+    for (int c = 0; c < C; ++c) {
+      const ChannelParameters& ch = P.at(n, c);
+      const double io = nsym(errors(n, c), ch.range_io);
+      if (learn) S.w_pfpc(n, c) = clip(S.w_pfpc(n, c) + ch.pf_pc.delta(io));
+      const double x_pc = S.w_pfpc(n, c) * S.x_pf[n];
+      const double p = nsym(x_pc, range_sig);
+      const double d = nsym(d_prev, range_sig);
+      if (learn) S.w_pcdcn(n, c) = clip(S.w_pcdcn(n, c) + ch.pc_dcn.delta(p, d));
+      const double x_pcdcn = S.w_pcdcn(n, c) * p;
+      if (learn) S.w_mfdcn(n, c) = clip(S.w_mfdcn(n, c) + ch.mf_dcn.delta(p));
+      const double x_mfdcn = S.w_mfdcn(n, c) * teach[n];
+      if (learn) S.w_iodcn(n, c) = clip(S.w_iodcn(n, c) + ch.io_dcn.delta(io));
+      const double x_iodcn = S.w_iodcn(n, c) * io;
+      S.io(n, c) = io;
+      S.x_pc(n, c) = x_pc;
+      S.p(n, c) = p;
+      S.d(n, c) = d;
+      S.x_pcdcn(n, c) = x_pcdcn;
+      S.x_mfdcn(n, c) = x_mfdcn;
+      S.x_iodcn(n, c) = x_iodcn;
+      sum_pc += x_pcdcn;
+      sum_mf += x_mfdcn;
+      sum_io += x_iodcn;
+    }
+    // (3) Deep cerebellar nuclei.
+    S.dcn_pc[n] = P.pc_on ? sum_pc : 0.0;
+    S.dcn_mf[n] = P.mf_on ? sum_mf : 0.0;
+    S.dcn_io[n] = P.io_on ? sum_io : 0.0;
+    double x_dcn;
+    if (P.dcn == DcnKind::nested_tanh) {
+      x_dcn = dcn_activation(-dcn_activation(S.dcn_pc[n]) + dcn_activation(S.dcn_mf[n]) + dcn_activation(S.dcn_io[n]));
+    } else {
+      x_dcn = -S.dcn_pc[n] + S.dcn_mf[n] + S.dcn_io[n];
+    }
+    S.x_dcn[n] = x_dcn;
+    S.output[n] = P.joint[static_cast<std::size_t>(n)].output_gain * x_dcn;
+    S.receptive_fields[n] = layer_ ? layer_->receptive_fields(n) : 0;
+  }
+  output = S.output;
+  ++S.ticks;
+  return status;
+}
+
+}  // namespace mcnn::cerebellum

@@ -1,0 +1,231 @@
+// The circuit: agreement with an independent implementation of SPEC §5.3, behaviour, switches,
+// rejection of bad input, presets, and exact save/restore.
+#include "mcnn/cerebellum/circuit.hpp"
+#include "mcnn/cerebellum/circuit_config_yaml.hpp"
+#include "mcnn/cerebellum/network.hpp"
+#include "mcnn/cerebellum/replay.hpp"
+#include "mcnn/io/csv_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+namespace mcnn::cerebellum {
+namespace {
+
+const std::string kData = MCNN_TEST_DATA_DIR "/cerebellum/";
+
+std::string temp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "mcnn_circuit_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+TEST(Circuit, EverySignalMatchesAnIndependentImplementationOfTheSpec) {
+  // tests/data/cerebellum/reference_mcc.py implements SPEC §5.3 in plain Python (written from the
+  // SPEC, not from this code) and produced stream_2x2.csv and expected_2x2.csv: 2 joints, 2 channels,
+  // external granular signal, asymmetric ranges, 50 ticks.
+  const CircuitParameters p = load_circuit_config(kData + "circuit_2x2_external.yaml");
+  const std::string out = temp("replay_2x2.csv");
+  EXPECT_EQ(replay_stream(p, kData + "stream_2x2.csv", out), 50);
+  const io::CsvTable ours = io::read_csv_table(out), expected = io::read_csv_table(kData + "expected_2x2.csv");
+  ASSERT_EQ(ours.names, expected.names);
+  ASSERT_EQ(ours.data.rows(), 50);
+  for (Eigen::Index r = 0; r < 50; ++r) {
+    for (Eigen::Index c = 0; c < ours.data.cols(); ++c) {
+      ASSERT_NEAR(ours.data(r, c), expected.data(r, c), 1e-12) << "tick " << r + 1 << ", " << ours.names[static_cast<std::size_t>(c)];
+    }
+  }
+}
+
+CircuitParameters one_joint_external() {
+  CircuitParameters p = CircuitParameters::make(1, 2, 1);
+  p.granular = GranularKind::external;
+  p.at(0, 0).range_io = {-0.4, 0.4};
+  p.at(0, 1).range_io = {-0.4, 0.4};
+  return p;
+}
+
+TEST(Circuit, ConstantPositiveErrorDrivesTheOutputUpWhileTheIoDcnWeightGrows) {
+  Circuit c(one_joint_external());
+  Eigen::VectorXd mf(1), teach(1), pf(1), y(1);
+  mf << 0.0;
+  teach << 0.0;
+  pf << 0.0;
+  Eigen::MatrixXd e(1, 2);
+  e << 0.2, 0.0;  // constant position error, io = 0.5 > 0.0176: ΔIO–DCN = 1e−4·0.5 − 1e−5/1.5^100 > 0
+  double previous_out = 0.0, previous_w = 0.0;
+  for (int t = 0; t < 500; ++t) {
+    ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+    EXPECT_GT(y[0], previous_out) << t;
+    EXPECT_GT(c.state().w_iodcn(0, 0), previous_w) << t;
+    previous_out = y[0];
+    previous_w = c.state().w_iodcn(0, 0);
+  }
+  EXPECT_NEAR(c.state().w_iodcn(0, 0), 500 * (1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100)), 1e-15);
+}
+
+TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
+  // io = 0, x_pf = 0 → x_pc = 0 → p = 0: ΔPF–PC = +LTP, ΔPC–DCN = −LTD, ΔMF–DCN = +LTP, ΔIO–DCN = −MTD.
+  Circuit c(one_joint_external());
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.3), pf = Eigen::VectorXd::Zero(1), y(1);
+  const Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
+  for (int t = 0; t < 100; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  for (int ch = 0; ch < 2; ++ch) {
+    EXPECT_NEAR(c.state().w_pfpc(0, ch), 100 * 1e-3, 1e-15);
+    EXPECT_NEAR(c.state().w_pcdcn(0, ch), -100 * 1e-4, 1e-15);
+    EXPECT_NEAR(c.state().w_mfdcn(0, ch), 100 * 1e-4, 1e-15);
+    EXPECT_NEAR(c.state().w_iodcn(0, ch), -100 * 1e-5, 1e-15);
+  }
+  // Only the MF path carries signal: x_dcn = k(k(Σ w_mfdcn · teach)).
+  EXPECT_NEAR(c.state().x_dcn[0], std::tanh(std::tanh(2 * 100 * 1e-4 * 0.3)), 1e-15);
+}
+
+TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
+  CircuitParameters p = one_joint_external();
+  p.pc_on = false;
+  p.io_on = false;
+  p.dcn = DcnKind::plain_sum;
+  p.joint[0].output_gain = 4.0;
+  Circuit c(p);
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.5), pf = Eigen::VectorXd::Constant(1, 2.0), y(1);
+  Eigen::MatrixXd e(1, 2);
+  e << 0.1, -0.3;
+  for (int t = 0; t < 20; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  const CircuitState& s = c.state();
+  EXPECT_EQ(s.dcn_pc[0], 0.0);
+  EXPECT_EQ(s.dcn_io[0], 0.0);
+  EXPECT_DOUBLE_EQ(s.x_dcn[0], s.x_mfdcn(0, 0) + s.x_mfdcn(0, 1));
+  EXPECT_DOUBLE_EQ(y[0], 4.0 * s.x_dcn[0]);
+  EXPECT_NE(s.w_iodcn(0, 0), 0.0) << "switched-off paths still learn";
+
+  p.learn_synapses = false;
+  Circuit frozen(p);
+  for (int t = 0; t < 5; ++t) ASSERT_EQ(frozen.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_EQ(frozen.state().w_pfpc.cwiseAbs().maxCoeff(), 0.0);
+
+  p.learn_synapses = true;
+  p.clip_weights = true;
+  p.weight_min = -0.001;
+  p.weight_max = 0.002;
+  Circuit clipped(p);
+  for (int t = 0; t < 50; ++t) ASSERT_EQ(clipped.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  // Channel 1: io = 0.1/0.4 = 0.25 > 0.0226, PF–PC depresses by ≈ 2.5e−4 per tick → held at the lower bound.
+  EXPECT_DOUBLE_EQ(clipped.state().w_pfpc(0, 0), -0.001);
+  // And every weight of every synapse stays inside the interval.
+  for (const Eigen::MatrixXd* w : {&clipped.state().w_pfpc, &clipped.state().w_pcdcn, &clipped.state().w_mfdcn,
+                                   &clipped.state().w_iodcn}) {
+    EXPECT_GE(w->minCoeff(), -0.001);
+    EXPECT_LE(w->maxCoeff(), 0.002);
+  }
+}
+
+TEST(Circuit, InvalidInputIsRejectedAndChangesNothing) {
+  CircuitParameters p = CircuitParameters::make(2, 2, 3);
+  Circuit c(p);
+  Eigen::VectorXd mf = Eigen::VectorXd::Constant(3, 0.1), teach = Eigen::VectorXd::Constant(2, 0.2), y(2);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Constant(2, 2, 0.05);
+  ASSERT_EQ(c.tick(mf, teach, e, y), CircuitStatus::ok);
+  const CircuitState before = c.state();
+  Eigen::VectorXd bad_mf = Eigen::VectorXd::Zero(2), y3(3);
+  EXPECT_EQ(c.tick(bad_mf, teach, e, y), CircuitStatus::wrong_mossy_size);
+  EXPECT_EQ(c.tick(mf, mf, e, y), CircuitStatus::wrong_teach_size);
+  EXPECT_EQ(c.tick(mf, teach, Eigen::MatrixXd::Zero(2, 3), y), CircuitStatus::wrong_error_size);
+  EXPECT_EQ(c.tick(mf, teach, e, y3), CircuitStatus::wrong_output_size);
+  e(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(c.tick(mf, teach, e, y), CircuitStatus::non_finite_input);
+  EXPECT_EQ(c.state().ticks, before.ticks);
+  EXPECT_EQ(c.state().w_iodcn, before.w_iodcn);
+  EXPECT_EQ(c.state().x_dcn, before.x_dcn);
+  CircuitParameters ext = CircuitParameters::make(2, 2, 3);
+  ext.granular = GranularKind::external;
+  Circuit needs_pf(ext);
+  e(1, 1) = 0.0;
+  EXPECT_EQ(needs_pf.tick(mf, teach, e, y), CircuitStatus::missing_granular_signal);
+}
+
+TEST(Circuit, TableC1PresetsCarryTheThesisValues) {
+  CircuitParameters p = CircuitParameters::make(3, 2, 6);
+  p.apply_preset(PlasticityPreset::table_c1_forward);
+  EXPECT_EQ(p.at(0, 0).pf_pc.alpha, 800.0);
+  EXPECT_NEAR(p.at(0, 1).pf_pc.ltp, std::pow(10.0, -3.3), 1e-18);
+  EXPECT_EQ(p.at(2, 1).pf_pc.ltd, 1e-1);
+  EXPECT_EQ(p.at(1, 0).io_dcn.alpha, 600.0);
+  EXPECT_EQ(p.at(2, 1).io_dcn.alpha, 1000.0);
+  p.apply_preset(PlasticityPreset::table_c1_inverse);
+  EXPECT_EQ(p.at(2, 0).pf_pc.alpha, 500.0);
+  EXPECT_EQ(p.at(1, 1).io_dcn.alpha, 200.0);
+  EXPECT_EQ(p.at(0, 0).mf_dcn.alpha, 2.0);
+  CircuitParameters two = CircuitParameters::make(2, 2, 4);
+  EXPECT_THROW(two.apply_preset(PlasticityPreset::table_c1_forward), std::invalid_argument);
+}
+
+/// 2000 ticks, save, reload into a fresh circuit, 2000 more: equal to 4000 uninterrupted ticks, bit for bit.
+TEST(Circuit, SavedAndReloadedCircuitContinuesBitForBit) {
+  CircuitParameters p = CircuitParameters::make(3, 2, 6);
+  p.lwpr.set_init_D_spherical(5.0);
+  for (auto& j : p.joint) j.range_signal = {-2.0, 2.0};
+  const auto inputs = [](int t, Eigen::VectorXd& mf, Eigen::VectorXd& teach, Eigen::MatrixXd& e) {
+    for (int i = 0; i < 6; ++i) mf[i] = std::sin(0.01 * t * (i + 1) + i);
+    for (int n = 0; n < 3; ++n) teach[n] = std::cos(0.013 * t + n);
+    for (int n = 0; n < 3; ++n) {
+      e(n, 0) = 0.3 * std::sin(0.02 * t + n);
+      e(n, 1) = 0.2 * std::cos(0.03 * t - n);
+    }
+  };
+  Eigen::VectorXd mf(6), teach(3), y(3), y2(3);
+  Eigen::MatrixXd e(3, 2);
+  Circuit straight(p), first(p);
+  for (int t = 0; t < 2000; ++t) {
+    inputs(t, mf, teach, e);
+    ASSERT_TRUE(succeeded(straight.tick(mf, teach, e, y)));
+    ASSERT_TRUE(succeeded(first.tick(mf, teach, e, y)));
+  }
+  const std::string path = temp("circuit.state");
+  first.save(path);
+  Circuit second(p);
+  second.load_state(path);
+  EXPECT_EQ(second.state().ticks, 2000);
+  for (int t = 2000; t < 4000; ++t) {
+    inputs(t, mf, teach, e);
+    ASSERT_TRUE(succeeded(straight.tick(mf, teach, e, y)));
+    ASSERT_TRUE(succeeded(second.tick(mf, teach, e, y2)));
+    ASSERT_EQ(y, y2) << "tick " << t;
+  }
+  EXPECT_EQ(straight.state().w_pfpc, second.state().w_pfpc);
+  EXPECT_GT(straight.state().receptive_fields.minCoeff(), 1);
+  EXPECT_EQ(straight.state().receptive_fields, second.state().receptive_fields);
+
+  // A circuit of another configuration refuses the state and stays as it was.
+  CircuitParameters other = p;
+  other.joint[1].output_gain = 3.0;
+  Circuit wrong(other);
+  try {
+    wrong.load_state(path);
+    ADD_FAILURE();
+  } catch (const std::runtime_error& ex) {
+    EXPECT_NE(std::string(ex.what()).find("joint[1].output_gain: 1.0 vs 3.0"), std::string::npos) << ex.what();
+  }
+  EXPECT_EQ(wrong.state().ticks, 0);
+}
+
+TEST(Network, SavesAndRestoresAllItsCircuits) {
+  CircuitParameters a = CircuitParameters::make(2, 2, 4), b = CircuitParameters::make(2, 2, 4);
+  b.joint[0].output_gain = 2.0;
+  Network net({a, b}), copy({a, b});
+  Eigen::VectorXd mf = Eigen::VectorXd::Constant(4, 0.2), teach = Eigen::VectorXd::Constant(2, 0.1), y(2);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Constant(2, 2, 0.1);
+  for (int t = 0; t < 30; ++t) {
+    for (int m = 0; m < 2; ++m) ASSERT_TRUE(succeeded(net.circuit(m).tick(mf, teach, e, y)));
+  }
+  net.save(temp("net.state"));
+  copy.load_state(temp("net.state"));
+  EXPECT_EQ(copy.circuit(1).state().w_iodcn, net.circuit(1).state().w_iodcn);
+  Network swapped({b, a});
+  EXPECT_THROW(swapped.load_state(temp("net.state")), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mcnn::cerebellum

@@ -1,0 +1,90 @@
+// The four plasticity rules, Nsym and k(·) against values computed by hand from their formulas.
+#include "mcnn/cerebellum/io_dcn_rule.hpp"
+#include "mcnn/cerebellum/mf_dcn_rule.hpp"
+#include "mcnn/cerebellum/pc_dcn_rule.hpp"
+#include "mcnn/cerebellum/pf_pc_rule.hpp"
+#include "mcnn/cerebellum/signal_range.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace mcnn::cerebellum {
+namespace {
+
+/// The root of a decreasing-then-increasing (or reverse) scalar function between a and b, by bisection.
+double root(const std::function<double(double)>& f, double a, double b) {
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (a + b);
+    (f(a) > 0) == (f(m) > 0) ? a = m : b = m;
+  }
+  return 0.5 * (a + b);
+}
+
+TEST(Nsym, SymmetricRangeIsAClampedRatio) {
+  const SignalRange r{-0.4, 0.4};
+  EXPECT_DOUBLE_EQ(nsym(0.1, r), 0.25);
+  EXPECT_DOUBLE_EQ(nsym(-0.2, r), -0.5);
+  EXPECT_DOUBLE_EQ(nsym(3.0, r), 1.0);
+  EXPECT_DOUBLE_EQ(nsym(-3.0, r), -1.0);
+  EXPECT_DOUBLE_EQ(nsym(0.0, r), 0.0);
+}
+
+TEST(Nsym, AsymmetricRangeMapsBothSidesOfItsMidpoint) {
+  // [−1, 3]: z = 3 − (1 + 3)/2 = 1; [1, 3] → [0, 1] and [−1, 1] → [−1, 0].
+  const SignalRange r{-1.0, 3.0};
+  EXPECT_DOUBLE_EQ(nsym(1.0, r), 0.0);
+  EXPECT_DOUBLE_EQ(nsym(2.0, r), 0.5);
+  EXPECT_DOUBLE_EQ(nsym(3.0, r), 1.0);
+  EXPECT_DOUBLE_EQ(nsym(0.0, r), -0.5);
+  EXPECT_DOUBLE_EQ(nsym(-1.0, r), -1.0);
+  EXPECT_DOUBLE_EQ(nsym(7.0, r), 1.0);
+}
+
+TEST(DcnActivation, IsTwoOverOnePlusExpMinusTwoZMinusOne) {
+  for (double z : {-3.0, -0.5, 0.0, 0.2, 1.7}) EXPECT_NEAR(dcn_activation(z), 2.0 / (1.0 + std::exp(-2.0 * z)) - 1.0, 1e-15);
+}
+
+TEST(PfPcRule, HandValuesAndZeroCrossing) {
+  const PfPcRule r{1e-3, 1e-3, 170};
+  EXPECT_DOUBLE_EQ(r.delta(0.0), 1e-3);                                    // LTP / 1 − 0
+  EXPECT_NEAR(r.delta(0.5), 1e-3 / std::pow(1.5, 170) - 5e-4, 1e-18);      // ≈ −5e−4
+  EXPECT_NEAR(r.delta(-0.01), 1e-3 / std::pow(1.01, 170) - 1e-5, 1e-18);   // |io|: sign of io irrelevant
+  EXPECT_DOUBLE_EQ(r.delta(-0.01), r.delta(0.01));
+  const double crossing = root([&](double a) { return r.delta(a); }, 0.0, 1.0);
+  EXPECT_NEAR(crossing, 0.0226, 5e-5);
+  EXPECT_GT(r.delta(0.02), 0.0);
+  EXPECT_LT(r.delta(0.025), 0.0);
+}
+
+TEST(PcDcnRule, HandValues) {
+  const PcDcnRule r{1e-4, 1e-4, 2};
+  EXPECT_DOUBLE_EQ(r.delta(0.0, 0.7), -1e-4);                              // idle Purkinje cell: −LTD
+  EXPECT_NEAR(r.delta(1.0, 1.0), 1e-4 * (1.0 - 0.25), 1e-20);              // |p|² (1 − 1/(1+|d|)²)
+  EXPECT_NEAR(r.delta(0.5, 0.0), -5e-5, 1e-20);                            // no DCN activity: no LTP
+  EXPECT_NEAR(r.delta(-0.5, -1.0), 1e-4 * 0.25 * 0.75 - 1e-4 * 0.5, 1e-20);
+}
+
+TEST(MfDcnRule, HandValuesAndZeroCrossing) {
+  const MfDcnRule r{1e-4, 1e-4, 2};
+  EXPECT_DOUBLE_EQ(r.delta(0.0), 1e-4);
+  EXPECT_NEAR(r.delta(1.0), 1e-4 / 4.0 - 1e-4, 1e-20);
+  const double crossing = root([&](double a) { return r.delta(a); }, 0.0, 1.0);
+  EXPECT_NEAR(crossing, 0.466, 5e-4);  // root of 1/(1+p)² = p: 0.46557…
+  EXPECT_NEAR(crossing, 0.4655712319, 1e-9);
+}
+
+TEST(IoDcnRule, HandValuesAndZeroCrossing) {
+  const IoDcnRule r{1e-4, 1e-5, 100};
+  EXPECT_DOUBLE_EQ(r.delta(0.0), -1e-5);  // no error: −MTD
+  EXPECT_NEAR(r.delta(1.0), 1e-4 - 1e-5 / std::pow(2.0, 100), 1e-20);
+  EXPECT_NEAR(r.delta(-0.3), 3e-5 - 1e-5 / std::pow(1.3, 100), 1e-20);
+  const double crossing = root([&](double a) { return r.delta(a); }, 0.0, 1.0);
+  EXPECT_NEAR(crossing, 0.0176, 5e-5);
+  EXPECT_LT(r.delta(0.015), 0.0);
+  EXPECT_GT(r.delta(0.02), 0.0);
+}
+
+}  // namespace
+}  // namespace mcnn::cerebellum
