@@ -4,3 +4,6 @@ target_link_libraries(mcnn_bench_lwpr PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)
 # Per-call latency with Google Benchmark: `mcnn_bench_lwpr_micro`.
 add_executable(mcnn_bench_lwpr_micro lwpr_micro.cpp)
 target_link_libraries(mcnn_bench_lwpr_micro PRIVATE mcnn::mcnn benchmark::benchmark mcnn_warnings)
+# Latency of one tick of the tandem cerebellar network: `mcnn_bench_cerebellum`.
+add_executable(mcnn_bench_cerebellum cerebellum_tick_main.cpp)
+target_link_libraries(mcnn_bench_cerebellum PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)

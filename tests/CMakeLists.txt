@@ -22,7 +22,7 @@ target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOUR
                            MCNN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# Allocation test: its own program, because it replaces the global operator new to count allocations.
+# Allocation tests (LWPR update/predict, circuit tick): their own program, because it replaces the global operator new to count allocations.
 add_executable(mcnn_allocation_tests learning/lwpr_allocation_test.cpp)
 target_include_directories(mcnn_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mcnn_allocation_tests PRIVATE mcnn::mcnn GTest::gtest_main mcnn_warnings)

@@ -1,11 +1,13 @@
 // Real-time contract: update and the predict calls allocate nothing while every output stays within
 // its preallocated capacity. This program replaces the global operator new to count allocations.
+#include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/learning/lwpr.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -78,6 +80,36 @@ TEST(LwprRealTime, ExceedingTheCapacityAllocatesAndIsReported) {
   EXPECT_GT(allocations_during(m, 2000, &grew), 0);
   EXPECT_TRUE(grew);
   EXPECT_GE(m.capacity_growths(), 1);
+}
+
+TEST(CircuitRealTime, TickAllocatesNothingAfterWarmUp) {
+  // A tandem-sized circuit with its LWPR granular layer: 3 joints, 2 channels, 6 mossy fibres.
+  cerebellum::CircuitParameters p = cerebellum::CircuitParameters::make(3, 2, 6);
+  p.lwpr.set_init_D_spherical(5.0);
+  p.lwpr.capacity = 256;
+  cerebellum::Circuit circuit(p);
+  Eigen::VectorXd mf(6), teach(3), y(3);
+  Eigen::MatrixXd e(3, 2);
+  const auto inputs = [&](int t) {
+    for (int i = 0; i < 6; ++i) mf[i] = std::sin(0.01 * t * (i + 1));
+    for (int n = 0; n < 3; ++n) teach[n] = std::cos(0.02 * t + n);
+    e.setConstant(0.1 * std::sin(0.05 * t));
+  };
+  for (int t = 0; t < 500; ++t) {  // warm-up: the LWPR creates its first fields
+    inputs(t);
+    ASSERT_TRUE(cerebellum::succeeded(circuit.tick(mf, teach, e, y)));
+  }
+  g_allocations = 0;
+  g_counting = true;
+  bool all_ok = true;
+  for (int t = 500; t < 5500; ++t) {
+    inputs(t);
+    all_ok &= circuit.tick(mf, teach, e, y) == cerebellum::CircuitStatus::ok;
+  }
+  g_counting = false;
+  EXPECT_TRUE(all_ok);
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(circuit.state().receptive_fields.minCoeff(), 1);
 }
 
 }  // namespace
