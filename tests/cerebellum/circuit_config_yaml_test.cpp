@@ -64,5 +64,13 @@ TEST(CircuitConfigYaml, ErrorsNameTheKey) {
   EXPECT_EQ(error_of(kHead + "lwpr: {w_gen: 2}\n"), "c.yaml (lwpr): LWPR parameter w_gen must be in (0, 1) (got 2)");
 }
 
+TEST(CircuitConfigYaml, ShippedExampleIsValid) {
+  const CircuitParameters p = load_circuit_config(MCNN_DATA_DIR "/../examples/circuits/inverse_wrist.yaml");
+  EXPECT_EQ(p.joints, 3);
+  EXPECT_EQ(p.at(2, 0).pf_pc.alpha, 500.0);  // Table C.1 inverse, joint 3, channel 1
+  EXPECT_EQ(p.joint[0].output_gain, 0.45);
+  EXPECT_EQ(p.at(1, 0).range_io.hi, 0.3);
+}
+
 }  // namespace
 }  // namespace mcnn::cerebellum
