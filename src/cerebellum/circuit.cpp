@@ -1,5 +1,8 @@
 #include "mcnn/cerebellum/circuit.hpp"
 
+#include "mcnn/cerebellum/deep_cerebellar_nuclei.hpp"
+#include "mcnn/cerebellum/microcircuit.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -125,50 +128,34 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     if (g == learning::LwprStatus::capacity_grown) status = CircuitStatus::granular_capacity_grown;
   }
 
-  const bool learn = P.learn_synapses;
-  const auto clip = [&](double w) { return P.clip_weights ? std::clamp(w, P.weight_min, P.weight_max) : w; };
+  const WeightBounds bound{P.clip_weights, P.weight_min, P.weight_max};
 
-  // (2) Microcircuits, joint by joint, channel by channel, in the order of SPEC §5.3.
+  // (2) Unit learning machines: the C microcircuits of each joint in order, then its DCN (SPEC §5.3).
   for (int n = 0; n < N; ++n) {
-    const SignalRange& range_sig = P.joint[static_cast<std::size_t>(n)].range_signal;
-    const double d_prev = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
+    const JointParameters& jp = P.joint[static_cast<std::size_t>(n)];
+    const double x_dcn_previous = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
-      const ChannelParameters& ch = P.at(n, c);
-      const double io = nsym(errors(n, c), ch.range_io);
-      if (learn) S.w_pfpc(n, c) = clip(S.w_pfpc(n, c) + ch.pf_pc.delta(io));
-      const double x_pc = S.w_pfpc(n, c) * S.x_pf[n];
-      const double p = nsym(x_pc, range_sig);
-      const double d = nsym(d_prev, range_sig);
-      if (learn) S.w_pcdcn(n, c) = clip(S.w_pcdcn(n, c) + ch.pc_dcn.delta(p, d));
-      const double x_pcdcn = S.w_pcdcn(n, c) * p;
-      if (learn) S.w_mfdcn(n, c) = clip(S.w_mfdcn(n, c) + ch.mf_dcn.delta(p));
-      const double x_mfdcn = S.w_mfdcn(n, c) * teach[n];
-      if (learn) S.w_iodcn(n, c) = clip(S.w_iodcn(n, c) + ch.io_dcn.delta(io));
-      const double x_iodcn = S.w_iodcn(n, c) * io;
-      S.io(n, c) = io;
-      S.x_pc(n, c) = x_pc;
-      S.p(n, c) = p;
-      S.d(n, c) = d;
-      S.x_pcdcn(n, c) = x_pcdcn;
-      S.x_mfdcn(n, c) = x_mfdcn;
-      S.x_iodcn(n, c) = x_iodcn;
-      sum_pc += x_pcdcn;
-      sum_mf += x_mfdcn;
-      sum_io += x_iodcn;
+      const MicrocircuitSignals m =
+          microcircuit_step(P.at(n, c), jp.range_signal, bound, P.learn_synapses, errors(n, c), S.x_pf[n], teach[n],
+                            x_dcn_previous, {S.w_pfpc(n, c), S.w_pcdcn(n, c), S.w_mfdcn(n, c), S.w_iodcn(n, c)});
+      S.io(n, c) = m.io;
+      S.x_pc(n, c) = m.x_pc;
+      S.p(n, c) = m.p;
+      S.d(n, c) = m.d;
+      S.x_pcdcn(n, c) = m.x_pcdcn;
+      S.x_mfdcn(n, c) = m.x_mfdcn;
+      S.x_iodcn(n, c) = m.x_iodcn;
+      sum_pc += m.x_pcdcn;
+      sum_mf += m.x_mfdcn;
+      sum_io += m.x_iodcn;
     }
     // (3) Deep cerebellar nuclei.
     S.dcn_pc[n] = P.pc_on ? sum_pc : 0.0;
     S.dcn_mf[n] = P.mf_on ? sum_mf : 0.0;
     S.dcn_io[n] = P.io_on ? sum_io : 0.0;
-    double x_dcn;
-    if (P.dcn == DcnKind::nested_tanh) {
-      x_dcn = dcn_activation(-dcn_activation(S.dcn_pc[n]) + dcn_activation(S.dcn_mf[n]) + dcn_activation(S.dcn_io[n]));
-    } else {
-      x_dcn = -S.dcn_pc[n] + S.dcn_mf[n] + S.dcn_io[n];
-    }
-    S.x_dcn[n] = x_dcn;
-    S.output[n] = P.joint[static_cast<std::size_t>(n)].output_gain * x_dcn;
+    S.x_dcn[n] = dcn_output(P.dcn, S.dcn_pc[n], S.dcn_mf[n], S.dcn_io[n]);
+    S.output[n] = jp.output_gain * S.x_dcn[n];
     S.receptive_fields[n] = layer_ ? layer_->receptive_fields(n) : 0;
   }
   output = S.output;

@@ -83,17 +83,10 @@ CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std
 
   // The preset first: explicit plasticity values override it.
   if (const YAML::Node v = root["preset"]) {
-    const std::string name = rd.scalar<std::string>(v, "preset", "appendix_b, table_c1_forward or table_c1_inverse");
-    PlasticityPreset preset;
-    if (name == "appendix_b") {
-      preset = PlasticityPreset::appendix_b;
-    } else if (name == "table_c1_forward") {
-      preset = PlasticityPreset::table_c1_forward;
-    } else if (name == "table_c1_inverse") {
-      preset = PlasticityPreset::table_c1_inverse;
-    } else {
-      rd.fail(v, "preset", "expected appendix_b, table_c1_forward or table_c1_inverse");
-    }
+    const auto preset = rd.choice<PlasticityPreset>(v, "preset",
+                                                    {{"appendix_b", PlasticityPreset::appendix_b},
+                                                     {"table_c1_forward", PlasticityPreset::table_c1_forward},
+                                                     {"table_c1_inverse", PlasticityPreset::table_c1_inverse}});
     try {
       p.apply_preset(preset);
     } catch (const std::invalid_argument& e) {
@@ -107,25 +100,11 @@ CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std
     if (key == "joints" || key == "channels" || key == "inputs" || key == "preset") {
       continue;
     } else if (key == "granular") {
-      const std::string g = rd.scalar<std::string>(v, key, "lwpr or external");
-      if (g == "lwpr") {
-        p.granular = GranularKind::lwpr;
-      } else if (g == "external") {
-        p.granular = GranularKind::external;
-      } else {
-        rd.fail(v, key, "expected lwpr or external");
-      }
+      p.granular = rd.choice<GranularKind>(v, key, {{"lwpr", GranularKind::lwpr}, {"external", GranularKind::external}});
     } else if (key == "lwpr") {
       learning::apply_lwpr_yaml(v, p.lwpr, where + " (lwpr)");
     } else if (key == "dcn") {
-      const std::string d = rd.scalar<std::string>(v, key, "nested_tanh or plain_sum");
-      if (d == "nested_tanh") {
-        p.dcn = DcnKind::nested_tanh;
-      } else if (d == "plain_sum") {
-        p.dcn = DcnKind::plain_sum;
-      } else {
-        rd.fail(v, key, "expected nested_tanh or plain_sum");
-      }
+      p.dcn = rd.choice<DcnKind>(v, key, {{"nested_tanh", DcnKind::nested_tanh}, {"plain_sum", DcnKind::plain_sum}});
     } else if (key == "pc_on") {
       p.pc_on = rd.boolean(v, key);
     } else if (key == "mf_on") {

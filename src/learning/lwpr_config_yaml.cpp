@@ -38,14 +38,7 @@ void apply_lwpr_yaml(const YAML::Node& node, LwprParameters& p, const std::strin
     } else if (key == "norm_out") {
       p.norm_out = rd.vector(v, key, p.n_out);
     } else if (key == "kernel") {
-      const std::string k = rd.scalar<std::string>(v, key, "gaussian or bisquare");
-      if (k == "gaussian") {
-        p.kernel = Kernel::gaussian;
-      } else if (k == "bisquare") {
-        p.kernel = Kernel::bisquare;
-      } else {
-        rd.fail(v, key, "expected gaussian or bisquare");
-      }
+      p.kernel = rd.choice<Kernel>(v, key, {{"gaussian", Kernel::gaussian}, {"bisquare", Kernel::bisquare}});
     } else if (key == "diag_only") {
       p.diag_only = rd.boolean(v, key);
     } else if (key == "update_D") {
