@@ -223,6 +223,16 @@ TEST(Network, SavesAndRestoresAllItsCircuits) {
   net.save(temp("net.state"));
   copy.load_state(temp("net.state"));
   EXPECT_EQ(copy.circuit(1).state().w_iodcn, net.circuit(1).state().w_iodcn);
+  Eigen::VectorXd y2(2);
+  for (int t = 0; t < 200; ++t) {
+    mf.setConstant(std::sin(0.05 * t));
+    e.setConstant(0.2 * std::cos(0.03 * t));
+    for (int m = 0; m < 2; ++m) {
+      ASSERT_TRUE(succeeded(net.circuit(m).tick(mf, teach, e, y)));
+      ASSERT_TRUE(succeeded(copy.circuit(m).tick(mf, teach, e, y2)));
+      ASSERT_EQ(y, y2) << "tick " << t << ", circuit " << m;
+    }
+  }
   Network swapped({b, a});
   EXPECT_THROW(swapped.load_state(temp("net.state")), std::runtime_error);
 }
