@@ -53,6 +53,13 @@ add_library(mcnn
   src/cerebellum/replay.cpp
   src/cerebellum/network.cpp
   src/io/csv_table.cpp
+  src/control/planner.cpp
+  src/control/pid.cpp
+  src/control/cerebellar_controller.cpp
+  src/plants/rigid_body_plant.cpp
+  src/plants/pendulum.cpp
+  src/plants/two_link_arm.cpp
+  src/plants/joint_chain.cpp
 )
 add_library(mcnn::mcnn ALIAS mcnn)
 target_include_directories(mcnn PUBLIC

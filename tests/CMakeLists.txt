@@ -15,6 +15,10 @@ add_executable(mcnn_unit_tests
   cerebellum/plasticity_rules_test.cpp
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp
+  control/pid_test.cpp
+  control/planner_test.cpp
+  control/cerebellar_controller_test.cpp
+  plants/plants_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp mcnn_warnings)

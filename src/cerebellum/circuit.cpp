@@ -73,7 +73,7 @@ Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer)
 
 Circuit::Circuit(const Circuit& other)
     : params_(other.params_), state_(other.state_), layer_(other.layer_ ? other.layer_->clone() : nullptr),
-      x_pf_external_(other.x_pf_external_) {}
+      x_pf_external_(other.x_pf_external_), learning_enabled_(other.learning_enabled_) {}
 
 Circuit& Circuit::operator=(const Circuit& other) {
   if (this != &other) *this = Circuit(other);
@@ -123,7 +123,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
   if (x_pf_external) {
     S.x_pf = *x_pf_external;
   } else {
-    const learning::LwprStatus g = layer_->step(mf, teach, P.learn_granular, S.x_pf);
+    const learning::LwprStatus g = layer_->step(mf, teach, P.learn_granular && learning_enabled_, S.x_pf);
     if (!learning::succeeded(g)) return CircuitStatus::granular_rejected;
     if (g == learning::LwprStatus::capacity_grown) status = CircuitStatus::granular_capacity_grown;
   }
@@ -137,7 +137,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
       const MicrocircuitSignals m =
-          microcircuit_step(P.at(n, c), jp.range_signal, bound, P.learn_synapses, errors(n, c), S.x_pf[n], teach[n],
+          microcircuit_step(P.at(n, c), jp.range_signal, bound, P.learn_synapses && learning_enabled_, errors(n, c), S.x_pf[n], teach[n],
                             x_dcn_previous, {S.w_pfpc(n, c), S.w_pcdcn(n, c), S.w_mfdcn(n, c), S.w_iodcn(n, c)});
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

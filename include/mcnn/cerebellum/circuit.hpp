@@ -69,6 +69,11 @@ class Circuit {
                                    const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::Ref<const Eigen::VectorXd>& x_pf,
                                    Eigen::Ref<Eigen::VectorXd> output) noexcept;
 
+  /// Run-time learning gate, ANDed with learn_granular / learn_synapses (a controller opens it at its
+  /// learning start time and closes it at its stop time). Open after construction. Real-time safe.
+  void set_learning(bool enabled) noexcept { learning_enabled_ = enabled; }
+  bool learning() const noexcept { return learning_enabled_; }
+
   const CircuitParameters& parameters() const noexcept { return params_; }
   /// Weights and the signals of the last tick.
   const CircuitState& state() const noexcept { return state_; }
@@ -95,6 +100,7 @@ class Circuit {
   CircuitState state_;
   std::unique_ptr<GranularLayer> layer_;
   Eigen::VectorXd x_pf_external_;  // preallocated copy of an external x̂_pf
+  bool learning_enabled_ = true;
 };
 
 }  // namespace mcnn::cerebellum

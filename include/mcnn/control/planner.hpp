@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// Trajectory planners: the reference q_r(t), q̇_r(t) of every joint (SPEC §3).
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace mcnn::control {
+
+/// A reference trajectory. `sample` is called on the control path: real-time safe, no allocation.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// Number of joints.
+  virtual int joints() const noexcept = 0;
+  /// q_r(t) and q̇_r(t) into q and qdot (each `joints()` entries, sized by the caller).
+  virtual void sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept = 0;
+  /// The period of the reference if it has one (used as the MAE period), else 0.
+  virtual double period() const noexcept { return 0.0; }
+};
+
+/// q_r,n(t) = offset_n + A_n sin(2π f t + φ_n), q̇_r,n(t) = 2π f A_n cos(2π f t + φ_n) (SPEC §3, II.3.1–2).
+class SinusoidPlanner final : public Planner {
+ public:
+  /// One entry per joint in amplitude, phase and offset; f > 0 in Hz shared by all joints.
+  /// Throws std::invalid_argument for size mismatches or a non-positive or non-finite frequency.
+  SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase, Eigen::VectorXd offset);
+  int joints() const noexcept override { return static_cast<int>(amplitude_.size()); }
+  void sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept override;
+  double period() const noexcept override { return 1.0 / frequency_; }
+
+ private:
+  Eigen::VectorXd amplitude_, phase_, offset_;
+  double frequency_;
+};
+
+/// Minimum-jerk point-to-point move from `start` to `goal` over [t0, t0 + duration]:
+/// q = start + (goal − start) s(τ), s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, τ = (t − t0)/duration clamped to [0, 1];
+/// before t0 the reference rests at `start`, after the move at `goal`.
+class MinimumJerkPlanner final : public Planner {
+ public:
+  MinimumJerkPlanner(Eigen::VectorXd start, Eigen::VectorXd goal, double t0, double duration);
+  int joints() const noexcept override { return static_cast<int>(start_.size()); }
+  void sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept override;
+
+ private:
+  Eigen::VectorXd start_, goal_;
+  double t0_, duration_;
+};
+
+/// A recorded trajectory: rows (t, q_1..q_N, q̇_1..q̇_N) with strictly increasing t, linearly
+/// interpolated; held constant (with q̇ = 0) before the first and after the last sample.
+class TableTrajectoryPlanner final : public Planner {
+ public:
+  /// `table` is rows × (1 + 2N). Throws std::invalid_argument for a wrong column count, fewer than two
+  /// rows, non-increasing times or non-finite values.
+  explicit TableTrajectoryPlanner(const Eigen::MatrixXd& table);
+  /// Reads the table from a numeric text or CSV file (errors name the file, line and column).
+  static TableTrajectoryPlanner from_file(const std::string& path, int joints);
+  int joints() const noexcept override { return joints_; }
+  void sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept override;
+
+ private:
+  Eigen::MatrixXd table_;
+  int joints_;
+};
+
+}  // namespace mcnn::control

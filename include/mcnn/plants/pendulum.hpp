@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// A single pendulum: a point mass m at distance l from the joint, q = 0 hanging down,
+///   (m l² + armature) q̈ = τ − b q̇ − m g l sin q.
+/// Its energy E = ½ (m l² + armature) q̇² + m g l (1 − cos q) is conserved when b = 0 and τ = 0.
+
+#include "mcnn/plants/rigid_body_plant.hpp"
+
+namespace mcnn::plants {
+
+struct PendulumParameters {
+  double mass = 1.0;      ///< m [kg]
+  double length = 0.5;    ///< l [m]
+  double damping = 0.0;   ///< b [N·m·s/rad]
+  double armature = 0.0;  ///< added rotor inertia [kg·m²]
+  double gravity = 9.81;  ///< g [m/s²]
+  double q0 = 0.0, qdot0 = 0.0;
+  double substep = 0.001;  ///< RK4 step [s]
+};
+
+class Pendulum final : public RigidBodyPlant {
+ public:
+  explicit Pendulum(const PendulumParameters& p);
+  /// Mechanical energy now.
+  double energy() const noexcept;
+  std::vector<std::string> parameter_names() const override { return {"mass", "length", "damping", "armature", "gravity"}; }
+  std::vector<std::string> signal_names() const override { return {"energy"}; }
+  void signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept override { values[0] = energy(); }
+
+ protected:
+  void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
+                    Eigen::VectorXd& qddot) const noexcept override;
+  double* parameter(const std::string& name) override;
+
+ private:
+  PendulumParameters p_;
+};
+
+}  // namespace mcnn::plants

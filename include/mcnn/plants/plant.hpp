@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// The plant interface: anything the controller drives — a simulation here, a robot in the user's loop.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mcnn::plants {
+
+/// A plant with `joints()` actuated joints. The experiment runner calls reset once per repetition,
+/// then step once per control period, reading q and q̇ in between.
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual int joints() const noexcept = 0;
+  /// Back to the initial state; `seed` drives any randomness of the initial state (same seed, same state).
+  virtual void reset(std::uint64_t seed) = 0;
+  /// Applies the torques `tau` (held constant, zero-order hold) for `duration` seconds. Real-time safe.
+  virtual void step(const Eigen::Ref<const Eigen::VectorXd>& tau, double duration) noexcept = 0;
+  /// Joint positions [rad] and velocities [rad/s] now.
+  virtual const Eigen::VectorXd& q() const noexcept = 0;
+  virtual const Eigen::VectorXd& qdot() const noexcept = 0;
+  /// Simulated time [s] since reset.
+  virtual double time() const noexcept = 0;
+  /// Names and current values of extra ground-truth signals for logging (e.g. energy, a payload mass).
+  virtual std::vector<std::string> signal_names() const { return {}; }
+  virtual void signals(Eigen::Ref<Eigen::VectorXd> /*values*/) const noexcept {}
+};
+
+}  // namespace mcnn::plants

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// Base of the analytic plants: q̈ = f(t, q, q̇, τ) integrated with a fixed-step classical RK4 at a
+/// sub-step of the control period, and parameter changes scheduled at given times (e.g. a payload that
+/// steps from 0 to 1 kg at t = 60 s).
+
+#include "mcnn/plants/plant.hpp"
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace mcnn::plants {
+
+class RigidBodyPlant : public Plant {
+ public:
+  /// `substep` > 0 is the RK4 step [s]; a control period is split into ceil(duration / substep) equal steps.
+  RigidBodyPlant(int joints, double substep, Eigen::VectorXd q0, Eigen::VectorXd qdot0);
+
+  int joints() const noexcept override { return joints_; }
+  void reset(std::uint64_t seed) override;
+  void step(const Eigen::Ref<const Eigen::VectorXd>& tau, double duration) noexcept override;
+  const Eigen::VectorXd& q() const noexcept override { return q_; }
+  const Eigen::VectorXd& qdot() const noexcept override { return qdot_; }
+  double time() const noexcept override { return t_; }
+
+  /// Uniform perturbation of the initial state at reset: q0 + U(±q_spread), q̇0 + U(±qdot_spread).
+  void set_initial_spread(double q_spread, double qdot_spread);
+  /// At time `t` (the first RK4 step that ends at or after it), parameter `name` becomes `value`.
+  /// Throws std::invalid_argument naming the parameter when the plant has none of that name.
+  void schedule_change(double t, const std::string& name, double value);
+  /// Names of the parameters that can be scheduled.
+  virtual std::vector<std::string> parameter_names() const = 0;
+
+ protected:
+  /// q̈ for the state (q, q̇) under torque τ. Must not allocate.
+  virtual void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
+                            Eigen::VectorXd& qddot) const noexcept = 0;
+  /// The address of a parameter by name, or nullptr (used once, when scheduling).
+  virtual double* parameter(const std::string& name) = 0;
+  /// Called after a scheduled change (e.g. to recompute derived quantities).
+  virtual void parameters_changed() noexcept {}
+
+ private:
+  struct Change {
+    double t;
+    double* target;
+    double value;
+    double original;
+  };
+  int joints_;
+  double substep_;
+  Eigen::VectorXd q0_, qdot0_, q_, qdot_;
+  double t_ = 0.0;
+  double q_spread_ = 0.0, qdot_spread_ = 0.0;
+  std::vector<Change> changes_;  // sorted by time
+  std::size_t next_change_ = 0;
+  // RK4 scratch
+  Eigen::VectorXd k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, tq_, tv_, acc_;
+};
+
+}  // namespace mcnn::plants

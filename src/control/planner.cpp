@@ -1,0 +1,112 @@
+#include "mcnn/control/planner.hpp"
+
+#include "mcnn/io/numeric_table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace mcnn::control {
+
+SinusoidPlanner::SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase, Eigen::VectorXd offset)
+    : amplitude_(std::move(amplitude)), phase_(std::move(phase)), offset_(std::move(offset)), frequency_(frequency) {
+  if (phase_.size() != amplitude_.size() || offset_.size() != amplitude_.size() || amplitude_.size() == 0) {
+    throw std::invalid_argument(fmt::format("sinusoid planner: amplitude, phase and offset need one entry per joint (got {}, {}, {})",
+                                            amplitude_.size(), phase_.size(), offset_.size()));
+  }
+  if (!(frequency_ > 0.0) || !std::isfinite(frequency_)) {
+    throw std::invalid_argument(fmt::format("sinusoid planner: frequency must be finite and > 0 (got {})", frequency_));
+  }
+  if (!amplitude_.allFinite() || !phase_.allFinite() || !offset_.allFinite()) {
+    throw std::invalid_argument("sinusoid planner: amplitude, phase and offset must be finite");
+  }
+}
+
+void SinusoidPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+  const double w = 2.0 * std::numbers::pi * frequency_;
+  for (Eigen::Index n = 0; n < amplitude_.size(); ++n) {
+    const double a = w * t + phase_[n];
+    q[n] = offset_[n] + amplitude_[n] * std::sin(a);
+    qdot[n] = w * amplitude_[n] * std::cos(a);
+  }
+}
+
+MinimumJerkPlanner::MinimumJerkPlanner(Eigen::VectorXd start, Eigen::VectorXd goal, double t0, double duration)
+    : start_(std::move(start)), goal_(std::move(goal)), t0_(t0), duration_(duration) {
+  if (start_.size() != goal_.size() || start_.size() == 0) {
+    throw std::invalid_argument(fmt::format("minimum-jerk planner: start and goal need one entry per joint (got {} and {})",
+                                            start_.size(), goal_.size()));
+  }
+  if (!(duration_ > 0.0) || !std::isfinite(duration_) || !std::isfinite(t0_)) {
+    throw std::invalid_argument(fmt::format("minimum-jerk planner: duration must be finite and > 0 (got {})", duration_));
+  }
+}
+
+void MinimumJerkPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+  const double tau = std::clamp((t - t0_) / duration_, 0.0, 1.0);
+  const double s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+  const double ds = (t > t0_ && t < t0_ + duration_) ? tau * tau * (30.0 + tau * (-60.0 + 30.0 * tau)) / duration_ : 0.0;
+  for (Eigen::Index n = 0; n < start_.size(); ++n) {
+    const double delta = goal_[n] - start_[n];
+    q[n] = start_[n] + delta * s;
+    qdot[n] = delta * ds;
+  }
+}
+
+TableTrajectoryPlanner::TableTrajectoryPlanner(const Eigen::MatrixXd& table) : table_(table) {
+  if (table_.cols() < 3 || (table_.cols() - 1) % 2 != 0) {
+    throw std::invalid_argument(
+        fmt::format("trajectory table: expected 1 + 2N columns (time, N positions, N velocities), got {}", table_.cols()));
+  }
+  joints_ = static_cast<int>((table_.cols() - 1) / 2);
+  if (table_.rows() < 2) throw std::invalid_argument("trajectory table: needs at least two rows");
+  if (!table_.allFinite()) throw std::invalid_argument("trajectory table: values must be finite");
+  for (Eigen::Index r = 1; r < table_.rows(); ++r) {
+    if (!(table_(r, 0) > table_(r - 1, 0))) {
+      throw std::invalid_argument(fmt::format("trajectory table: row {}: time {} does not increase (previous {})", r + 1,
+                                              table_(r, 0), table_(r - 1, 0)));
+    }
+  }
+}
+
+TableTrajectoryPlanner TableTrajectoryPlanner::from_file(const std::string& path, int joints) {
+  const io::NumericTable t = io::read_numeric_table(path);
+  if (t.data.cols() != 1 + 2 * joints) {
+    throw std::invalid_argument(fmt::format("{}: expected {} columns (time, {} positions, {} velocities), got {}", path,
+                                            1 + 2 * joints, joints, joints, t.data.cols()));
+  }
+  try {
+    return TableTrajectoryPlanner(t.data);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
+void TableTrajectoryPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+  const Eigen::Index rows = table_.rows();
+  const int N = joints_;
+  if (t <= table_(0, 0) || t >= table_(rows - 1, 0)) {
+    const Eigen::Index r = t <= table_(0, 0) ? 0 : rows - 1;
+    for (int n = 0; n < N; ++n) {
+      q[n] = table_(r, 1 + n);
+      qdot[n] = 0.0;
+    }
+    return;
+  }
+  // Binary search for the interval [t_r, t_{r+1}) containing t.
+  Eigen::Index lo = 0, hi = rows - 1;
+  while (hi - lo > 1) {
+    const Eigen::Index mid = (lo + hi) / 2;
+    (table_(mid, 0) <= t ? lo : hi) = mid;
+  }
+  const double a = (t - table_(lo, 0)) / (table_(hi, 0) - table_(lo, 0));
+  for (int n = 0; n < N; ++n) {
+    q[n] = (1.0 - a) * table_(lo, 1 + n) + a * table_(hi, 1 + n);
+    qdot[n] = (1.0 - a) * table_(lo, 1 + N + n) + a * table_(hi, 1 + N + n);
+  }
+}
+
+}  // namespace mcnn::control

@@ -1,0 +1,96 @@
+#include "mcnn/plants/rigid_body_plant.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mcnn::plants {
+
+RigidBodyPlant::RigidBodyPlant(int joints, double substep, Eigen::VectorXd q0, Eigen::VectorXd qdot0)
+    : joints_(joints), substep_(substep), q0_(std::move(q0)), qdot0_(std::move(qdot0)) {
+  if (joints_ < 1) throw std::invalid_argument("plant: needs at least one joint");
+  if (!(substep_ > 0.0) || !std::isfinite(substep_)) {
+    throw std::invalid_argument(fmt::format("plant: integration substep must be finite and > 0 (got {})", substep_));
+  }
+  if (q0_.size() != joints_ || qdot0_.size() != joints_) {
+    throw std::invalid_argument(fmt::format("plant: initial state needs {} positions and velocities (got {} and {})", joints_,
+                                            q0_.size(), qdot0_.size()));
+  }
+  q_ = q0_;
+  qdot_ = qdot0_;
+  for (Eigen::VectorXd* v : {&k1q_, &k1v_, &k2q_, &k2v_, &k3q_, &k3v_, &k4q_, &k4v_, &tq_, &tv_, &acc_}) {
+    *v = Eigen::VectorXd::Zero(joints_);
+  }
+}
+
+void RigidBodyPlant::set_initial_spread(double q_spread, double qdot_spread) {
+  if (!(q_spread >= 0.0) || !(qdot_spread >= 0.0)) throw std::invalid_argument("plant: initial spreads must be >= 0");
+  q_spread_ = q_spread;
+  qdot_spread_ = qdot_spread;
+}
+
+void RigidBodyPlant::schedule_change(double t, const std::string& name, double value) {
+  double* target = parameter(name);
+  if (!target) {
+    throw std::invalid_argument(fmt::format("plant: no parameter '{}' (known: {})", name, fmt::join(parameter_names(), ", ")));
+  }
+  if (!std::isfinite(t) || !std::isfinite(value)) throw std::invalid_argument("plant: change time and value must be finite");
+  changes_.push_back({t, target, value, *target});
+  std::stable_sort(changes_.begin(), changes_.end(), [](const Change& a, const Change& b) { return a.t < b.t; });
+}
+
+void RigidBodyPlant::reset(std::uint64_t seed) {
+  // Undo applied changes (newest first), so every repetition starts from the configured parameters.
+  for (std::size_t i = next_change_; i-- > 0;) *changes_[i].target = changes_[i].original;
+  next_change_ = 0;
+  parameters_changed();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 0; n < joints_; ++n) {
+    q_[n] = q0_[n] + q_spread_ * u(rng);
+    qdot_[n] = qdot0_[n] + qdot_spread_ * u(rng);
+  }
+  t_ = 0.0;
+}
+
+void RigidBodyPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double duration) noexcept {
+  if (!(duration > 0.0)) return;
+  const int steps = std::max(1, static_cast<int>(std::ceil(duration / substep_ - 1e-9)));
+  const double h = duration / steps;
+  for (int s = 0; s < steps; ++s) {
+    // Classical RK4 on (q, q̇).
+    acceleration(q_, qdot_, tau, acc_);
+    k1q_ = qdot_;
+    k1v_ = acc_;
+    tq_ = q_ + 0.5 * h * k1q_;
+    tv_ = qdot_ + 0.5 * h * k1v_;
+    acceleration(tq_, tv_, tau, acc_);
+    k2q_ = tv_;
+    k2v_ = acc_;
+    tq_ = q_ + 0.5 * h * k2q_;
+    tv_ = qdot_ + 0.5 * h * k2v_;
+    acceleration(tq_, tv_, tau, acc_);
+    k3q_ = tv_;
+    k3v_ = acc_;
+    tq_ = q_ + h * k3q_;
+    tv_ = qdot_ + h * k3v_;
+    acceleration(tq_, tv_, tau, acc_);
+    k4q_ = tv_;
+    k4v_ = acc_;
+    q_ += (h / 6.0) * (k1q_ + 2.0 * k2q_ + 2.0 * k3q_ + k4q_);
+    qdot_ += (h / 6.0) * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
+    t_ += h;
+    bool changed = false;
+    while (next_change_ < changes_.size() && changes_[next_change_].t <= t_ + 1e-12) {
+      *changes_[next_change_].target = changes_[next_change_].value;
+      ++next_change_;
+      changed = true;
+    }
+    if (changed) parameters_changed();
+  }
+}
+
+}  // namespace mcnn::plants
