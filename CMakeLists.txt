@@ -56,6 +56,7 @@ add_library(mcnn
   src/control/planner.cpp
   src/control/pid.cpp
   src/control/cerebellar_controller.cpp
+  src/control/presets.cpp
   src/plants/rigid_body_plant.cpp
   src/plants/pendulum.cpp
   src/plants/two_link_arm.cpp
@@ -76,6 +77,7 @@ target_compile_options(mcnn PRIVATE -fno-math-errno)
 if(MCNN_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps)
+  add_subdirectory(examples)
 endif()
 if(MCNN_BUILD_TESTS)
   enable_testing()

@@ -18,6 +18,7 @@ add_executable(mcnn_unit_tests
   control/pid_test.cpp
   control/planner_test.cpp
   control/cerebellar_controller_test.cpp
+  control/closed_loop_test.cpp
   plants/plants_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

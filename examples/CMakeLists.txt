@@ -1,0 +1,3 @@
+# Example programs that use the library as a user would.
+add_executable(mcnn_example_arm2 cpp/arm2_own_loop.cpp)
+target_link_libraries(mcnn_example_arm2 PRIVATE mcnn::mcnn mcnn_warnings)
