@@ -61,6 +61,8 @@ add_library(mcnn
   src/plants/pendulum.cpp
   src/plants/two_link_arm.cpp
   src/plants/joint_chain.cpp
+  src/plants/sensor_model.cpp
+  src/plants/torque_disturbance.cpp
 )
 add_library(mcnn::mcnn ALIAS mcnn)
 target_include_directories(mcnn PUBLIC

@@ -7,3 +7,6 @@ target_link_libraries(mcnn_bench_lwpr_micro PRIVATE mcnn::mcnn benchmark::benchm
 # Latency of one tick of the tandem cerebellar network: `mcnn_bench_cerebellum`.
 add_executable(mcnn_bench_cerebellum cerebellum_tick_main.cpp)
 target_link_libraries(mcnn_bench_cerebellum PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)
+# Real-time factor of the closed loop (2-link arm, architectures I–IV): `mcnn_bench_closed_loop`.
+add_executable(mcnn_bench_closed_loop closed_loop_main.cpp)
+target_link_libraries(mcnn_bench_closed_loop PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)

@@ -20,6 +20,7 @@ add_executable(mcnn_unit_tests
   control/cerebellar_controller_test.cpp
   control/closed_loop_test.cpp
   plants/plants_test.cpp
+  plants/sensing_and_disturbance_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp mcnn_warnings)

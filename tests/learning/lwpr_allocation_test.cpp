@@ -1,6 +1,8 @@
 // Real-time contract: update and the predict calls allocate nothing while every output stays within
 // its preallocated capacity. This program replaces the global operator new to count allocations.
 #include "mcnn/cerebellum/circuit.hpp"
+#include "mcnn/control/presets.hpp"
+#include "mcnn/plants/two_link_arm.hpp"
 #include "mcnn/learning/lwpr.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
 
@@ -110,6 +112,27 @@ TEST(CircuitRealTime, TickAllocatesNothingAfterWarmUp) {
   EXPECT_TRUE(all_ok);
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(circuit.state().receptive_fields.minCoeff(), 1);
+}
+
+TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {
+  plants::TwoLinkArm arm(control::arm2_spec_plant());
+  control::CerebellarController c(control::arm2_spec_setting(control::Architecture::tandem), control::arm2_spec_reference());
+  Eigen::VectorXd tau(2);
+  int k = 0;
+  for (; k < 1500; ++k) {  // 30 s: learning has started at 20 s, corrections at 28 s
+    ASSERT_TRUE(control::succeeded(c.update(k * 0.02, arm.q(), arm.qdot(), tau)));
+    arm.step(tau, 0.02);
+  }
+  g_allocations = 0;
+  g_counting = true;
+  bool all_ok = true;
+  for (; k < 6500; ++k) {
+    all_ok &= c.update(k * 0.02, arm.q(), arm.qdot(), tau) == control::ControllerStatus::ok;
+    arm.step(tau, 0.02);
+  }
+  g_counting = false;
+  EXPECT_TRUE(all_ok);
+  EXPECT_EQ(g_allocations.load(), 0);
 }
 
 }  // namespace

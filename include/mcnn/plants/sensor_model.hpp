@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// What the controller senses: the plant's q and q̇ delayed by d control ticks, plus additive noise
+/// (uniform U(−a, a) or Gaussian N(0, a²), seeded) on positions and/or velocities. SPEC §8 case B uses
+/// U(−0.1, 0.1) on the sensed variables.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <random>
+
+namespace mcnn::plants {
+
+enum class NoiseKind { none, uniform, gaussian };
+
+struct SensorParameters {
+  NoiseKind noise = NoiseKind::none;
+  double position_noise = 0.0;  ///< a for positions (half-width, or standard deviation)
+  double velocity_noise = 0.0;  ///< a for velocities
+  int delay = 0;                ///< d ≥ 0 ticks: the controller sees the state of d ticks ago
+};
+
+class SensorModel {
+ public:
+  /// Throws std::invalid_argument for negative amplitudes or delay.
+  SensorModel(int joints, SensorParameters p);
+  /// Clears the delay line and reseeds the noise (same seed, same noise sequence).
+  void reset(std::uint64_t seed);
+  /// Records the true state of this tick and returns the sensed one (delayed, noisy). Real-time safe.
+  /// During the first d ticks the delay line repeats the first state.
+  void sense(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot) noexcept;
+  const Eigen::VectorXd& q() const noexcept { return q_out_; }
+  const Eigen::VectorXd& qdot() const noexcept { return qdot_out_; }
+
+ private:
+  double draw(double amplitude) noexcept;
+  SensorParameters p_;
+  Eigen::MatrixXd q_line_, v_line_;  // joints × (d + 1) ring buffers
+  int head_ = -1, filled_ = 0;
+  Eigen::VectorXd q_out_, qdot_out_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> uniform_{-1.0, 1.0};
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace mcnn::plants
