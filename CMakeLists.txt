@@ -63,6 +63,9 @@ add_library(mcnn
   src/plants/joint_chain.cpp
   src/plants/sensor_model.cpp
   src/plants/torque_disturbance.cpp
+  src/experiments/experiment_config.cpp
+  src/experiments/statistics.cpp
+  src/experiments/runner.cpp
 )
 add_library(mcnn::mcnn ALIAS mcnn)
 target_include_directories(mcnn PUBLIC

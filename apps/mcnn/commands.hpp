@@ -18,4 +18,10 @@ std::function<int()> add_cross_demo_command(CLI::App& app);
 /// `mcnn replay`: drive one cerebellar circuit from a recorded CSV stream, write all its signals.
 std::function<int()> add_replay_command(CLI::App& app);
 
+/// `mcnn run`: run an experiment file.
+std::function<int()> add_run_command(CLI::App& app);
+
+/// `mcnn compare`: one comparison report of several result folders.
+std::function<int()> add_compare_command(CLI::App& app);
+
 }  // namespace mcnn::apps

@@ -10,10 +10,11 @@ int main(int argc, char** argv) {
   CLI::App app{"mcnn — Modular Cerebellar-like Neural Networks for adaptive robot control"};
   app.set_version_flag("--version", std::string("mcnn ") + MCNN_VERSION_STRING);
   app.require_subcommand(1);
-  std::function<int()> run;
   const auto learn = mcnn::apps::add_learn_command(app);
   const auto demo = mcnn::apps::add_cross_demo_command(app);
   const auto replay = mcnn::apps::add_replay_command(app);
+  const auto run = mcnn::apps::add_run_command(app);
+  const auto compare = mcnn::apps::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "learn") return learn();
       if (sub->get_name() == "demo-cross") return demo();
       if (sub->get_name() == "replay") return replay();
+      if (sub->get_name() == "run") return run();
+      if (sub->get_name() == "compare") return compare();
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "mcnn: error: {}\n", e.what());

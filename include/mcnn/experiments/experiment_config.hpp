@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// An experiment file (YAML): plant, reference, controller, sensing, disturbances, duration,
+/// repetitions and seed. Example (every key is listed in examples/arm2_IV.yaml):
+///
+///     name: arm2_IV
+///     duration: 100        # s
+///     dt: 0.02             # control period [s]
+///     period: 4            # MAE period [s] (default: the reference's period)
+///     repetitions: 10
+///     seed: 1
+///     plant: {type: two_link_arm, initial_spread: {q: 0.02}, changes: [{time: 60, parameter: payload, value: 1}]}
+///     reference: {type: sinusoid, amplitude: [0.4, 0.5], frequency: 0.25, offset: [-1.0, 0.5]}
+///     controller:
+///       architecture: IV
+///       pid: {kp: [2.9, 2.3], ki: [1.94, 1.9], kd: [0.005, 0.0001], window: 10}
+///       learn_start: 20
+///       correct_start: 28
+///       inverse: {range_io: ..., output_gain: 5, ...}   # circuit keys; joints/channels/inputs are implied
+///       forward: {...}
+///     sensors: {noise: uniform, position: 0.0, velocity: 0.0, delay: 0}
+///     disturbance: {steps: [{time: 30, torque: [0.5, 0]}], sinusoids: [...], random: {amplitude: [...], hold: 0.5}}
+///
+/// Errors name the file, the line, the key and what was expected.
+
+#include "mcnn/control/cerebellar_controller.hpp"
+#include "mcnn/plants/rigid_body_plant.hpp"
+#include "mcnn/plants/sensor_model.hpp"
+#include "mcnn/plants/torque_disturbance.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace mcnn::experiments {
+
+struct ExperimentConfig {
+  std::string name = "experiment";
+  std::string source;          ///< the file it was read from
+  std::string resolved_yaml;   ///< the file's content (recorded in summary.json)
+  double duration = 100.0;     ///< [s]
+  double dt = 0.02;            ///< control period [s]
+  double period = 4.0;         ///< MAE period [s]
+  int repetitions = 1;
+  std::uint64_t seed = 1;      ///< repetition i uses seed + i
+  int joints = 0;
+  std::function<std::unique_ptr<plants::RigidBodyPlant>()> make_plant;  ///< a fresh, configured plant
+  std::shared_ptr<const control::Planner> reference;
+  control::ControllerParameters controller;
+  plants::SensorParameters sensors;
+  std::function<plants::TorqueDisturbance()> make_disturbance;
+  double divergence_limit = 100.0;  ///< |q| above this [rad] stops a repetition as diverged
+};
+
+/// Reads and validates an experiment file. Throws std::invalid_argument / std::runtime_error naming
+/// the file, line and key.
+ExperimentConfig load_experiment(const std::string& path);
+
+}  // namespace mcnn::experiments

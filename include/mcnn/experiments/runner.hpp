@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Runs the repetitions of an experiment in parallel (one thread per job, each repetition with its
+/// own seed), writes one CSV per repetition and a summary.json, and survives interruption.
+///
+/// Each tick of a repetition: sense (delay, noise) → controller.update(t, q̃, q̃̇) → τ_tot +
+/// τ_disturbance → plant.step(dt). Repetition i uses seeds derived from seed + i for the plant's
+/// initial state, the sensor noise and the random disturbance, so the same file and seed give the
+/// same results bit for bit.
+
+#include "mcnn/experiments/experiment_config.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mcnn::experiments {
+
+struct RunOptions {
+  int repetitions = 0;                   ///< 0: as in the file
+  std::optional<std::uint64_t> seed;     ///< overrides the file's seed
+  int jobs = 0;                          ///< threads; 0: all cores
+  bool write_csv = true;                 ///< run_<i>.csv per repetition
+  std::function<void(int done, int total)> progress;  ///< called (from worker threads, serialised) after each repetition
+  const std::atomic<bool>* stop = nullptr;            ///< set to true to stop: unfinished repetitions are dropped
+};
+
+struct RepetitionResult {
+  int index = 0;
+  std::uint64_t seed = 0;
+  bool completed = false;  ///< ran to the end (not diverged, not interrupted)
+  bool diverged = false;
+  std::string message;     ///< why it stopped early
+  std::vector<std::vector<double>> mae;  ///< joint → period → MAE of |ε| [rad]
+  std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
+  double wall_s = 0.0;
+};
+
+struct ExperimentResult {
+  std::vector<double> periods;  ///< start times of the MAE periods
+  std::vector<RepetitionResult> repetitions;
+  double wall_s = 0.0;
+  double realtime_factor = 0.0;  ///< simulated seconds of all completed repetitions / (wall seconds × jobs)
+  int jobs = 1;
+  bool interrupted = false;
+};
+
+/// Runs `config` and writes into `out_dir` (created if needed). Files are written atomically.
+ExperimentResult run_experiment(const ExperimentConfig& config, const std::string& out_dir, const RunOptions& options = {});
+
+/// summary.json: periods, mae (joint → period → list over completed repetitions), mae_mean, mae_std,
+/// mae_ci95 (joint → period), receptive_fields, wall_s, realtime_factor, repetitions (per repetition:
+/// seed, completed, diverged, message), interrupted, config (the experiment file as given, and every
+/// circuit fully resolved).
+std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result);
+
+}  // namespace mcnn::experiments

@@ -1,0 +1,235 @@
+#include "mcnn/experiments/runner.hpp"
+
+#include "mcnn/cerebellum/circuit_serialization.hpp"
+#include "mcnn/experiments/statistics.hpp"
+#include "mcnn/io/atomic_file.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+namespace mcnn::experiments {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// SplitMix64: decorrelated seeds for the independent random streams of one repetition.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+void header(std::string& out, int N, const control::CerebellarController& c) {
+  out += "time";
+  for (int n = 1; n <= N; ++n) {
+    for (const char* s : {"q", "qdot", "q_r", "qdot_r", "eps", "e_fb", "tau_fb", "dtau_c", "dqdot_c", "tau_tot"}) out += fmt::format(",{}_{}", s, n);
+  }
+  for (const auto& [prefix, circuit] : {std::pair{"inv", c.inverse_circuit()}, std::pair{"fwd", c.forward_circuit()}}) {
+    if (!circuit) continue;
+    for (int n = 1; n <= N; ++n) {
+      for (int ch = 1; ch <= 2; ++ch) {
+        for (const char* w : {"w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn"}) out += fmt::format(",{}_{}_{}_{}", prefix, w, n, ch);
+      }
+      for (const char* s : {"dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "rfs"}) out += fmt::format(",{}_{}_{}", prefix, s, n);
+    }
+  }
+  out += '\n';
+}
+
+void row(std::string& out, double t, const plants::Plant& plant, const control::CerebellarController& c) {
+  const control::ControllerSignals& s = c.signals();
+  out += fmt::format("{:.4f}", t);
+  for (int n = 0; n < plant.joints(); ++n) {
+    out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}", plant.q()[n], plant.qdot()[n], s.q_r[n],
+                       s.qdot_r[n], s.epsilon[n], s.e_fb[n], s.tau_fb[n], s.dtau_c[n], s.dqdot_c[n], s.tau_tot[n]);
+  }
+  for (const cerebellum::Circuit* circuit : {c.inverse_circuit(), c.forward_circuit()}) {
+    if (!circuit) continue;
+    const cerebellum::CircuitState& cs = circuit->state();
+    for (int n = 0; n < plant.joints(); ++n) {
+      for (int ch = 0; ch < 2; ++ch) {
+        out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g}", cs.w_pfpc(n, ch), cs.w_pcdcn(n, ch), cs.w_mfdcn(n, ch), cs.w_iodcn(n, ch));
+      }
+      out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{}", cs.dcn_pc[n], cs.dcn_mf[n], cs.dcn_io[n], cs.x_dcn[n], cs.receptive_fields[n]);
+    }
+  }
+  out += '\n';
+}
+
+RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint64_t seed, int periods, const std::string& out_dir,
+                                const RunOptions& o) {
+  RepetitionResult r;
+  r.index = index;
+  r.seed = seed;
+  const auto t_start = Clock::now();
+  const int N = x.joints;
+  auto plant = x.make_plant();
+  plant->reset(mix(seed));
+  plants::SensorModel sensors(N, x.sensors);
+  sensors.reset(mix(seed ^ 0x5e5e5e5eULL));
+  plants::TorqueDisturbance disturbance = x.make_disturbance();
+  disturbance.reset(mix(seed ^ 0xd15ULL));
+  control::CerebellarController controller(x.controller, x.reference);
+  r.mae.assign(static_cast<std::size_t>(N), std::vector<double>(static_cast<std::size_t>(periods), 0.0));
+  std::vector<int> counts(static_cast<std::size_t>(periods), 0);
+  std::string csv;
+  if (o.write_csv) header(csv, N, controller);
+  Eigen::VectorXd tau(N), command(N);
+  const long ticks = std::lround(x.duration / x.dt);
+  bool stopped = false;
+  for (long k = 0; k < ticks; ++k) {
+    if (o.stop && o.stop->load(std::memory_order_relaxed)) {
+      stopped = true;
+      r.message = fmt::format("interrupted at t = {:.2f} s", static_cast<double>(k) * x.dt);
+      break;
+    }
+    const double t = static_cast<double>(k) * x.dt;
+    sensors.sense(plant->q(), plant->qdot());
+    const control::ControllerStatus s = controller.update(t, sensors.q(), sensors.qdot(), tau);
+    if (!control::succeeded(s)) {
+      r.diverged = true;
+      r.message = fmt::format("stopped at t = {:.2f} s: {}", t, control::describe(s));
+      break;
+    }
+    const int p = std::min(periods - 1, static_cast<int>(std::floor(t / x.period + 1e-9)));
+    for (int n = 0; n < N; ++n) r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(controller.signals().epsilon[n]);
+    ++counts[static_cast<std::size_t>(p)];
+    if (o.write_csv) row(csv, t, *plant, controller);
+    command = tau + disturbance.at(t);
+    plant->step(command, x.dt);
+    const Eigen::VectorXd& q = plant->q();
+    if (!q.allFinite() || !plant->qdot().allFinite() || q.cwiseAbs().maxCoeff() > x.divergence_limit) {
+      r.diverged = true;
+      r.message = fmt::format("diverged at t = {:.2f} s: joint state {} (limit |q| <= {} rad)", t + x.dt,
+                              q.allFinite() ? "far outside its range" : "not finite", x.divergence_limit);
+      break;
+    }
+  }
+  for (int p = 0; p < periods; ++p) {
+    for (int n = 0; n < N; ++n) {
+      auto& m = r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)];
+      m = counts[static_cast<std::size_t>(p)] > 0 ? m / counts[static_cast<std::size_t>(p)] : std::nan("");
+    }
+  }
+  for (const auto& [circuit, fields] : {std::pair{controller.inverse_circuit(), &r.fields_inverse}, std::pair{controller.forward_circuit(), &r.fields_forward}}) {
+    if (!circuit) continue;
+    for (int n = 0; n < N; ++n) fields->push_back(circuit->state().receptive_fields[n]);
+  }
+  r.completed = !stopped && !r.diverged;
+  // Interrupted repetitions leave no file; diverged ones keep theirs (up to the divergence) for diagnosis.
+  if (o.write_csv && !stopped) io::write_file_atomically(fmt::format("{}/run_{}.csv", out_dir, index), csv);
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return r;
+}
+
+}  // namespace
+
+ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& out_dir, const RunOptions& o) {
+  std::filesystem::create_directories(out_dir);
+  const int reps = o.repetitions > 0 ? o.repetitions : x.repetitions;
+  const std::uint64_t seed = o.seed.value_or(x.seed);
+  const int jobs = std::max(1, std::min(reps, o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  const int periods = std::max(1, static_cast<int>(std::ceil(x.duration / x.period - 1e-9)));
+  ExperimentResult result;
+  result.jobs = jobs;
+  for (int p = 0; p < periods; ++p) result.periods.push_back(p * x.period);
+  result.repetitions.resize(static_cast<std::size_t>(reps));
+  std::atomic<int> next{0}, done{0};
+  std::mutex progress_mutex;
+  const auto t0 = Clock::now();
+  const auto worker = [&] {
+    for (int i = next++; i < reps; i = next++) {
+      result.repetitions[static_cast<std::size_t>(i)] = run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
+      const int d = ++done;
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        o.progress(d, reps);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  double simulated = 0.0;
+  for (const auto& r : result.repetitions) {
+    if (r.completed) simulated += x.duration;
+    if (!r.completed && !r.diverged) result.interrupted = true;
+  }
+  result.realtime_factor = result.wall_s > 0.0 ? simulated / (result.wall_s * jobs) : 0.0;
+  io::write_file_atomically(out_dir + "/summary.json", summary_json(x, result));
+  return result;
+}
+
+std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
+  nlohmann::json j;
+  j["name"] = x.name;
+  j["periods"] = r.periods;
+  const int N = x.joints;
+  const std::size_t P = r.periods.size();
+  nlohmann::json mae = nlohmann::json::array(), mean = nlohmann::json::array(), sd = nlohmann::json::array(), ci = nlohmann::json::array();
+  for (int n = 0; n < N; ++n) {
+    nlohmann::json per = nlohmann::json::array(), m = per, s = per, c = per;
+    for (std::size_t p = 0; p < P; ++p) {
+      std::vector<double> values;
+      for (const auto& rep : r.repetitions) {
+        if (rep.completed) values.push_back(rep.mae[static_cast<std::size_t>(n)][p]);
+      }
+      const SampleStatistics st = sample_statistics(values);
+      per.push_back(values);
+      m.push_back(st.mean);
+      s.push_back(st.std);
+      c.push_back(st.ci95);
+    }
+    mae.push_back(per);
+    mean.push_back(m);
+    sd.push_back(s);
+    ci.push_back(c);
+  }
+  j["mae"] = mae;
+  j["mae_mean"] = mean;
+  j["mae_std"] = sd;
+  j["mae_ci95"] = ci;
+  nlohmann::json fields = nlohmann::json::object();
+  for (const auto& [name, member] : {std::pair{"inverse", &RepetitionResult::fields_inverse}, std::pair{"forward", &RepetitionResult::fields_forward}}) {
+    nlohmann::json per = nlohmann::json::array();
+    for (const auto& rep : r.repetitions) {
+      if (!(rep.*member).empty()) per.push_back(rep.*member);
+    }
+    if (!per.empty()) fields[name] = per;
+  }
+  j["receptive_fields"] = fields;
+  nlohmann::json reps = nlohmann::json::array();
+  for (const auto& rep : r.repetitions) {
+    reps.push_back({{"index", rep.index}, {"seed", rep.seed}, {"completed", rep.completed}, {"diverged", rep.diverged}, {"message", rep.message}});
+  }
+  j["repetitions"] = reps;
+  j["interrupted"] = r.interrupted;
+  j["wall_s"] = r.wall_s;
+  j["realtime_factor"] = r.realtime_factor;
+  j["jobs"] = r.jobs;
+  nlohmann::json cfg;
+  cfg["file"] = x.source;
+  cfg["yaml"] = x.resolved_yaml;
+  cfg["architecture"] = control::to_string(x.controller.architecture);
+  cfg["duration"] = x.duration;
+  cfg["dt"] = x.dt;
+  cfg["period"] = x.period;
+  cfg["joints"] = N;
+  if (control::uses_inverse(x.controller.architecture)) cfg["inverse_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.inverse_circuit));
+  if (control::uses_forward(x.controller.architecture)) cfg["forward_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.forward_circuit));
+  j["config"] = cfg;
+  return j.dump(1) + "\n";
+}
+
+}  // namespace mcnn::experiments

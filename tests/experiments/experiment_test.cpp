@@ -1,0 +1,139 @@
+// Experiment files and the runner: errors that name the key, determinism, divergence, interruption.
+#include "mcnn/experiments/experiment_config.hpp"
+#include "mcnn/experiments/runner.hpp"
+#include "mcnn/experiments/statistics.hpp"
+#include "mcnn/io/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace mcnn::experiments {
+namespace {
+
+const std::string kExamples = MCNN_DATA_DIR "/../examples/";
+
+std::string temp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "mcnn_experiment_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+/// The arm2_IV example with `replace` applied (regex → text), shortened to `seconds`.
+std::string variant(const std::string& name, double seconds, const std::vector<std::pair<std::string, std::string>>& replace = {}) {
+  std::string text = io::read_file(kExamples + "arm2_IV.yaml");
+  text = std::regex_replace(text, std::regex("duration: 100"), "duration: " + std::to_string(seconds));
+  for (const auto& [from, to] : replace) text = std::regex_replace(text, std::regex(from), to);
+  const std::string path = temp(name);
+  io::write_file_atomically(path, text);
+  return path;
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    (void)load_experiment(path);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Statistics, MeanStdAndStudentConfidenceInterval) {
+  const SampleStatistics s = sample_statistics({1.0, 2.0, 3.0, 4.0});
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_NEAR(s.std, std::sqrt(5.0 / 3.0), 1e-15);
+  EXPECT_NEAR(s.ci95, 3.182 * std::sqrt(5.0 / 3.0) / 2.0, 1e-12);
+  EXPECT_EQ(sample_statistics({7.0}).ci95, 0.0);
+  EXPECT_NEAR(student_t975(100), 1.984, 0.003);
+}
+
+TEST(ExperimentConfig, ShippedExamplesLoad) {
+  for (const char* a : {"I", "II", "III", "IV"}) {
+    const ExperimentConfig x = load_experiment(kExamples + "arm2_" + a + ".yaml");
+    EXPECT_EQ(x.joints, 2);
+    EXPECT_EQ(x.repetitions, 10);
+    EXPECT_EQ(control::to_string(x.controller.architecture), a);
+    EXPECT_EQ(x.controller.inverse_circuit.joint[1].output_gain, 5.0);
+    EXPECT_EQ(x.controller.forward_circuit.at(1, 1).range_io.hi, 0.8);
+    EXPECT_EQ(x.period, 4.0);
+  }
+}
+
+TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
+  const auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
+  std::string e = error_of(variant("e1.yaml", 1, {{"name: arm2_IV", "name: x\nspeed: 3"}}));
+  EXPECT_TRUE(has(e, "key 'speed': unknown key")) << e;
+  e = error_of(variant("e2.yaml", 1, {{"m1: 1.0", "m1: heavy"}}));
+  EXPECT_TRUE(has(e, "key 'plant.m1': expected a number (got heavy)")) << e;
+  e = error_of(variant("e3.yaml", 1, {{"amplitude: \\[0.4, 0.5\\]", "amplitude: [0.4, 0.5, 0.6]"}}));
+  EXPECT_TRUE(has(e, "key 'reference.amplitude': expected a number or a list of 2 numbers")) << e;
+  e = error_of(variant("e4.yaml", 1, {{"architecture: IV", "architecture: V"}}));
+  EXPECT_TRUE(has(e, "key 'controller.architecture': expected I, II, III or IV (got V)")) << e;
+  e = error_of(variant("e5.yaml", 1, {{"kp: \\[2.9, 2.3\\]", "kp: [2.9]"}}));
+  EXPECT_TRUE(has(e, "key 'controller.pid.kp': expected a number or a list of 2 numbers")) << e;
+  e = error_of(variant("e6.yaml", 1, {{"output_gain: 5", "output_gain: [5, 5, 5]"}}));
+  EXPECT_TRUE(has(e, "key 'output_gain': expected a number or a list of 2 numbers")) << e;
+  e = error_of(variant("e7.yaml", 1, {{"type: two_link_arm", "type: two_link_arm\n  changes: [{time: 1, parameter: mass9, value: 1}]"}}));
+  EXPECT_TRUE(has(e, "no parameter 'mass9'")) << e;
+  e = error_of(variant("e8.yaml", 1, {{"type: sinusoid", "type: table\n  file: missing.txt"}, {"  amplitude: \\[0.4, 0.5\\]\n  frequency: 0.25\n  offset: \\[-1.0, 0.5\\]\n", ""}}));
+  EXPECT_TRUE(has(e, "key 'reference.file'") && has(e, "missing.txt: cannot open")) << e;
+  EXPECT_TRUE(has(error_of(temp("does_not_exist.yaml")), "cannot open"));
+}
+
+TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
+  const ExperimentConfig x = load_experiment(variant("det.yaml", 12, {{"learn_start: 20", "learn_start: 2"}, {"correct_start: 28", "correct_start: 4"}}));
+  RunOptions o;
+  o.repetitions = 3;
+  o.jobs = 2;
+  const ExperimentResult a = run_experiment(x, temp("det_a"), o);
+  o.jobs = 1;
+  const ExperimentResult b = run_experiment(x, temp("det_b"), o);
+  nlohmann::json ja = nlohmann::json::parse(summary_json(x, a)), jb = nlohmann::json::parse(summary_json(x, b));
+  for (auto* j : {&ja, &jb}) {
+    j->erase("wall_s");
+    j->erase("realtime_factor");
+    j->erase("jobs");
+  }
+  EXPECT_EQ(ja, jb);
+  EXPECT_EQ(io::read_file(temp("det_a") + "/run_2.csv"), io::read_file(temp("det_b") + "/run_2.csv"));
+  // Different repetitions differ (initial state and noise are seeded per repetition).
+  EXPECT_NE(ja["mae"][0][2][0], ja["mae"][0][2][1]);
+  EXPECT_EQ(ja["periods"].size(), 3u);
+  EXPECT_EQ(ja["receptive_fields"]["inverse"].size(), 3u);
+}
+
+TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
+  // Gains of the wrong sign drive the arm away; the limit |q| ≤ 3 rad stops each repetition.
+  const ExperimentConfig x = load_experiment(variant("div.yaml", 20, {{"kp: \\[2.9, 2.3\\]", "kp: [0, 0]"}, {"seed: 1", "seed: 1\ndivergence_limit: 3"},
+                                                                     {"ki: \\[1.94, 1.9\\]", "ki: [0, 0]"}, {"q0: \\[-1.0, 0.5\\]", "q0: [1.4, 0.5]\n  gravity: 200"}}));
+  RunOptions o;
+  o.repetitions = 2;
+  const ExperimentResult r = run_experiment(x, temp("div"), o);
+  for (const auto& rep : r.repetitions) {
+    EXPECT_TRUE(rep.diverged);
+    EXPECT_FALSE(rep.completed);
+    EXPECT_NE(rep.message.find("diverged at t ="), std::string::npos) << rep.message;
+  }
+  const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("div") + "/summary.json"));
+  EXPECT_TRUE(j["repetitions"][0]["diverged"].get<bool>());
+  EXPECT_EQ(j["mae"][0][0].size(), 0u) << "diverged repetitions are not averaged";
+}
+
+TEST(Runner, AnInterruptedRunKeepsOnlyCompleteFiles) {
+  const ExperimentConfig x = load_experiment(variant("stop.yaml", 5));
+  std::atomic<bool> stop{true};  // stopped before any repetition could finish
+  RunOptions o;
+  o.repetitions = 2;
+  o.stop = &stop;
+  const ExperimentResult r = run_experiment(x, temp("stop"), o);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(std::filesystem::exists(temp("stop") + "/run_0.csv"));
+  const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("stop") + "/summary.json"));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+}
+
+}  // namespace
+}  // namespace mcnn::experiments
