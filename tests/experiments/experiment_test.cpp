@@ -60,6 +60,10 @@ TEST(ExperimentConfig, ShippedExamplesLoad) {
     EXPECT_EQ(x.controller.forward_circuit.at(1, 1).range_io.hi, 0.8);
     EXPECT_EQ(x.period, 4.0);
   }
+  const ExperimentConfig clipped = load_experiment(kExamples + "arm2_IV_300s_clipped.yaml");
+  EXPECT_TRUE(clipped.controller.inverse_circuit.clip_weights);
+  EXPECT_EQ(clipped.controller.forward_circuit.weight_max, 0.5);
+  EXPECT_EQ(clipped.duration, 300.0);
 }
 
 TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
