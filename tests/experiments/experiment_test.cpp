@@ -64,6 +64,8 @@ TEST(ExperimentConfig, ShippedExamplesLoad) {
   EXPECT_TRUE(clipped.controller.inverse_circuit.clip_weights);
   EXPECT_EQ(clipped.controller.forward_circuit.weight_max, 0.5);
   EXPECT_EQ(clipped.duration, 300.0);
+  EXPECT_EQ(load_experiment(kExamples + "pendulum_IV.yaml").joints, 1);
+  EXPECT_EQ(load_experiment(kExamples + "chain3_IV.yaml").joints, 3);
 }
 
 TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
