@@ -1,5 +1,6 @@
 // Signal wiring of architectures I–IV (SPEC §6–7), learning and correction start times.
 #include "mcnn/control/cerebellar_controller.hpp"
+#include "mcnn/control/presets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,21 +10,11 @@
 namespace mcnn::control {
 namespace {
 
+/// SPEC §10's 2-link-arm setting, learning and correcting from the first tick.
 ControllerParameters two_joint(Architecture a) {
-  ControllerParameters p;
-  p.architecture = a;
-  p.pid.kp = Eigen::Vector2d(2.9, 2.3);
-  p.pid.ki = Eigen::Vector2d(1.94, 1.9);
-  p.pid.kd = Eigen::Vector2d(0.005, 0.0001);
-  p.inverse_circuit = cerebellum::CircuitParameters::make(2, 2, 4);
-  p.forward_circuit = cerebellum::CircuitParameters::make(2, 2, 4);
-  for (auto* c : {&p.inverse_circuit, &p.forward_circuit}) {
-    for (auto& ch : c->channel) ch.range_io = {-0.2, 0.2};
-    for (auto& j : c->joint) {
-      j.range_signal = {-1.0, 1.0};
-      j.output_gain = 3.0;
-    }
-  }
+  ControllerParameters p = arm2_spec_setting(a);
+  p.learn_start = 0.0;
+  p.correct_start = 0.0;
   return p;
 }
 
