@@ -9,7 +9,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 namespace mcnn::experiments {
 namespace {
@@ -22,11 +21,17 @@ std::string temp(const std::string& name) {
   return (dir / name).string();
 }
 
-/// The arm2_IV example with `replace` applied (regex → text), shortened to `seconds`.
+/// Replaces every occurrence of `from` in `text` by `to`; `from` must occur.
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  ASSERT_NE(text.find(from), std::string::npos) << from;
+  for (std::size_t pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size())) text.replace(pos, from.size(), to);
+}
+
+/// The arm2_IV example with literal replacements applied, shortened to `seconds`.
 std::string variant(const std::string& name, double seconds, const std::vector<std::pair<std::string, std::string>>& replace = {}) {
   std::string text = io::read_file(kExamples + "arm2_IV.yaml");
-  text = std::regex_replace(text, std::regex("duration: 100"), "duration: " + std::to_string(seconds));
-  for (const auto& [from, to] : replace) text = std::regex_replace(text, std::regex(from), to);
+  replace_all(text, "duration: 100", "duration: " + std::to_string(seconds));
+  for (const auto& [from, to] : replace) replace_all(text, from, to);
   const std::string path = temp(name);
   io::write_file_atomically(path, text);
   return path;
@@ -74,17 +79,17 @@ TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_TRUE(has(e, "key 'speed': unknown key")) << e;
   e = error_of(variant("e2.yaml", 1, {{"m1: 1.0", "m1: heavy"}}));
   EXPECT_TRUE(has(e, "key 'plant.m1': expected a number (got heavy)")) << e;
-  e = error_of(variant("e3.yaml", 1, {{"amplitude: \\[0.4, 0.5\\]", "amplitude: [0.4, 0.5, 0.6]"}}));
+  e = error_of(variant("e3.yaml", 1, {{"amplitude: [0.4, 0.5]", "amplitude: [0.4, 0.5, 0.6]"}}));
   EXPECT_TRUE(has(e, "key 'reference.amplitude': expected a number or a list of 2 numbers")) << e;
   e = error_of(variant("e4.yaml", 1, {{"architecture: IV", "architecture: V"}}));
   EXPECT_TRUE(has(e, "key 'controller.architecture': expected I, II, III or IV (got V)")) << e;
-  e = error_of(variant("e5.yaml", 1, {{"kp: \\[2.9, 2.3\\]", "kp: [2.9]"}}));
+  e = error_of(variant("e5.yaml", 1, {{"kp: [2.9, 2.3]", "kp: [2.9]"}}));
   EXPECT_TRUE(has(e, "key 'controller.pid.kp': expected a number or a list of 2 numbers")) << e;
   e = error_of(variant("e6.yaml", 1, {{"output_gain: 5", "output_gain: [5, 5, 5]"}}));
   EXPECT_TRUE(has(e, "key 'output_gain': expected a number or a list of 2 numbers")) << e;
   e = error_of(variant("e7.yaml", 1, {{"type: two_link_arm", "type: two_link_arm\n  changes: [{time: 1, parameter: mass9, value: 1}]"}}));
   EXPECT_TRUE(has(e, "no parameter 'mass9'")) << e;
-  e = error_of(variant("e8.yaml", 1, {{"type: sinusoid", "type: table\n  file: missing.txt"}, {"  amplitude: \\[0.4, 0.5\\]\n  frequency: 0.25\n  offset: \\[-1.0, 0.5\\]\n", ""}}));
+  e = error_of(variant("e8.yaml", 1, {{"type: sinusoid", "type: table\n  file: missing.txt"}, {"  amplitude: [0.4, 0.5]\n  frequency: 0.25\n  offset: [-1.0, 0.5]\n", ""}}));
   EXPECT_TRUE(has(e, "key 'reference.file'") && has(e, "missing.txt: cannot open")) << e;
   EXPECT_TRUE(has(error_of(temp("does_not_exist.yaml")), "cannot open"));
 }
@@ -113,8 +118,8 @@ TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
 
 TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
   // Gains of the wrong sign drive the arm away; the limit |q| ≤ 3 rad stops each repetition.
-  const ExperimentConfig x = load_experiment(variant("div.yaml", 20, {{"kp: \\[2.9, 2.3\\]", "kp: [0, 0]"}, {"seed: 1", "seed: 1\ndivergence_limit: 3"},
-                                                                     {"ki: \\[1.94, 1.9\\]", "ki: [0, 0]"}, {"q0: \\[-1.0, 0.5\\]", "q0: [1.4, 0.5]\n  gravity: 200"}}));
+  const ExperimentConfig x = load_experiment(variant("div.yaml", 20, {{"kp: [2.9, 2.3]", "kp: [0, 0]"}, {"seed: 1", "seed: 1\ndivergence_limit: 3"},
+                                                                     {"ki: [1.94, 1.9]", "ki: [0, 0]"}, {"q0: [-1.0, 0.5]", "q0: [1.4, 0.5]\n  gravity: 200"}}));
   RunOptions o;
   o.repetitions = 2;
   const ExperimentResult r = run_experiment(x, temp("div"), o);
