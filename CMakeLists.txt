@@ -21,6 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
 
 # Warning flags for our own targets only (third-party headers come in as SYSTEM includes).
 add_library(mcnn_warnings INTERFACE)
@@ -63,6 +64,7 @@ add_library(mcnn
   src/plants/joint_chain.cpp
   src/plants/sensor_model.cpp
   src/plants/torque_disturbance.cpp
+  src/plants/mujoco_plant.cpp
   src/experiments/experiment_config.cpp
   src/experiments/statistics.cpp
   src/experiments/runner.cpp
@@ -72,7 +74,7 @@ target_include_directories(mcnn PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE nlohmann_json::nlohmann_json fmt::fmt
+target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json fmt::fmt
                       $<BUILD_INTERFACE:mcnn_warnings>)
 set_target_properties(mcnn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_compile_definitions(mcnn PRIVATE MCNN_VERSION="${PROJECT_VERSION}")

@@ -21,10 +21,11 @@ add_executable(mcnn_unit_tests
   control/closed_loop_test.cpp
   plants/plants_test.cpp
   plants/sensing_and_disturbance_test.cpp
+  plants/mujoco_plant_test.cpp
   experiments/experiment_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mcnn_warnings)
+target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mujoco::mujoco mcnn_warnings)
 target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                            MCNN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,107 @@
+// The MuJoCo plant against statics and free fall, and its errors.
+#include "mcnn/io/atomic_file.hpp"
+#include "mcnn/plants/mujoco_plant.hpp"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace mcnn::plants {
+namespace {
+
+std::string write_model(const std::string& name, const std::string& xml) {
+  const auto dir = std::filesystem::temp_directory_path() / "mcnn_mujoco_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  io::write_file_atomically(path, xml);
+  return path;
+}
+
+// A 1 kg point-like mass 0.5 m below a damped hinge about y; a vertical hinge (no gravity load) on a
+// second body; a free ball far away.
+const char* kModel = R"(<mujoco>
+  <option timestep="0.001" integrator="RK4" gravity="0 0 -9.81"/>
+  <worldbody>
+    <body name="link">
+      <joint name="swing" type="hinge" axis="0 1 0" damping="0.5"/>
+      <geom type="sphere" size="0.01" pos="0 0 -0.5" mass="1"/>
+    </body>
+    <body name="turntable" pos="3 0 0">
+      <joint name="spin" type="hinge" axis="0 0 1" damping="0.1"/>
+      <geom type="box" size="0.1 0.1 0.01" mass="0.5"/>
+    </body>
+    <body name="ball" pos="0 3 0"><freejoint/><geom type="sphere" size="0.05" mass="0.1"/></body>
+  </worldbody>
+</mujoco>)";
+
+MujocoPlantParameters params() {
+  MujocoPlantParameters p;
+  p.model_path = write_model("pendulum.xml", kModel);
+  p.joints = {"swing"};
+  return p;
+}
+
+TEST(MujocoPlant, HeldTorqueBalancesGravityAtTheStaticAngle) {
+  // τ = m g l sin q at equilibrium: sin q = 0.1 / (1 · 9.81 · 0.5).
+  MujocoPlant plant(params());
+  EXPECT_EQ(plant.joints(), 1);
+  EXPECT_DOUBLE_EQ(plant.timestep(), 0.001);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Constant(1, 0.1);
+  for (int k = 0; k < 1500; ++k) plant.step(tau, 0.02);  // 30 s, damped
+  EXPECT_NEAR(plant.time(), 30.0, 1e-9);
+  EXPECT_NEAR(plant.q()[0], std::asin(0.1 / (9.81 * 0.5)), 1e-5);
+  EXPECT_NEAR(plant.qdot()[0], 0.0, 1e-6);
+}
+
+TEST(MujocoPlant, EffortLimitsTorqueStartHeldJointsAndLoggedBodies) {
+  MujocoPlantParameters p = params();
+  p.effort_limit = Eigen::VectorXd::Constant(1, 0.05);
+  p.held = {{"spin", 0.3, 5.0, 1.0, 0.0}};
+  p.torque_start = 1.0;
+  p.logged_bodies = {"ball"};
+  MujocoPlant plant(p);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Constant(1, 0.1);
+  plant.step(tau, 0.5);
+  EXPECT_EQ(plant.q()[0], 0.0) << "no torque before torque_start";
+  ASSERT_EQ(plant.signal_names(), (std::vector<std::string>{"ball_x", "ball_y", "ball_z"}));
+  Eigen::VectorXd s(3);
+  plant.signals(s);
+  EXPECT_NEAR(s[2], -0.5 * 9.81 * 0.5 * 0.5, 2e-3);  // free fall for 0.5 s
+  for (int k = 0; k < 1500; ++k) plant.step(tau, 0.02);
+  EXPECT_NEAR(plant.q()[0], std::asin(0.05 / (9.81 * 0.5)), 1e-5) << "command clamped to the effort limit";
+  const mjData* d = plant.data();
+  EXPECT_NEAR(d->qpos[1], 0.3, 1e-6) << "the held joint (qpos 1) settles at its target";
+  plant.reset(0);
+  EXPECT_EQ(plant.time(), 0.0);
+  EXPECT_EQ(plant.q()[0], 0.0);
+}
+
+TEST(MujocoPlant, ErrorsNameTheFileTheJointAndMuJoCosMessage) {
+  const auto message = [](const MujocoPlantParameters& p) {
+    try {
+      MujocoPlant plant(p);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  MujocoPlantParameters p = params();
+  p.model_path = "/nonexistent/arm.xml";
+  EXPECT_EQ(message(p), "MuJoCo model '/nonexistent/arm.xml': file not found");
+  p.model_path = write_model("broken.xml", "<mujoco><worldbody><body><geom type='sphere'/></body></worldbody>");
+  EXPECT_NE(message(p).find("MuJoCo rejected the model"), std::string::npos) << message(p);
+  p = params();
+  p.joints = {"elbow"};
+  EXPECT_NE(message(p).find("no joint named 'elbow'"), std::string::npos);
+  p = params();
+  p.integrator = "leapfrog";
+  EXPECT_NE(message(p).find("integrator must be euler, rk4 or implicit"), std::string::npos);
+  p = params();
+  p.logged_bodies = {"table"};
+  EXPECT_NE(message(p).find("no body named 'table'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mcnn::plants
