@@ -3,6 +3,7 @@
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/plants/joint_chain.hpp"
+#include "mcnn/plants/mujoco_plant.hpp"
 #include "mcnn/plants/pendulum.hpp"
 #include "mcnn/plants/two_link_arm.hpp"
 
@@ -35,15 +36,57 @@ void for_each_key(const YamlReader& rd, const YAML::Node& node, const std::strin
 Eigen::VectorXd vec(const YamlReader& rd, const YAML::Node& v, const std::string& key, int n) { return rd.vector(v, key, n); }
 
 struct PlantSpec {
-  std::function<std::unique_ptr<plants::RigidBodyPlant>()> make;
+  std::function<std::unique_ptr<plants::Plant>()> make;
   int joints = 0;
 };
 
-PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node) {
-  if (!node.IsMap() || !node["type"]) rd.fail(node, "plant", "expected a map with a 'type' (two_link_arm, pendulum, joint_chain)");
-  enum class Type { arm, pendulum, chain };
+PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
+  plants::MujocoPlantParameters m;
+  for_each_key(rd, node, "plant", {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start", "logged_bodies"},
+               [&](const std::string& k, const YAML::Node& v) {
+                 const std::string key = "plant." + k;
+                 if (k == "model") {
+                   const std::string file = rd.scalar<std::string>(v, key, "a file name");
+                   m.model_path = std::filesystem::path(file).is_absolute() ? file : (std::filesystem::path(dir) / file).string();
+                 } else if (k == "joints" || k == "logged_bodies") {
+                   if (!v.IsSequence()) rd.fail(v, key, "expected a list of names");
+                   auto& list = k == "joints" ? m.joints : m.logged_bodies;
+                   for (const auto& item : v) list.push_back(rd.scalar<std::string>(item, key, "a name"));
+                 } else if (k == "held") {
+                   if (!v.IsSequence()) rd.fail(v, key, "expected a list of {joint, position, kp, kd, start}");
+                   for (const auto& item : v) {
+                     plants::MujocoPlantParameters::HeldJoint h;
+                     for_each_key(rd, item, key, {"joint", "position", "kp", "kd", "start"}, [&](const std::string& hk, const YAML::Node& hv) {
+                       if (hk == "joint") h.joint = rd.scalar<std::string>(hv, key + ".joint", "a joint name");
+                       else (hk == "position" ? h.position : hk == "kp" ? h.kp : hk == "kd" ? h.kd : h.start) = rd.number(hv, key + "." + hk);
+                     });
+                     m.held.push_back(h);
+                   }
+                 } else if (k == "integrator") {
+                   m.integrator = rd.scalar<std::string>(v, key, "euler, rk4 or implicit");
+                 } else if (k == "timestep") {
+                   m.timestep = rd.number(v, key);
+                 } else if (k == "torque_start") {
+                   m.torque_start = rd.number(v, key);
+                 }
+               });
+  if (m.model_path.empty()) rd.fail(node, "plant.model", "missing: a mujoco plant needs 'model' (an MJCF file)");
+  if (m.joints.empty()) rd.fail(node, "plant.joints", "missing: a mujoco plant needs the list of controlled 'joints'");
+  if (const YAML::Node v = node["effort_limit"]) m.effort_limit = rd.vector(v, "plant.effort_limit", static_cast<int>(m.joints.size()));
+  try {
+    plants::MujocoPlant probe(m);  // reports a missing file, MuJoCo's errors, unknown joints now
+  } catch (const std::exception& e) {
+    rd.fail(node, "plant", e.what());
+  }
+  return {[m] { return std::make_unique<plants::MujocoPlant>(m); }, static_cast<int>(m.joints.size())};
+}
+
+PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
+  if (!node.IsMap() || !node["type"]) rd.fail(node, "plant", "expected a map with a 'type' (two_link_arm, pendulum, joint_chain, mujoco)");
+  enum class Type { arm, pendulum, chain, mujoco };
   const Type type = rd.choice<Type>(node["type"], "plant.type",
-                                    {{"two_link_arm", Type::arm}, {"pendulum", Type::pendulum}, {"joint_chain", Type::chain}});
+                                    {{"two_link_arm", Type::arm}, {"pendulum", Type::pendulum}, {"joint_chain", Type::chain}, {"mujoco", Type::mujoco}});
+  if (type == Type::mujoco) return parse_mujoco_plant(rd, node, dir);
   double q_spread = 0.0, v_spread = 0.0;
   struct ChangeSpec {
     double t;
@@ -338,10 +381,10 @@ ExperimentConfig load_experiment(const std::string& path) {
   for (const char* required : {"plant", "reference", "controller"}) {
     if (!root[required]) rd.fail(root, required, "missing required key");
   }
-  const PlantSpec plant = parse_plant(rd, root["plant"]);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const PlantSpec plant = parse_plant(rd, root["plant"], dir);
   x.make_plant = plant.make;
   x.joints = plant.joints;
-  const std::string dir = std::filesystem::path(path).parent_path().string();
   bool period_given = false;
   for_each_key(rd, root, "",
                {"name", "duration", "dt", "period", "repetitions", "seed", "plant", "reference", "controller", "sensors", "disturbance",

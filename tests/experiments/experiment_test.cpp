@@ -94,6 +94,32 @@ TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_TRUE(has(error_of(temp("does_not_exist.yaml")), "cannot open"));
 }
 
+TEST(ExperimentConfig, MujocoPlantRunsFromAnExperimentFile) {
+  io::write_file_atomically(temp("pendulum.xml"), R"(<mujoco><option timestep="0.001" integrator="RK4"/><worldbody>
+    <body name="link"><joint name="swing" type="hinge" axis="0 1 0" damping="0.05" armature="0.05"/>
+    <geom type="sphere" size="0.01" pos="0 0 -0.5" mass="1"/></body></worldbody></mujoco>)");
+  const std::string yaml = R"(name: mujoco_pendulum
+duration: 8
+repetitions: 1
+plant: {type: mujoco, model: pendulum.xml, joints: [swing], effort_limit: [5]}
+reference: {type: sinusoid, amplitude: [0.3], frequency: 0.25}
+controller:
+  architecture: I
+  pid: {kp: [2.9], ki: [1.94], kd: [0.005]}
+)";
+  io::write_file_atomically(temp("mujoco.yaml"), yaml);
+  const ExperimentConfig x = load_experiment(temp("mujoco.yaml"));
+  EXPECT_EQ(x.joints, 1);
+  const ExperimentResult r = run_experiment(x, temp("mujoco_out"));
+  ASSERT_TRUE(r.repetitions[0].completed) << r.repetitions[0].message;
+  EXPECT_GT(r.repetitions[0].mae[0][1], 0.0);
+  EXPECT_LT(r.repetitions[0].mae[0][1], 0.3);  // the PID tracks, badly but boundedly
+  std::string bad = yaml;
+  bad.replace(bad.find("[swing]"), 7, "[elbow]");
+  io::write_file_atomically(temp("mujoco_bad.yaml"), bad);
+  EXPECT_NE(error_of(temp("mujoco_bad.yaml")).find("no joint named 'elbow'"), std::string::npos) << error_of(temp("mujoco_bad.yaml"));
+}
+
 TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
   const ExperimentConfig x = load_experiment(variant("det.yaml", 12, {{"learn_start: 20", "learn_start: 2"}, {"correct_start: 28", "correct_start: 4"}}));
   RunOptions o;

@@ -10,6 +10,9 @@
 ///     repetitions: 10
 ///     seed: 1
 ///     plant: {type: two_link_arm, initial_spread: {q: 0.02}, changes: [{time: 60, parameter: payload, value: 1}]}
+///     # or: plant: {type: mujoco, model: arm.xml, joints: [wrist_yaw], effort_limit: [0.65], timestep: 0.001,
+///     #             integrator: rk4, torque_start: 3, held: [{joint: elbow, position: 1.14, kp: 100, kd: 10, start: 2}],
+///     #             logged_bodies: [ball]}   (model path relative to the experiment file)
 ///     reference: {type: sinusoid, amplitude: [0.4, 0.5], frequency: 0.25, offset: [-1.0, 0.5]}
 ///     controller:
 ///       architecture: IV
@@ -45,7 +48,7 @@ struct ExperimentConfig {
   int repetitions = 1;
   std::uint64_t seed = 1;      ///< repetition i uses seed + i
   int joints = 0;
-  std::function<std::unique_ptr<plants::RigidBodyPlant>()> make_plant;  ///< a fresh, configured plant
+  std::function<std::unique_ptr<plants::Plant>()> make_plant;  ///< a fresh, configured plant
   std::shared_ptr<const control::Planner> reference;
   control::ControllerParameters controller;
   plants::SensorParameters sensors;
