@@ -106,18 +106,15 @@ void CircuitParameters::validate() const {
       const ChannelParameters& ch = at(n, c);
       const std::string where = fmt::format("[joint {}][channel {}]", n + 1, c + 1);
       check_range(ch.range_io, "range_io" + where);
-      require(ok_rate(ch.pf_pc.ltp) && ok_rate(ch.pf_pc.ltd) && ok_rate(ch.pf_pc.alpha),
-              fmt::format("plasticity.pf_pc{}: ltp, ltd, alpha must be finite and >= 0 (got {}, {}, {})", where,
-                          ch.pf_pc.ltp, ch.pf_pc.ltd, ch.pf_pc.alpha));
-      require(ok_rate(ch.pc_dcn.ltp) && ok_rate(ch.pc_dcn.ltd) && ok_rate(ch.pc_dcn.alpha),
-              fmt::format("plasticity.pc_dcn{}: ltp, ltd, alpha must be finite and >= 0 (got {}, {}, {})", where,
-                          ch.pc_dcn.ltp, ch.pc_dcn.ltd, ch.pc_dcn.alpha));
-      require(ok_rate(ch.mf_dcn.ltp) && ok_rate(ch.mf_dcn.ltd) && ok_rate(ch.mf_dcn.alpha),
-              fmt::format("plasticity.mf_dcn{}: ltp, ltd, alpha must be finite and >= 0 (got {}, {}, {})", where,
-                          ch.mf_dcn.ltp, ch.mf_dcn.ltd, ch.mf_dcn.alpha));
-      require(ok_rate(ch.io_dcn.mtp) && ok_rate(ch.io_dcn.mtd) && ok_rate(ch.io_dcn.alpha),
-              fmt::format("plasticity.io_dcn{}: mtp, mtd, alpha must be finite and >= 0 (got {}, {}, {})", where,
-                          ch.io_dcn.mtp, ch.io_dcn.mtd, ch.io_dcn.alpha));
+      const auto rule = [&](const char* name, const char* a_name, const char* b_name, double a, double b, double alpha) {
+        require(ok_rate(a) && ok_rate(b) && ok_rate(alpha),
+                fmt::format("plasticity.{}{}: {}, {}, alpha must be finite and >= 0 (got {}, {}, {})", name, where, a_name, b_name, a,
+                            b, alpha));
+      };
+      rule("pf_pc", "ltp", "ltd", ch.pf_pc.ltp, ch.pf_pc.ltd, ch.pf_pc.alpha);
+      rule("pc_dcn", "ltp", "ltd", ch.pc_dcn.ltp, ch.pc_dcn.ltd, ch.pc_dcn.alpha);
+      rule("mf_dcn", "ltp", "ltd", ch.mf_dcn.ltp, ch.mf_dcn.ltd, ch.mf_dcn.alpha);
+      rule("io_dcn", "mtp", "mtd", ch.io_dcn.mtp, ch.io_dcn.mtd, ch.io_dcn.alpha);
     }
   }
   if (clip_weights) {

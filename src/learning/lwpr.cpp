@@ -735,6 +735,19 @@ int fields_within(const LwprState& st, const OutputFields& of, const double* xn,
   return n_near;
 }
 
+/// Calls f(k, field, kernel value) for every trustworthy field k of `of` with w > cutoff, in index order.
+template <class F>
+void for_each_trusted_field(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim, F&& f) {
+  const int n_near = fields_within<0>(st, of, xn, q_lim);
+  for (int a = 0; a < n_near; ++a) {
+    const int k = st.ws.active[static_cast<std::size_t>(a)];
+    const ConstField field = st.field(of, k);
+    if (!field.trustworthy()) continue;
+    const KernelValue kv = kernel_value(st.params.kernel, st.ws.q[static_cast<std::size_t>(k)]);
+    if (kv.w > cutoff) f(k, field, kv);
+  }
+}
+
 /// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff; where
 /// there is none, 0 or (untrusted_offsets) the w-weighted mean of the active fields' offsets β0.
 template <int N>
@@ -881,14 +894,8 @@ LwprStatus Lwpr::predict_with_confidence(const Eigen::Ref<const Eigen::VectorXd>
   for (int i = 0; i < st.params.n_out; ++i) {
     const OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
     double sum_w = 0.0, sum_wy = 0.0, sum_wyy = 0.0, sum_conf = 0.0;
-    const int n_near = fields_within<0>(st, of, xn, q_lim);
-    for (int a = 0; a < n_near; ++a) {
-      const int k = ws.active[static_cast<std::size_t>(a)];
-      const double q = ws.q[static_cast<std::size_t>(k)];
-      const ConstField f = st.field(of, k);
-      if (!f.trustworthy()) continue;
-      const double w = kernel_value(st.params.kernel, q).w;
-      if (!(w > cutoff)) continue;
+    for_each_trusted_field(st, of, xn, cutoff, q_lim, [&](int, const ConstField& f, const KernelValue& kv) {
+      const double w = kv.w;
       const int Rp = prediction_projections(f, n);
       double* xu = ws.xu.data();
       for (int j = 0; j < n; ++j) xu[j] = xn[j] - f.mean_x()[j];
@@ -910,7 +917,7 @@ LwprStatus Lwpr::predict_with_confidence(const Eigen::Ref<const Eigen::VectorXd>
       sum_wy += w * yk;
       sum_wyy += w * yk * yk;
       sum_conf += w * sigma2;
-    }
+    });
     const double scale = st.params.norm_out[i];
     if (sum_w > 0.0) {
       const double yhat = sum_wy / sum_w;
@@ -940,14 +947,7 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
     double sum_w = 0.0, sum_wy = 0.0;
     ws.sum_dwdx.setZero();
     ws.sum_ydwdx.setZero();
-    const int n_near = fields_within<0>(st, of, xn, q_lim);
-    for (int a = 0; a < n_near; ++a) {
-      const int k = ws.active[static_cast<std::size_t>(a)];
-      const double q = ws.q[static_cast<std::size_t>(k)];
-      const ConstField f = st.field(of, k);
-      if (!f.trustworthy()) continue;
-      const KernelValue kv = kernel_value(st.params.kernel, q);
-      if (!(kv.w > cutoff)) continue;
+    for_each_trusted_field(st, of, xn, cutoff, q_lim, [&](int k, const ConstField& f, const KernelValue& kv) {
       // D (x − c): ∂q/∂x = 2 D (x − c).
       if (st.params.diag_only) {
         for (int j = 0; j < n; ++j) ws.Dz[j] = of.diag_at(k, j) * (xn[j] - of.center_at(k, j));
@@ -971,7 +971,7 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
       sum_wy += kv.w * yk;
       ws.sum_dwdx += g * ws.Dz;
       ws.sum_ydwdx += (yk * g) * ws.Dz + kv.w * Eigen::Map<const Eigen::VectorXd>(f.slope(), n);
-    }
+    });
     const double scale = st.params.norm_out[i];
     if (sum_w > 0.0) {
       const double yhat = sum_wy / sum_w;
