@@ -1,9 +1,15 @@
-add_executable(mcnn_cli mcnn/main.cpp mcnn/learn_command.cpp mcnn/cross_demo_command.cpp mcnn/replay_command.cpp mcnn/run_command.cpp mcnn/compare_command.cpp)
+add_executable(mcnn_cli mcnn/main.cpp mcnn/learn_command.cpp mcnn/cross_demo_command.cpp mcnn/replay_command.cpp mcnn/run_command.cpp
+                        mcnn/compare_command.cpp mcnn/reproduce_command.cpp mcnn/progress.cpp mcnn/shared_files.cpp)
 set_target_properties(mcnn_cli PROPERTIES OUTPUT_NAME mcnn)
 target_link_libraries(mcnn_cli PRIVATE mcnn::mcnn CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json mcnn_warnings)
 target_compile_definitions(mcnn_cli PRIVATE MCNN_VERSION_STRING="${PROJECT_VERSION}"
-                           MCNN_SOURCE_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts"
-                           MCNN_INSTALLED_SCRIPTS="${CMAKE_INSTALL_FULL_DATADIR}/mcnn/scripts")
+                           MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           MCNN_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mcnn")
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/compare.py
+              ${PROJECT_SOURCE_DIR}/scripts/reproduction_report.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn/scripts)
+# The shipped iCub experiment files and the model they load (examples/icub/task.yaml refers to
+# ../../models/), so that `mcnn reproduce` works from an installed tree too.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/icub DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn/examples)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn)
 install(TARGETS mcnn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

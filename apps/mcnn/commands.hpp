@@ -24,4 +24,8 @@ std::function<int()> add_run_command(CLI::App& app);
 /// `mcnn compare`: one comparison report of several result folders.
 std::function<int()> add_compare_command(CLI::App& app);
 
+/// `mcnn reproduce appendix-b|appendix-c`: the thesis's experiments on the MuJoCo iCub task, one
+/// result folder per experiment, and a reproduction report against the thesis's numbers.
+std::function<int()> add_reproduce_command(CLI::App& app);
+
 }  // namespace mcnn::apps

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "shared_files.hpp"
 
 #include <fmt/format.h>
 
@@ -24,12 +25,9 @@ std::function<int()> add_compare_command(CLI::App& app) {
     for (const std::string& f : o->folders) {
       if (!std::filesystem::exists(f + "/summary.json")) throw std::runtime_error(fmt::format("{}: no summary.json (not a result folder of `mcnn run`)", f));
     }
-    std::string script = MCNN_SOURCE_SCRIPTS "/compare.py";
-    if (!std::filesystem::exists(script)) script = MCNN_INSTALLED_SCRIPTS "/compare.py";
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    std::string cmdline = fmt::format("'{}' '{}' '{}'", python, script, o->out);
-    for (const std::string& f : o->folders) cmdline += fmt::format(" '{}'", f);
-    const int rc = std::system(cmdline.c_str());
+    std::vector<std::string> args{o->out};
+    args.insert(args.end(), o->folders.begin(), o->folders.end());
+    const int rc = run_python_script("compare.py", args);
     if (rc != 0) throw std::runtime_error("compare.py failed (it needs python3 with matplotlib: scripts/install-deps --plots)");
     return 0;
   };

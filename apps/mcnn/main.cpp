@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const auto replay = mcnn::apps::add_replay_command(app);
   const auto run = mcnn::apps::add_run_command(app);
   const auto compare = mcnn::apps::add_compare_command(app);
+  const auto reproduce = mcnn::apps::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "replay") return replay();
       if (sub->get_name() == "run") return run();
       if (sub->get_name() == "compare") return compare();
+      if (sub->get_name() == "reproduce") return reproduce();
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "mcnn: error: {}\n", e.what());

@@ -1,25 +1,21 @@
 #include "commands.hpp"
+#include "progress.hpp"
+#include "shared_files.hpp"
 
 #include "mcnn/experiments/experiment_config.hpp"
 #include "mcnn/experiments/runner.hpp"
 
 #include <fmt/format.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <unistd.h>
 
 namespace mcnn::apps {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_interrupt(int) { g_stop.store(true); }
 
 struct RunCommandOptions {
   std::string experiment, out;
@@ -28,43 +24,18 @@ struct RunCommandOptions {
   bool no_report = false;
 };
 
-/// Runs scripts/report.py on `dir` (from the source tree or the installed share folder), if Python
-/// with matplotlib is there; returns whether the report was written.
-bool write_report(const std::string& dir) {
-  std::string script;
-  for (const std::string& candidate : {std::string(MCNN_SOURCE_SCRIPTS "/report.py"), std::string(MCNN_INSTALLED_SCRIPTS "/report.py")}) {
-    if (std::filesystem::exists(candidate)) {
-      script = candidate;
-      break;
-    }
-  }
-  if (script.empty()) return false;
-  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = fmt::format("'{}' '{}' '{}'", python, script, dir);
-  return std::system(cmd.c_str()) == 0;
-}
-
 int run(const RunCommandOptions& o) {
   const experiments::ExperimentConfig x = experiments::load_experiment(o.experiment);
   experiments::RunOptions ro;
   ro.repetitions = o.reps;
   ro.jobs = o.jobs;
   if (o.seed >= 0) ro.seed = static_cast<std::uint64_t>(o.seed);
-  ro.stop = &g_stop;
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  ro.progress = [tty](int done, int total) {
-    if (tty) {
-      const int width = 30, filled = width * done / total;
-      fmt::print(stderr, "\r[{}{}] {}/{} repetitions", std::string(static_cast<std::size_t>(filled), '#'),
-                 std::string(static_cast<std::size_t>(width - filled), ' '), done, total);
-      if (done == total) fmt::print(stderr, "\n");
-    } else {
-      fmt::print(stderr, "repetition {}/{} done\n", done, total);
-    }
-  };
-  std::signal(SIGINT, on_interrupt);
-  const experiments::ExperimentResult r = experiments::run_experiment(x, o.out, ro);
-  std::signal(SIGINT, SIG_DFL);
+  ro.stop = &InterruptScope::flag();
+  ro.progress = progress_printer();
+  const experiments::ExperimentResult r = [&] {
+    const InterruptScope interrupt;
+    return experiments::run_experiment(x, o.out, ro);
+  }();
   int completed = 0;
   for (const auto& rep : r.repetitions) {
     completed += rep.completed;
@@ -74,7 +45,7 @@ int run(const RunCommandOptions& o) {
              x.name, completed, r.repetitions.size(), r.wall_s, r.jobs, r.realtime_factor, o.out);
   if (r.interrupted) fmt::print("interrupted: the summary and the files of the finished repetitions are complete\n");
   if (!o.no_report && completed > 0) {
-    if (write_report(o.out)) {
+    if (run_python_script("report.py", {o.out}) == 0) {
       fmt::print("report: {}/report.html\n", o.out);
     } else {
       fmt::print("no report: scripts/report.py needs python3 with matplotlib (scripts/install-deps --plots)\n");

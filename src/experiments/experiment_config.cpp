@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -42,7 +43,8 @@ struct PlantSpec {
 
 PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
   plants::MujocoPlantParameters m;
-  for_each_key(rd, node, "plant", {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start", "logged_bodies"},
+  for_each_key(rd, node, "plant", {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start", "logged_bodies",
+                                    "initial_spread", "dropped_body"},
                [&](const std::string& k, const YAML::Node& v) {
                  const std::string key = "plant." + k;
                  if (k == "model") {
@@ -56,10 +58,21 @@ PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const
                    if (!v.IsSequence()) rd.fail(v, key, "expected a list of {joint, position, kp, kd, start}");
                    for (const auto& item : v) {
                      plants::MujocoPlantParameters::HeldJoint h;
-                     for_each_key(rd, item, key, {"joint", "position", "kp", "kd", "start"}, [&](const std::string& hk, const YAML::Node& hv) {
-                       if (hk == "joint") h.joint = rd.scalar<std::string>(hv, key + ".joint", "a joint name");
-                       else (hk == "position" ? h.position : hk == "kp" ? h.kp : hk == "kd" ? h.kd : h.start) = rd.number(hv, key + "." + hk);
-                     });
+                     for_each_key(rd, item, key, {"joint", "position", "kp", "kd", "start", "initial", "effort", "release"},
+                                  [&](const std::string& hk, const YAML::Node& hv) {
+                                    if (hk == "joint") {
+                                      h.joint = rd.scalar<std::string>(hv, key + ".joint", "a joint name");
+                                      return;
+                                    }
+                                    double& field = hk == "position" ? h.position
+                                                    : hk == "kp"     ? h.kp
+                                                    : hk == "kd"     ? h.kd
+                                                    : hk == "start"  ? h.start
+                                                    : hk == "initial" ? h.initial
+                                                    : hk == "effort"  ? h.effort
+                                                                      : h.release;
+                                    field = rd.number(hv, key + "." + hk);
+                                  });
                      m.held.push_back(h);
                    }
                  } else if (k == "integrator") {
@@ -68,6 +81,26 @@ PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const
                    m.timestep = rd.number(v, key);
                  } else if (k == "torque_start") {
                    m.torque_start = rd.number(v, key);
+                 } else if (k == "initial_spread") {
+                   m.initial_spread = rd.number(v, key);
+                 } else if (k == "dropped_body") {
+                   plants::MujocoPlantParameters::DroppedBody d;
+                   for_each_key(rd, v, key, {"body", "site", "first_drop", "height", "spread", "speed", "fall_below"},
+                                [&](const std::string& dk, const YAML::Node& dv) {
+                                  const std::string dkey = key + "." + dk;
+                                  if (dk == "body" || dk == "site") {
+                                    (dk == "body" ? d.body : d.site) = rd.scalar<std::string>(dv, dkey, "a name");
+                                    return;
+                                  }
+                                  double& field = dk == "first_drop" ? d.first_drop
+                                                  : dk == "height"   ? d.height
+                                                  : dk == "spread"   ? d.spread
+                                                  : dk == "speed"    ? d.speed
+                                                                     : d.fall_below;
+                                  field = rd.number(dv, dkey);
+                                });
+                   if (d.body.empty() || d.site.empty()) rd.fail(v, key, "needs 'body' (with a free joint) and 'site' (where it is dropped)");
+                   m.dropped = d;
                  }
                });
   if (m.model_path.empty()) rd.fail(node, "plant.model", "missing: a mujoco plant needs 'model' (an MJCF file)");
@@ -359,25 +392,93 @@ std::function<plants::TorqueDisturbance()> parse_disturbance(const YamlReader& r
 
 }  // namespace
 
-ExperimentConfig load_experiment(const std::string& path) {
-  YAML::Node root;
-  std::string text;
-  {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+YAML::Node parse_text(const std::string& text, const std::string& path) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(fmt::format("{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.msg));
   }
+}
+
+/// `over` merged into a deep copy of `base`: maps merge key by key, anything else replaces.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+/// The document of `path` with its `extends:` files (one name or a list, merged in order, then the
+/// file's own keys over them; paths relative to the extending file) resolved recursively. `chain`
+/// collects the files read, for messages; a file that extends itself through others is an error.
+YAML::Node resolve_extends(const std::string& path, std::vector<std::string> ancestors, std::vector<std::string>& chain) {
+  const std::string canonical = std::filesystem::weakly_canonical(path).string();
+  if (std::find(ancestors.begin(), ancestors.end(), canonical) != ancestors.end()) {
+    throw std::invalid_argument(fmt::format("{}: 'extends' forms a cycle ({} -> {})", path, fmt::join(ancestors, " -> "), canonical));
+  }
+  ancestors.push_back(canonical);
+  if (std::find(chain.begin(), chain.end(), path) == chain.end()) chain.push_back(path);
+  YAML::Node doc = parse_text(read_text(path), path);
+  // File names inside an extended file are relative to that file: make them absolute before merging.
+  for (const auto& [section, key] : {std::pair{"plant", "model"}, std::pair{"reference", "file"}}) {
+    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar()) continue;
+    const std::filesystem::path file = doc[section][key].as<std::string>();
+    if (file.is_relative()) doc[section][key] = std::filesystem::absolute(std::filesystem::path(path).parent_path() / file).lexically_normal().string();
+  }
+  const YAML::Node base_name = doc.IsMap() ? doc["extends"] : YAML::Node();
+  if (!base_name) return doc;
   const YamlReader rd(path);
+  std::vector<YAML::Node> names;
+  if (base_name.IsSequence()) {
+    for (const auto& item : base_name) names.push_back(item);
+  } else {
+    names.push_back(base_name);
+  }
+  YAML::Node base;
+  for (const YAML::Node& name : names) {
+    const std::string file = rd.scalar<std::string>(name, "extends", "a file name or a list of file names");
+    const auto base_path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(path).parent_path() / file;
+    if (!std::filesystem::exists(base_path)) rd.fail(name, "extends", fmt::format("file not found: {}", base_path.string()));
+    const YAML::Node next = resolve_extends(base_path.lexically_normal().string(), ancestors, chain);
+    base = base ? merged(base, next) : next;
+  }
+  YAML::Node own = YAML::Clone(doc);
+  own.remove("extends");
+  return merged(base, own);
+}
+
+}  // namespace
+
+ExperimentConfig load_experiment(const std::string& path) {
+  const std::string text = read_text(path);
+  YAML::Node root = parse_text(text, path);
+  std::string where = path;
+  std::string resolved = text;
+  if (root.IsMap() && root["extends"]) {
+    std::vector<std::string> chain;
+    root = resolve_extends(path, {}, chain);
+    where = fmt::format("{} (extending {})", path, fmt::join(chain.begin() + 1, chain.end(), ", "));
+    YAML::Emitter emitter;
+    emitter << root;
+    resolved = std::string("# ") + where + " resolved\n" + emitter.c_str() + "\n";
+  }
+  const YamlReader rd(where);
   ExperimentConfig x;
   x.source = path;
-  x.resolved_yaml = text;
+  x.resolved_yaml = resolved;
   for (const char* required : {"plant", "reference", "controller"}) {
     if (!root[required]) rd.fail(root, required, "missing required key");
   }

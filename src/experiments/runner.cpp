@@ -28,7 +28,7 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-void header(std::string& out, int N, const control::CerebellarController& c) {
+void header(std::string& out, int N, const control::CerebellarController& c, const std::vector<std::string>& plant_signals) {
   out += "time";
   for (int n = 1; n <= N; ++n) {
     for (const char* s : {"q", "qdot", "q_r", "qdot_r", "eps", "e_fb", "tau_fb", "dtau_c", "dqdot_c", "tau_tot"}) out += fmt::format(",{}_{}", s, n);
@@ -42,10 +42,11 @@ void header(std::string& out, int N, const control::CerebellarController& c) {
       for (const char* s : {"dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "rfs"}) out += fmt::format(",{}_{}_{}", prefix, s, n);
     }
   }
+  for (const std::string& name : plant_signals) out += "," + name;
   out += '\n';
 }
 
-void row(std::string& out, double t, const plants::Plant& plant, const control::CerebellarController& c) {
+void row(std::string& out, double t, const plants::Plant& plant, const control::CerebellarController& c, const Eigen::VectorXd& plant_signals) {
   const control::ControllerSignals& s = c.signals();
   out += fmt::format("{:.4f}", t);
   for (int n = 0; n < plant.joints(); ++n) {
@@ -62,6 +63,7 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
       out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{}", cs.dcn_pc[n], cs.dcn_mf[n], cs.dcn_io[n], cs.x_dcn[n], cs.receptive_fields[n]);
     }
   }
+  for (const double v : plant_signals) out += fmt::format(",{:.7g}", v);
   out += '\n';
 }
 
@@ -72,6 +74,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   r.seed = seed;
   const auto t_start = Clock::now();
   const int N = x.joints;
+  const bool write_csv = o.write_csv && (o.csv_repetitions < 0 || index < o.csv_repetitions);
   auto plant = x.make_plant();
   plant->reset(mix(seed));
   plants::SensorModel sensors(N, x.sensors);
@@ -82,7 +85,9 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   r.mae.assign(static_cast<std::size_t>(N), std::vector<double>(static_cast<std::size_t>(periods), 0.0));
   std::vector<int> counts(static_cast<std::size_t>(periods), 0);
   std::string csv;
-  if (o.write_csv) header(csv, N, controller);
+  const std::vector<std::string> signal_names = plant->signal_names();
+  Eigen::VectorXd plant_signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(signal_names.size()));
+  if (write_csv) header(csv, N, controller, signal_names);
   Eigen::VectorXd tau(N), command(N);
   const long ticks = std::lround(x.duration / x.dt);
   bool stopped = false;
@@ -101,9 +106,15 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
       break;
     }
     const int p = std::min(periods - 1, static_cast<int>(std::floor(t / x.period + 1e-9)));
-    for (int n = 0; n < N; ++n) r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(controller.signals().epsilon[n]);
+    // The true position error (the plant's state, not the sensed one: noise and delay excluded).
+    for (int n = 0; n < N; ++n) {
+      r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(controller.signals().q_r[n] - plant->q()[n]);
+    }
     ++counts[static_cast<std::size_t>(p)];
-    if (o.write_csv) row(csv, t, *plant, controller);
+    if (write_csv) {
+      plant->signals(plant_signals);
+      row(csv, t, *plant, controller, plant_signals);
+    }
     command = tau + disturbance.at(t);
     plant->step(command, x.dt);
     const Eigen::VectorXd& q = plant->q();
@@ -124,9 +135,11 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     if (!circuit) continue;
     for (int n = 0; n < N; ++n) fields->push_back(circuit->state().receptive_fields[n]);
   }
+  plant->signals(plant_signals);
+  for (std::size_t i = 0; i < signal_names.size(); ++i) r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
   r.completed = !stopped && !r.diverged;
   // Interrupted repetitions leave no file; diverged ones keep theirs (up to the divergence) for diagnosis.
-  if (o.write_csv && !stopped) io::write_file_atomically(fmt::format("{}/run_{}.csv", out_dir, index), csv);
+  if (write_csv && !stopped) io::write_file_atomically(fmt::format("{}/run_{}.csv", out_dir, index), csv);
   r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return r;
 }
@@ -211,7 +224,16 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   j["receptive_fields"] = fields;
   nlohmann::json reps = nlohmann::json::array();
   for (const auto& rep : r.repetitions) {
-    reps.push_back({{"index", rep.index}, {"seed", rep.seed}, {"completed", rep.completed}, {"diverged", rep.diverged}, {"message", rep.message}});
+    nlohmann::json signals = nlohmann::json::object();
+    for (const auto& [name, value] : rep.plant_signals) signals[name] = value;
+    reps.push_back({{"index", rep.index},
+                    {"seed", rep.seed},
+                    {"completed", rep.completed},
+                    {"diverged", rep.diverged},
+                    {"message", rep.message},
+                    {"wall_s", rep.wall_s},
+                    {"realtime_factor", rep.completed && rep.wall_s > 0.0 ? x.duration / rep.wall_s : 0.0},
+                    {"plant_final", signals}});
   }
   j["repetitions"] = reps;
   j["interrupted"] = r.interrupted;

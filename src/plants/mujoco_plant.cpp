@@ -51,7 +51,23 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
   }
   for (const auto& h : p.held) {
     const int id = joint(h.joint);
-    held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start});
+    if (!(h.effort > 0.0)) fail(fmt::format("held joint '{}': effort must be > 0 (got {})", h.joint, h.effort));
+    held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start, h.initial, h.effort, h.release});
+  }
+  if (!(p.initial_spread >= 0.0)) fail(fmt::format("initial_spread must be >= 0 (got {})", p.initial_spread));
+  if (p.dropped) {
+    const auto& d = *p.dropped;
+    drop_body_ = mj_name2id(model_, mjOBJ_BODY, d.body.c_str());
+    if (drop_body_ < 0) fail(fmt::format("dropped body: no body named '{}'", d.body));
+    const int jnt = model_->body_jntadr[drop_body_];
+    if (jnt < 0 || model_->jnt_type[jnt] != mjJNT_FREE) fail(fmt::format("dropped body '{}' has no free joint", d.body));
+    drop_qpos_ = model_->jnt_qposadr[jnt];
+    drop_dof_ = model_->jnt_dofadr[jnt];
+    drop_site_ = mj_name2id(model_, mjOBJ_SITE, d.site.c_str());
+    if (drop_site_ < 0) fail(fmt::format("dropped body: no site named '{}'", d.site));
+    if (!(d.height >= 0.0) || !(d.spread >= 0.0) || !(d.speed >= 0.0) || !(d.fall_below > 0.0)) {
+      fail("dropped body: height, spread and speed must be >= 0 and fall_below > 0");
+    }
   }
   for (const std::string& name : p.logged_bodies) {
     const int id = mj_name2id(model_, mjOBJ_BODY, name.c_str());
@@ -69,10 +85,41 @@ MujocoPlant::~MujocoPlant() {
   if (model_) mj_deleteModel(model_);
 }
 
-void MujocoPlant::reset(std::uint64_t /*seed*/) {
+void MujocoPlant::reset(std::uint64_t seed) {
   mj_resetData(model_, data_);
+  rng_.seed(seed);
+  drops_ = 0;
+  if (p_.initial_spread > 0.0) {
+    std::uniform_real_distribution<double> u(-p_.initial_spread, p_.initial_spread);
+    for (const int adr : qpos_adr_) data_->qpos[adr] += u(rng_);
+  }
   mj_forward(model_, data_);
   read_state();
+}
+
+void MujocoPlant::drop_body() noexcept {
+  const auto& d = *p_.dropped;
+  std::uniform_real_distribution<double> offset(-d.spread, d.spread), speed(-d.speed, d.speed);
+  const double* site = data_->site_xpos + 3 * drop_site_;
+  double* qpos = data_->qpos + drop_qpos_;
+  qpos[0] = site[0] + offset(rng_);
+  qpos[1] = site[1] + offset(rng_);
+  qpos[2] = site[2] + d.height;
+  qpos[3] = 1.0;
+  qpos[4] = qpos[5] = qpos[6] = 0.0;
+  double* qvel = data_->qvel + drop_dof_;
+  qvel[0] = speed(rng_);
+  qvel[1] = speed(rng_);
+  for (int k = 2; k < 6; ++k) qvel[k] = 0.0;
+  ++drops_;
+  mj_forward(model_, data_);
+}
+
+Eigen::Vector3d MujocoPlant::dropped_body_in_site() const noexcept {
+  if (drop_body_ < 0) return Eigen::Vector3d::Zero();
+  const Eigen::Map<const Eigen::Vector3d> body(data_->xpos + 3 * drop_body_), site(data_->site_xpos + 3 * drop_site_);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(data_->site_xmat + 9 * drop_site_);
+  return rotation.transpose() * (body - site);
 }
 
 void MujocoPlant::read_state() noexcept {
@@ -92,10 +139,19 @@ void MujocoPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dura
       data_->qfrc_applied[dof_adr_[static_cast<std::size_t>(n)]] = u;
     }
     for (const Held& h : held_) {
+      if (data_->time >= h.release) continue;  // released: the controller's torque (or nothing) acts alone
+      const bool started = data_->time >= h.start;
+      const double target = started ? h.position : h.initial;
       data_->qfrc_applied[h.dof] =
-          data_->time >= h.start ? h.kp * (h.position - data_->qpos[h.qpos]) - h.kd * data_->qvel[h.dof] : 0.0;
+          std::isnan(target) ? 0.0 : std::clamp(h.kp * (target - data_->qpos[h.qpos]) - h.kd * data_->qvel[h.dof], -h.effort, h.effort);
     }
     mj_step(model_, data_);
+  }
+  if (p_.dropped) {
+    const auto& d = *p_.dropped;
+    const bool due = d.first_drop >= 0.0 && data_->time >= d.first_drop - 1e-9;
+    const bool fell = data_->xpos[3 * drop_body_ + 2] < data_->site_xpos[3 * drop_site_ + 2] - d.fall_below;
+    if (due && (drops_ == 0 || fell)) drop_body();
   }
   read_state();
 }
@@ -108,12 +164,21 @@ std::vector<std::string> MujocoPlant::signal_names() const {
   for (const std::string& b : p_.logged_bodies) {
     for (const char* axis : {"x", "y", "z"}) names.push_back(fmt::format("{}_{}", b, axis));
   }
+  if (p_.dropped) {
+    for (const char* axis : {"x", "y", "z"}) names.push_back(fmt::format("{}_in_{}_{}", p_.dropped->body, p_.dropped->site, axis));
+    names.push_back(p_.dropped->body + "_drops");
+  }
   return names;
 }
 
 void MujocoPlant::signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     for (int k = 0; k < 3; ++k) values[static_cast<Eigen::Index>(3 * i) + k] = data_->xpos[3 * bodies_[i] + k];
+  }
+  if (p_.dropped) {
+    const auto base = static_cast<Eigen::Index>(3 * bodies_.size());
+    values.segment<3>(base) = dropped_body_in_site();
+    values[base + 3] = drops_;
   }
 }
 

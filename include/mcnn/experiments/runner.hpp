@@ -15,6 +15,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mcnn::experiments {
@@ -24,6 +25,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;     ///< overrides the file's seed
   int jobs = 0;                          ///< threads; 0: all cores
   bool write_csv = true;                 ///< run_<i>.csv per repetition
+  int csv_repetitions = -1;              ///< write the CSV of the first this many repetitions only; −1: all
   std::function<void(int done, int total)> progress;  ///< called (from worker threads, serialised) after each repetition
   const std::atomic<bool>* stop = nullptr;            ///< set to true to stop: unfinished repetitions are dropped
 };
@@ -36,6 +38,7 @@ struct RepetitionResult {
   std::string message;     ///< why it stopped early
   std::vector<std::vector<double>> mae;  ///< joint → period → MAE of |ε| [rad]
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
+  std::vector<std::pair<std::string, double>> plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)
   double wall_s = 0.0;
 };
 
@@ -53,7 +56,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const std::strin
 
 /// summary.json: periods, mae (joint → period → list over completed repetitions), mae_mean, mae_std,
 /// mae_ci95 (joint → period), receptive_fields, wall_s, realtime_factor, repetitions (per repetition:
-/// seed, completed, diverged, message), interrupted, config (the experiment file as given, and every
+/// seed, completed, diverged, message, wall_s, realtime_factor = simulated / wall seconds, plant_final =
+/// the plant's extra signals at the end, e.g. ball drops), interrupted, config (the experiment file as given, and every
 /// circuit fully resolved).
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result);
 

@@ -3,11 +3,16 @@
 /// A plant simulated by MuJoCo (Debian's libmujoco-dev 2.2.2): any MJCF model, with named hinge or
 /// slide joints mapped to the controller's joints and torque-controlled (generalised force added to
 /// the joint, clamped to its effort limit, held for the control period), other joints held at a
-/// position by a stiff PD, and the physics timestep and integrator from the configuration.
+/// position by a stiff PD, the physics timestep and integrator from the configuration, seeded
+/// perturbations of the initial state, and a free body (a ball) dropped onto a target at a given time
+/// and again whenever it falls off.
 
 #include "mcnn/plants/plant.hpp"
 
+#include <limits>
 #include <memory>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -20,19 +25,42 @@ struct MujocoPlantParameters {
   std::string model_path;           ///< MJCF file
   std::vector<std::string> joints;  ///< controlled joints, in the controller's order
   Eigen::VectorXd effort_limit;     ///< |τ_n| ≤ limit_n [N·m]; empty = no limit
-  /// Joints held at a target position by τ = kp (q* − q) − kd q̇ from `start` seconds on (before: free).
+  /// Joints held by the PD τ = clamp(kp (q* − q) − kd q̇, ±effort) with q* = `position` from `start`
+  /// seconds on; before `start` q* = `initial`, or the joint is free when `initial` is NaN. From
+  /// `release` seconds on the PD is off (e.g. a controlled joint held in position mode until its
+  /// torque control starts, as a real robot switches control modes).
   struct HeldJoint {
     std::string joint;
     double position = 0.0;
     double kp = 100.0;
     double kd = 10.0;
     double start = 0.0;
+    double initial = std::numeric_limits<double>::quiet_NaN();
+    double effort = std::numeric_limits<double>::infinity();  ///< |τ| limit of the PD [N·m]
+    double release = std::numeric_limits<double>::infinity();  ///< PD off from this time [s]
   };
   std::vector<HeldJoint> held;
   double timestep = 0.0;       ///< physics step [s]; 0 = the model's
   std::string integrator;      ///< "euler", "rk4", "implicit"; empty = the model's
   double torque_start = 0.0;   ///< controlled joints receive the commanded torque from this time on (0 before)
   std::vector<std::string> logged_bodies;  ///< bodies whose world position is logged as ground truth
+  /// At reset each controlled joint starts at its model position plus U(−s, s) [rad or m], seeded.
+  double initial_spread = 0.0;
+  /// A body with a free joint (e.g. a ball) that waits where the model puts it, is dropped onto a
+  /// site at `first_drop` seconds and dropped again whenever it falls `fall_below` metres below the
+  /// site. Each drop puts its centre `height` above the site (world z) at a seeded horizontal offset
+  /// U(−spread, spread) in world x and y, with a seeded horizontal velocity U(−speed, speed), at rest
+  /// otherwise. Checked once per control period.
+  struct DroppedBody {
+    std::string body;
+    std::string site;
+    double first_drop = 5.0;  ///< s; negative = never dropped
+    double height = 0.05;
+    double spread = 0.05;
+    double speed = 0.05;
+    double fall_below = 0.1;
+  };
+  std::optional<DroppedBody> dropped;
 };
 
 class MujocoPlant final : public Plant {
@@ -56,22 +84,30 @@ class MujocoPlant final : public Plant {
 
   /// The physics step in use [s].
   double timestep() const noexcept;
+  /// How often the dropped body was dropped since reset (the first drop included); 0 without one.
+  int drops() const noexcept { return drops_; }
+  /// The dropped body's centre in the frame of its target site [m] (zero without one).
+  Eigen::Vector3d dropped_body_in_site() const noexcept;
   /// Raw access for advanced users (e.g. rendering); valid while the plant lives.
   const mjModel_* model() const noexcept { return model_; }
   const mjData_* data() const noexcept { return data_; }
 
  private:
   void read_state() noexcept;
+  void drop_body() noexcept;
   MujocoPlantParameters p_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
   std::vector<int> qpos_adr_, dof_adr_;
   struct Held {
     int qpos, dof;
-    double position, kp, kd, start;
+    double position, kp, kd, start, initial, effort, release;
   };
   std::vector<Held> held_;
   std::vector<int> bodies_;
+  int drop_qpos_ = -1, drop_dof_ = -1, drop_body_ = -1, drop_site_ = -1;
+  int drops_ = 0;
+  std::mt19937_64 rng_;
   Eigen::VectorXd q_, qdot_;
 };
 

@@ -1,0 +1,133 @@
+#include "commands.hpp"
+#include "progress.hpp"
+#include "shared_files.hpp"
+
+#include "mcnn/experiments/experiment_config.hpp"
+#include "mcnn/experiments/runner.hpp"
+#include "mcnn/io/atomic_file.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mcnn::apps {
+
+namespace {
+
+struct ReproduceOptions {
+  std::string appendix;  // appendix-b | appendix-c
+  std::string out = "out/reproduce";
+  std::string preset = "quarter_ranges";
+  int reps = 0, jobs = 0, csv = 1;
+  bool studies = false, no_report = false;
+};
+
+/// One experiment of a reproduction: a shipped variant file plus optional overrides (YAML text).
+struct Experiment {
+  std::string name, variant, overrides;
+};
+
+std::vector<Experiment> appendix_b() {
+  std::vector<Experiment> list;
+  for (const char* e : {"I", "II", "III", "IV"}) list.push_back({fmt::format("exp{}", e), fmt::format("icub/appendix_b/exp{}.yaml", e), ""});
+  return list;
+}
+
+std::vector<Experiment> appendix_c(bool studies) {
+  std::vector<Experiment> list;
+  for (const char* a : {"I", "II", "III", "IV"}) {
+    for (const char* c : {"A", "B"}) {
+      list.push_back({fmt::format("arch{}_case{}", a, c), fmt::format("icub/appendix_c/arch{}_case{}.yaml", a, c), ""});
+    }
+  }
+  if (!studies) return list;
+  // Ablation of the tandem scheme: one DCN input off in both circuits.
+  for (const char* input : {"pc", "mf", "io"}) {
+    list.push_back({fmt::format("archIV_caseA_no_{}", input), "icub/appendix_c/archIV_caseA.yaml",
+                    fmt::format("controller: {{inverse: {{{0}_on: false}}, forward: {{{0}_on: false}}}}\n", input)});
+  }
+  // Receptive-field counts against Table C.2: the mossy fibres scaled before the granular layer
+  // (LWPR norm_in: inverse inputs q̇_r, q̇ divided by 0.1 rad/s; forward inputs q̇_r, τ by 0.03).
+  // And the per-joint, per-channel plasticity of the thesis's Table C.1 instead of SPEC §5.4's.
+  for (const char* a : {"II", "III", "IV"}) {
+    for (const char* c : {"A", "B"}) {
+      const std::string variant = fmt::format("icub/appendix_c/arch{}_case{}.yaml", a, c);
+      list.push_back({fmt::format("arch{}_case{}_scaled", a, c), variant,
+                      "controller: {inverse: {lwpr: {norm_in: 0.1}}, forward: {lwpr: {norm_in: 0.03}}}\n"});
+      list.push_back({fmt::format("arch{}_case{}_table_c1", a, c), variant,
+                      "controller: {inverse: {preset: table_c1_inverse}, forward: {preset: table_c1_forward}}\n"});
+    }
+  }
+  return list;
+}
+
+int reproduce(const ReproduceOptions& o) {
+  if (o.appendix != "appendix-b" && o.appendix != "appendix-c") {
+    throw std::invalid_argument(fmt::format("reproduce: expected appendix-b or appendix-c (got '{}')", o.appendix));
+  }
+  const std::string preset = find_example(fmt::format("icub/presets/{}.yaml", o.preset));
+  if (preset.empty()) throw std::invalid_argument(fmt::format("reproduce: no preset '{}' (expected quarter_ranges or thesis_ranges)", o.preset));
+  const std::vector<Experiment> list = o.appendix == "appendix-b" ? appendix_b() : appendix_c(o.studies);
+  std::filesystem::create_directories(o.out);
+  const InterruptScope interrupt;
+  double wall = 0.0;
+  for (const Experiment& e : list) {
+    const std::string variant = find_example(e.variant);
+    if (variant.empty()) throw std::runtime_error(fmt::format("reproduce: shipped experiment file examples/{} not found", e.variant));
+    // Each folder records exactly what ran: the variant, the preset over it, the study's overrides.
+    const std::string dir = o.out + "/" + e.name;
+    std::filesystem::create_directories(dir);
+    const std::string file = dir + "/experiment.yaml";
+    io::write_file_atomically(file, fmt::format("# written by `mcnn reproduce {}`\nextends: ['{}', '{}']\nname: {}\n{}", o.appendix,
+                                                std::filesystem::absolute(variant).lexically_normal().string(),
+                                                std::filesystem::absolute(preset).lexically_normal().string(), e.name, e.overrides));
+    const experiments::ExperimentConfig x = experiments::load_experiment(file);
+    experiments::RunOptions ro;
+    ro.repetitions = o.reps;
+    ro.jobs = o.jobs;
+    ro.csv_repetitions = o.csv;
+    ro.stop = &InterruptScope::flag();
+    ro.progress = progress_printer(e.name);
+    const experiments::ExperimentResult r = experiments::run_experiment(x, dir, ro);
+    wall += r.wall_s;
+    fmt::print("{}: {} repetitions in {:.1f} s ({:.0f}x real time per thread)\n", e.name, r.repetitions.size(), r.wall_s, r.realtime_factor);
+    if (r.interrupted) {
+      fmt::print("interrupted: {} and the experiments before it are complete\n", dir);
+      return 130;
+    }
+  }
+  fmt::print("{} experiments in {:.1f} s of wall time; results in {}\n", list.size(), wall, o.out);
+  if (o.no_report) return 0;
+  if (run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset}) == 0) {
+    fmt::print("report: {}/report/report.md\n", o.out);
+  } else {
+    fmt::print("no report: scripts/reproduction_report.py needs python3 with matplotlib (scripts/install-deps --plots)\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_reproduce_command(CLI::App& app) {
+  auto o = std::make_shared<ReproduceOptions>();
+  CLI::App* cmd = app.add_subcommand("reproduce", "Run the thesis's experiments on the MuJoCo iCub task and write a reproduction report");
+  cmd->add_option("appendix", o->appendix, "appendix-b (experiments I-IV, architecture II) or appendix-c (architectures I-IV x cases A, B)")
+      ->required();
+  cmd->add_option("--out", o->out, "Output folder: one result folder per experiment, and report/")->capture_default_str();
+  cmd->add_option("--reps", o->reps, "Repetitions per experiment (default: as in the files, 20)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--preset", o->preset, "Circuit setting: quarter_ranges (headline) or thesis_ranges")->capture_default_str();
+  cmd->add_option("--csv", o->csv, "Write the per-tick CSV of the first this many repetitions of each experiment")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--studies", o->studies,
+                "appendix-c: also the ablation of IV (PC, MF, IO off), the input scaling of Table C.2 and the plasticity of Table C.1");
+  cmd->add_flag("--no-report", o->no_report, "Do not write the report");
+  return [o] { return reproduce(*o); };
+}
+
+}  // namespace mcnn::apps
