@@ -22,11 +22,12 @@ add_executable(mcnn_unit_tests
   plants/plants_test.cpp
   plants/sensing_and_disturbance_test.cpp
   plants/mujoco_plant_test.cpp
+  plants/icub_model_test.cpp
   experiments/experiment_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mujoco::mujoco mcnn_warnings)
-target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            MCNN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -83,6 +84,14 @@ if(TARGET mcnn_cli)
                                     --out ${CMAKE_CURRENT_BINARY_DIR}/compare_out)
   set_tests_properties(cli.compare PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*compare.html" DEPENDS cli.run)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_experiment.yaml "plant: {type: robot}\nreference: {type: sinusoid}\ncontroller: {}\n")
+  # The whole Appendix-C pipeline, one repetition each: shipped files, MuJoCo iCub task, report.
+  add_test(NAME cli.reproduce_appendix_c COMMAND mcnn_cli reproduce appendix-c --reps 1 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_out)
+  set_tests_properties(cli.reproduce_appendix_c PROPERTIES TIMEOUT 900
+    PASS_REGULAR_EXPRESSION "archIV_caseB: 1 repetitions.*8 experiments in .*report: .*reproduce_out/report/report.md")
+  add_test(NAME cli.reproduce_rejects_unknown_appendix COMMAND mcnn_cli reproduce appendix-d --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.reproduce_rejects_unknown_appendix PROPERTIES PASS_REGULAR_EXPRESSION "expected appendix-b or appendix-c \\(got 'appendix-d'\\)")
+  add_test(NAME cli.reproduce_rejects_unknown_preset COMMAND mcnn_cli reproduce appendix-b --preset narrow --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.reproduce_rejects_unknown_preset PROPERTIES PASS_REGULAR_EXPRESSION "no preset 'narrow'")
   add_test(NAME cli.run_rejects_bad_plant COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/bad_experiment.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.run_rejects_bad_plant PROPERTIES PASS_REGULAR_EXPRESSION "bad_experiment.yaml:1: key 'plant.type': expected two_link_arm, pendulum, joint_chain or mujoco \\(got robot\\)")
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)

@@ -73,6 +73,66 @@ TEST(ExperimentConfig, ShippedExamplesLoad) {
   EXPECT_EQ(load_experiment(kExamples + "chain3_IV.yaml").joints, 3);
 }
 
+TEST(ExperimentConfig, ShippedIcubFilesLoadWithTheirVariantsAndPresets) {
+  // Appendix C: architecture from the variant, the case-B noise, the preset's per-joint ranges.
+  for (const char* a : {"I", "II", "III", "IV"}) {
+    for (const char* c : {"A", "B"}) {
+      const ExperimentConfig x = load_experiment(kExamples + "icub/appendix_c/arch" + a + "_case" + c + ".yaml");
+      EXPECT_EQ(x.joints, 3);
+      EXPECT_EQ(x.repetitions, 20);
+      EXPECT_EQ(x.duration, 80.0);
+      EXPECT_EQ(control::to_string(x.controller.architecture), a);
+      EXPECT_EQ(x.sensors.noise == plants::NoiseKind::uniform, std::string(c) == "B");
+      EXPECT_EQ(x.controller.learn_start, 20.0);
+      EXPECT_EQ(x.controller.correct_start, 28.0);
+      EXPECT_EQ(x.controller.inverse_circuit.at(1, 0).range_io.hi, 0.075);   // quarter ranges, yaw position
+      EXPECT_EQ(x.controller.forward_circuit.joint[2].output_gain, 0.1);
+      EXPECT_EQ(x.controller.forward_circuit.lwpr.w_prune, 0.98);
+    }
+  }
+  // Appendix B: 180 s, cerebellum from 40 s, the ball only in III and IV.
+  for (const char* e : {"I", "II", "III", "IV"}) {
+    const ExperimentConfig x = load_experiment(kExamples + "icub/appendix_b/exp" + e + ".yaml");
+    EXPECT_EQ(x.duration, 180.0);
+    EXPECT_EQ(x.controller.learn_start, 40.0);
+    EXPECT_EQ(control::to_string(x.controller.architecture), std::string(e) == "II" || std::string(e) == "IV" ? "II" : "I");
+  }
+  // The thesis-ranges preset over a variant: only the error ranges change.
+  const std::string both = temp("thesis_over_variant.yaml");
+  io::write_file_atomically(both, "extends: ['" + kExamples + "icub/appendix_c/archIV_caseA.yaml', '" + kExamples +
+                                      "icub/presets/thesis_ranges.yaml']\n");
+  const ExperimentConfig t = load_experiment(both);
+  EXPECT_EQ(t.controller.inverse_circuit.at(1, 0).range_io.hi, 0.3);
+  EXPECT_EQ(t.controller.forward_circuit.at(2, 1).range_io.hi, 0.1);
+  EXPECT_EQ(t.controller.inverse_circuit.joint[1].output_gain, 0.65);
+  EXPECT_EQ(control::to_string(t.controller.architecture), "IV");
+}
+
+TEST(ExperimentConfig, ExtendsMergesMapsInOrderAndReportsItsErrors) {
+  const std::string base = variant("base.yaml", 12);
+  io::write_file_atomically(temp("gain.yaml"), "controller: {inverse: {output_gain: 7}}\nrepetitions: 4\n");
+  io::write_file_atomically(temp("child.yaml"), "extends: [base.yaml, gain.yaml]\nname: child\nrepetitions: 3\ncontroller: {architecture: II}\n");
+  const ExperimentConfig x = load_experiment(temp("child.yaml"));
+  EXPECT_EQ(x.name, "child");
+  EXPECT_EQ(x.repetitions, 3);                                        // own key over both bases
+  EXPECT_EQ(x.duration, 12.0);                                        // from base.yaml
+  EXPECT_EQ(control::to_string(x.controller.architecture), "II");     // own key inside a merged map
+  EXPECT_EQ(x.controller.inverse_circuit.joint[0].output_gain, 7.0);  // gain.yaml over base.yaml
+  EXPECT_EQ(x.controller.inverse_circuit.at(0, 1).range_io.hi, 0.8);  // untouched keys of base.yaml stay
+  EXPECT_NE(x.resolved_yaml.find("child.yaml (extending"), std::string::npos);
+  // Errors: a missing base names the extending file and line; a cycle is reported; a bad key in the
+  // merged document names the files.
+  io::write_file_atomically(temp("orphan.yaml"), "name: x\nextends: nowhere.yaml\n");
+  EXPECT_NE(error_of(temp("orphan.yaml")).find("orphan.yaml:2: key 'extends': file not found"), std::string::npos) << error_of(temp("orphan.yaml"));
+  io::write_file_atomically(temp("loop_a.yaml"), "extends: loop_b.yaml\n");
+  io::write_file_atomically(temp("loop_b.yaml"), "extends: loop_a.yaml\n");
+  EXPECT_NE(error_of(temp("loop_a.yaml")).find("'extends' forms a cycle"), std::string::npos) << error_of(temp("loop_a.yaml"));
+  io::write_file_atomically(temp("typo.yaml"), "extends: base.yaml\ndurashun: 3\n");
+  const std::string typo = error_of(temp("typo.yaml"));
+  EXPECT_NE(typo.find("typo.yaml (extending "), std::string::npos) << typo;
+  EXPECT_NE(typo.find("key 'durashun': unknown key"), std::string::npos) << typo;
+}
+
 TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   const auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
   std::string e = error_of(variant("e1.yaml", 1, {{"name: arm2_IV", "name: x\nspeed: 3"}}));
@@ -133,6 +193,10 @@ TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
     j->erase("wall_s");
     j->erase("realtime_factor");
     j->erase("jobs");
+    for (auto& rep : (*j)["repetitions"]) {  // timings of each repetition
+      rep.erase("wall_s");
+      rep.erase("realtime_factor");
+    }
   }
   EXPECT_EQ(ja, jb);
   EXPECT_EQ(io::read_file(temp("det_a") + "/run_2.csv"), io::read_file(temp("det_b") + "/run_2.csv"));

@@ -33,6 +33,7 @@ const char* kModel = R"(<mujoco>
       <geom type="box" size="0.1 0.1 0.01" mass="0.5"/>
     </body>
     <body name="ball" pos="0 3 0"><freejoint/><geom type="sphere" size="0.05" mass="0.1"/></body>
+    <site name="target" pos="1 -2 1"/>
   </worldbody>
 </mujoco>)";
 
@@ -101,6 +102,60 @@ TEST(MujocoPlant, ErrorsNameTheFileTheJointAndMuJoCosMessage) {
   p = params();
   p.logged_bodies = {"table"};
   EXPECT_NE(message(p).find("no body named 'table'"), std::string::npos);
+}
+
+TEST(MujocoPlant, ADroppedBodyIsDroppedAtItsTimeAndAgainWhenItFallsWithSeededPlaces) {
+  MujocoPlantParameters p = params();
+  p.dropped = MujocoPlantParameters::DroppedBody{"ball", "target", 0.5, 0.0, 0.1, 0.0, 0.2};
+  MujocoPlant plant(p);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  for (int k = 0; k < 24; ++k) plant.step(zero, 0.02);  // 0.48 s: not yet
+  EXPECT_EQ(plant.drops(), 0);
+  plant.step(zero, 0.02);  // 0.50 s: dropped onto the site, at rest, within the spread
+  EXPECT_EQ(plant.drops(), 1);
+  const Eigen::Vector3d first = plant.dropped_body_in_site();
+  EXPECT_LE(first.head<2>().cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_NEAR(first.z(), 0.0, 1e-12);
+  // Free fall of 0.2 m takes sqrt(2 · 0.2 / 9.81) = 0.202 s, seen at the next 0.02 s check: a drop
+  // every 0.22 s, at 0.50, 0.72, 0.94, 1.16, 1.38, 1.60, 1.82 s.
+  for (int k = 0; k < 75; ++k) plant.step(zero, 0.02);  // to 2.0 s
+  EXPECT_EQ(plant.drops(), 7);
+  const std::vector<std::string> names = plant.signal_names();
+  ASSERT_EQ(names.back(), "ball_drops");
+  Eigen::VectorXd values(static_cast<Eigen::Index>(names.size()));
+  plant.signals(values);
+  EXPECT_EQ(values[values.size() - 1], 7.0);
+  // The same seed gives the same places, another seed others; reset clears the count.
+  const auto first_place = [&](std::uint64_t seed) {
+    plant.reset(seed);
+    EXPECT_EQ(plant.drops(), 0);
+    for (int k = 0; k < 25; ++k) plant.step(zero, 0.02);
+    return Eigen::Vector3d(plant.dropped_body_in_site());
+  };
+  EXPECT_EQ(first_place(3), first_place(3));
+  EXPECT_NE(first_place(3), first_place(4));
+  p.dropped->body = "link";
+  EXPECT_THROW({ MujocoPlant bad(p); }, std::invalid_argument);  // no free joint
+}
+
+TEST(MujocoPlant, InitialSpreadIsSeededAndHeldJointsFollowInitialTargetAndRelease) {
+  MujocoPlantParameters p = params();
+  p.initial_spread = 0.05;
+  p.held.push_back({"swing", 0.3, 50.0, 5.0, 1.0, 0.0, 2.0, 3.0});  // 0 until 1 s, then 0.3, clamped to 2 N·m, off at 3 s
+  MujocoPlant plant(p);
+  plant.reset(11);
+  const double start = plant.q()[0];
+  EXPECT_NE(start, 0.0);
+  EXPECT_LE(std::abs(start), 0.05);
+  plant.reset(11);
+  EXPECT_EQ(plant.q()[0], start);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  for (int k = 0; k < 50; ++k) plant.step(zero, 0.02);  // 1 s at the initial target 0 (gravity pulls nothing at 0)
+  EXPECT_NEAR(plant.q()[0], 0.0, 0.01);
+  for (int k = 0; k < 100; ++k) plant.step(zero, 0.02);  // to 3 s: at 0.3 rad, less the sag kp·Δq = m g l sin q
+  EXPECT_NEAR(plant.q()[0], 0.3, 0.06);
+  for (int k = 0; k < 100; ++k) plant.step(zero, 0.02);  // released: swings back towards hanging
+  EXPECT_LT(std::abs(plant.q()[0]), 0.25);
 }
 
 }  // namespace
