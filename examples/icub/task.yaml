@@ -18,6 +18,7 @@ plant:
   integrator: euler                                      # MuJoCo's semi-implicit Euler
   torque_start: 3                                        # wrist torque control from t = 3 s (SPEC §9)
   initial_spread: 0.02                                   # wrist start U(±0.02) rad, seeded per repetition
+  held_spread: 0.02                                      # each held joint's targets + U(±0.02) rad (≈ 1°) per repetition
   held:                                                  # shoulder and elbow: stiff PD at 0 until 2 s, then the hold pose
     - {joint: r_shoulder_pitch, position: -0.9, initial: 0, start: 2, kp: 300, kd: 10, effort: 84}
     - {joint: r_shoulder_roll, position: 0.1, initial: 0, start: 2, kp: 300, kd: 10, effort: 84}

@@ -44,7 +44,7 @@ struct PlantSpec {
 PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
   plants::MujocoPlantParameters m;
   for_each_key(rd, node, "plant", {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start", "logged_bodies",
-                                    "initial_spread", "dropped_body"},
+                                    "initial_spread", "held_spread", "dropped_body"},
                [&](const std::string& k, const YAML::Node& v) {
                  const std::string key = "plant." + k;
                  if (k == "model") {
@@ -83,6 +83,8 @@ PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const
                    m.torque_start = rd.number(v, key);
                  } else if (k == "initial_spread") {
                    m.initial_spread = rd.number(v, key);
+                 } else if (k == "held_spread") {
+                   m.held_spread = rd.number(v, key);
                  } else if (k == "dropped_body") {
                    plants::MujocoPlantParameters::DroppedBody d;
                    for_each_key(rd, v, key, {"body", "site", "first_drop", "height", "spread", "speed", "fall_below"},

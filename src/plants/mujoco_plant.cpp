@@ -55,6 +55,7 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start, h.initial, h.effort, h.release});
   }
   if (!(p.initial_spread >= 0.0)) fail(fmt::format("initial_spread must be >= 0 (got {})", p.initial_spread));
+  if (!(p.held_spread >= 0.0)) fail(fmt::format("held_spread must be >= 0 (got {})", p.held_spread));
   if (p.dropped) {
     const auto& d = *p.dropped;
     drop_body_ = mj_name2id(model_, mjOBJ_BODY, d.body.c_str());
@@ -93,6 +94,8 @@ void MujocoPlant::reset(std::uint64_t seed) {
     std::uniform_real_distribution<double> u(-p_.initial_spread, p_.initial_spread);
     for (const int adr : qpos_adr_) data_->qpos[adr] += u(rng_);
   }
+  std::uniform_real_distribution<double> hold(-p_.held_spread, p_.held_spread);
+  for (Held& h : held_) h.offset = p_.held_spread > 0.0 ? hold(rng_) : 0.0;
   mj_forward(model_, data_);
   read_state();
 }
@@ -141,7 +144,7 @@ void MujocoPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dura
     for (const Held& h : held_) {
       if (data_->time >= h.release) continue;  // released: the controller's torque (or nothing) acts alone
       const bool started = data_->time >= h.start;
-      const double target = started ? h.position : h.initial;
+      const double target = (started ? h.position : h.initial) + h.offset;
       data_->qfrc_applied[h.dof] =
           std::isnan(target) ? 0.0 : std::clamp(h.kp * (target - data_->qpos[h.qpos]) - h.kd * data_->qvel[h.dof], -h.effort, h.effort);
     }

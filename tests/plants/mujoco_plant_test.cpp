@@ -156,6 +156,19 @@ TEST(MujocoPlant, InitialSpreadIsSeededAndHeldJointsFollowInitialTargetAndReleas
   EXPECT_NEAR(plant.q()[0], 0.3, 0.06);
   for (int k = 0; k < 100; ++k) plant.step(zero, 0.02);  // released: swings back towards hanging
   EXPECT_LT(std::abs(plant.q()[0]), 0.25);
+  // held_spread moves the held targets per repetition: the settled pose at 2 s differs between seeds
+  // by the difference of the two draws (within U(±0.04)), and repeats for the same seed.
+  p.held_spread = 0.04;
+  MujocoPlant spread(p);
+  const auto settled = [&](std::uint64_t seed) {
+    spread.reset(seed);
+    for (int k = 0; k < 100; ++k) spread.step(zero, 0.02);
+    return spread.q()[0];
+  };
+  const double a = settled(1), b = settled(2);
+  EXPECT_EQ(settled(1), a);
+  EXPECT_GT(std::abs(a - b), 1e-4);
+  EXPECT_LT(std::abs(a - b), 0.08 + 0.01);
 }
 
 }  // namespace

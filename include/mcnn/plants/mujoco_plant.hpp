@@ -46,6 +46,9 @@ struct MujocoPlantParameters {
   std::vector<std::string> logged_bodies;  ///< bodies whose world position is logged as ground truth
   /// At reset each controlled joint starts at its model position plus U(−s, s) [rad or m], seeded.
   double initial_spread = 0.0;
+  /// At reset each held joint's targets (`initial` and `position`) move by one draw of U(−s, s),
+  /// seeded: the pose the robot holds differs slightly between repetitions.
+  double held_spread = 0.0;
   /// A body with a free joint (e.g. a ball) that waits where the model puts it, is dropped onto a
   /// site at `first_drop` seconds and dropped again whenever it falls `fall_below` metres below the
   /// site. Each drop puts its centre `height` above the site (world z) at a seeded horizontal offset
@@ -102,6 +105,7 @@ class MujocoPlant final : public Plant {
   struct Held {
     int qpos, dof;
     double position, kp, kd, start, initial, effort, release;
+    double offset = 0.0;  // this repetition's draw of held_spread
   };
   std::vector<Held> held_;
   std::vector<int> bodies_;
