@@ -5,8 +5,18 @@ target_link_libraries(mcnn_cli PRIVATE mcnn::mcnn CLI11::CLI11 fmt::fmt nlohmann
 target_compile_definitions(mcnn_cli PRIVATE MCNN_VERSION_STRING="${PROJECT_VERSION}"
                            MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            MCNN_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mcnn")
+# Headless rendering (`mcnn render`) where EGL is available (Debian: libegl-dev; Mesa renders in software).
+find_package(OpenGL COMPONENTS EGL)
+if(OpenGL_EGL_FOUND)
+  target_sources(mcnn_cli PRIVATE mcnn/render_command.cpp mcnn/offscreen_renderer.cpp)
+  target_link_libraries(mcnn_cli PRIVATE OpenGL::EGL mujoco::mujoco)
+  target_compile_definitions(mcnn_cli PRIVATE MCNN_HAS_RENDER)
+  set(MCNN_HAS_RENDER ON PARENT_SCOPE)
+else()
+  message(STATUS "mcnn: EGL not found, building without `mcnn render`")
+endif()
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/compare.py
-              ${PROJECT_SOURCE_DIR}/scripts/reproduction_report.py
+              ${PROJECT_SOURCE_DIR}/scripts/reproduction_report.py ${PROJECT_SOURCE_DIR}/scripts/frames_to_animation.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn/scripts)
 # The shipped iCub experiment files and the model they load (examples/icub/task.yaml refers to
 # ../../models/), so that `mcnn reproduce` works from an installed tree too.

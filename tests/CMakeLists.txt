@@ -92,6 +92,13 @@ if(TARGET mcnn_cli)
   set_tests_properties(cli.reproduce_rejects_unknown_appendix PROPERTIES PASS_REGULAR_EXPRESSION "expected appendix-b or appendix-c \\(got 'appendix-d'\\)")
   add_test(NAME cli.reproduce_rejects_unknown_preset COMMAND mcnn_cli reproduce appendix-b --preset narrow --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.reproduce_rejects_unknown_preset PROPERTIES PASS_REGULAR_EXPRESSION "no preset 'narrow'")
+  # Headless rendering, frames at 5, 5.25, 5.5, 5.75 and 6 s. Not in the sanitizer build (Mesa's software renderer is third-party code whose
+  # allocations LeakSanitizer reports).
+  if(MCNN_HAS_RENDER AND NOT MCNN_SANITIZE)
+    add_test(NAME cli.render COMMAND mcnn_cli render ${PROJECT_SOURCE_DIR}/examples/icub/appendix_c/archIV_caseA.yaml
+                                     --out ${CMAKE_CURRENT_BINARY_DIR}/render_out --from 5 --until 6 --fps 4 --width 160 --height 120)
+    set_tests_properties(cli.render PROPERTIES PASS_REGULAR_EXPRESSION "5 frames of archIV_caseA \\(160 x 120.*animation: .*render_out/scene.gif")
+  endif()
   add_test(NAME cli.run_rejects_bad_plant COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/bad_experiment.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.run_rejects_bad_plant PROPERTIES PASS_REGULAR_EXPRESSION "bad_experiment.yaml:1: key 'plant.type': expected two_link_arm, pendulum, joint_chain or mujoco \\(got robot\\)")
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)

@@ -28,4 +28,8 @@ std::function<int()> add_compare_command(CLI::App& app);
 /// result folder per experiment, and a reproduction report against the thesis's numbers.
 std::function<int()> add_reproduce_command(CLI::App& app);
 
+/// `mcnn render`: one repetition of a MuJoCo experiment rendered headless (EGL) to frames and a GIF.
+/// Present when the build found EGL (MCNN_HAS_RENDER).
+std::function<int()> add_render_command(CLI::App& app);
+
 }  // namespace mcnn::apps

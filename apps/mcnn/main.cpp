@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   const auto run = mcnn::apps::add_run_command(app);
   const auto compare = mcnn::apps::add_compare_command(app);
   const auto reproduce = mcnn::apps::add_reproduce_command(app);
+#ifdef MCNN_HAS_RENDER
+  const auto render = mcnn::apps::add_render_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,6 +32,9 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "run") return run();
       if (sub->get_name() == "compare") return compare();
       if (sub->get_name() == "reproduce") return reproduce();
+#ifdef MCNN_HAS_RENDER
+      if (sub->get_name() == "render") return render();
+#endif
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "mcnn: error: {}\n", e.what());

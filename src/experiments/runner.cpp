@@ -117,6 +117,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     }
     command = tau + disturbance.at(t);
     plant->step(command, x.dt);
+    if (o.observer) o.observer(index, plant->time(), *plant);
     const Eigen::VectorXd& q = plant->q();
     if (!q.allFinite() || !plant->qdot().allFinite() || q.cwiseAbs().maxCoeff() > x.divergence_limit) {
       r.diverged = true;

@@ -28,6 +28,9 @@ struct RunOptions {
   int csv_repetitions = -1;              ///< write the CSV of the first this many repetitions only; −1: all
   std::function<void(int done, int total)> progress;  ///< called (from worker threads, serialised) after each repetition
   const std::atomic<bool>* stop = nullptr;            ///< set to true to stop: unfinished repetitions are dropped
+  /// Called after every plant step with (repetition, time after the step, plant), from the worker
+  /// thread of that repetition — for rendering or inspection; it runs inside the loop, so keep it cheap.
+  std::function<void(int, double, const plants::Plant&)> observer;
 };
 
 struct RepetitionResult {

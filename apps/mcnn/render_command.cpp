@@ -1,0 +1,101 @@
+#include "commands.hpp"
+#include "offscreen_renderer.hpp"
+#include "progress.hpp"
+#include "shared_files.hpp"
+
+#include "mcnn/experiments/experiment_config.hpp"
+#include "mcnn/experiments/runner.hpp"
+#include "mcnn/plants/mujoco_plant.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mcnn::apps {
+
+namespace {
+
+struct RenderOptions {
+  std::string experiment, out = "out/render";
+  long long seed = -1;
+  double fps = 10.0, from = 0.0, until = -1.0;
+  int width = 640, height = 480;
+  std::vector<double> lookat{-0.32, 0.03, 0.84};
+  double distance = 0.95, azimuth = 135.0, elevation = -35.0;
+};
+
+int render(const RenderOptions& o) {
+  experiments::ExperimentConfig x = experiments::load_experiment(o.experiment);
+  if (o.until > 0.0) x.duration = std::min(x.duration, o.until);
+  if (!(o.fps > 0.0)) throw std::invalid_argument(fmt::format("render: --fps must be > 0 (got {})", o.fps));
+  if (o.lookat.size() != 3) throw std::invalid_argument("render: --lookat needs 3 numbers x y z");
+  const std::string frames = o.out + "/frames";
+  std::filesystem::create_directories(frames);
+  for (const auto& entry : std::filesystem::directory_iterator(frames)) std::filesystem::remove(entry.path());
+  CameraPose camera;
+  for (int k = 0; k < 3; ++k) camera.lookat[k] = o.lookat[static_cast<std::size_t>(k)];
+  camera.distance = o.distance;
+  camera.azimuth = o.azimuth;
+  camera.elevation = o.elevation;
+  std::unique_ptr<OffscreenRenderer> renderer;
+  int count = 0;
+  double next = o.from;
+  experiments::RunOptions ro;
+  ro.repetitions = 1;
+  ro.jobs = 1;
+  ro.write_csv = false;
+  if (o.seed >= 0) ro.seed = static_cast<std::uint64_t>(o.seed);
+  ro.stop = &InterruptScope::flag();
+  std::string error;
+  ro.observer = [&](int, double t, const plants::Plant& plant) {
+    if (t + 1e-9 < next || !error.empty()) return;
+    const auto* mujoco = dynamic_cast<const plants::MujocoPlant*>(&plant);
+    if (!mujoco) {
+      error = "render: the experiment's plant is not a MuJoCo plant (plant.type: mujoco)";
+      return;
+    }
+    try {
+      if (!renderer) renderer = std::make_unique<OffscreenRenderer>(mujoco->model(), o.width, o.height);
+      write_ppm(fmt::format("{}/frame_{:05d}.ppm", frames, count++), renderer->render(mujoco->data(), camera), o.width, o.height);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    next += 1.0 / o.fps;
+  };
+  const InterruptScope interrupt;
+  (void)experiments::run_experiment(x, o.out, ro);
+  if (!error.empty()) throw std::runtime_error(error);
+  fmt::print("{} frames of {} ({} x {}, {} per simulated second) in {}\n", count, x.name, o.width, o.height, o.fps, frames);
+  if (run_python_script("frames_to_animation.py", {frames, fmt::format("{}", o.fps)}) == 0) {
+    fmt::print("animation: {}/scene.gif, frames as PNG in {}\n", o.out, frames);
+  } else {
+    fmt::print("frames are PPM images; scripts/frames_to_animation.py (python3-pil) turns them into PNG and a GIF\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Run one repetition of a MuJoCo experiment and render it headless to frames and a GIF");
+  cmd->add_option("experiment", o->experiment, "Experiment file (YAML) with a MuJoCo plant")->required();
+  cmd->add_option("--out", o->out, "Output folder (frames/, scene.gif)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the repetition (default: the file's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fps", o->fps, "Frames per simulated second")->capture_default_str();
+  cmd->add_option("--from", o->from, "First frame at this time [s]")->capture_default_str();
+  cmd->add_option("--until", o->until, "Stop the run at this time [s] (default: the file's duration)");
+  cmd->add_option("--width", o->width, "Image width [px]")->capture_default_str();
+  cmd->add_option("--height", o->height, "Image height [px]")->capture_default_str();
+  cmd->add_option("--lookat", o->lookat, "Camera target x y z [m] (default: the iCub tray)")->expected(3);
+  cmd->add_option("--distance", o->distance, "Camera distance [m]")->capture_default_str();
+  cmd->add_option("--azimuth", o->azimuth, "Camera azimuth [deg]")->capture_default_str();
+  cmd->add_option("--elevation", o->elevation, "Camera elevation [deg]")->capture_default_str();
+  return [o] { return render(*o); };
+}
+
+}  // namespace mcnn::apps
