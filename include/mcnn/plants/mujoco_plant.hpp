@@ -28,7 +28,8 @@ struct MujocoPlantParameters {
   /// Joints held by the PD τ = clamp(kp (q* − q) − kd q̇, ±effort) with q* = `position` from `start`
   /// seconds on; before `start` q* = `initial`, or the joint is free when `initial` is NaN. From
   /// `release` seconds on the PD is off (e.g. a controlled joint held in position mode until its
-  /// torque control starts, as a real robot switches control modes).
+  /// torque control starts, as a real robot switches control modes). On a controlled joint the PD
+  /// replaces the commanded torque until `release`.
   struct HeldJoint {
     std::string joint;
     double position = 0.0;
