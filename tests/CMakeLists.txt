@@ -35,6 +35,7 @@ gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 add_executable(mcnn_allocation_tests learning/lwpr_allocation_test.cpp)
 target_include_directories(mcnn_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mcnn_allocation_tests PRIVATE mcnn::mcnn GTest::gtest_main mcnn_warnings)
+target_compile_definitions(mcnn_allocation_tests PRIVATE MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mcnn_allocation_tests DISCOVERY_TIMEOUT 60)
 
 # The command-line front end, run as a user would.

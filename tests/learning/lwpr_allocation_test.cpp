@@ -2,6 +2,8 @@
 // its preallocated capacity. This program replaces the global operator new to count allocations.
 #include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/control/presets.hpp"
+#include "mcnn/experiments/experiment_config.hpp"
+#include "mcnn/plants/mujoco_plant.hpp"
 #include "mcnn/plants/two_link_arm.hpp"
 #include "mcnn/learning/lwpr.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
@@ -133,6 +135,34 @@ TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {
   g_counting = false;
   EXPECT_TRUE(all_ok);
   EXPECT_EQ(g_allocations.load(), 0);
+}
+
+TEST(ControllerRealTime, TandemSchemeOnTheMujocoIcubTaskWithBallDropsAllocatesNothing) {
+  // The shipped Appendix-C task: MuJoCo physics, held joints, the ball dropped again whenever it
+  // falls. (MuJoCo allocates its own memory when the model is made and not in mj_step; what this
+  // counts is our code around it: controller, plant wrapper, drops.)
+  const experiments::ExperimentConfig x = experiments::load_experiment(MCNN_SOURCE_DIR "/examples/icub/appendix_c/archIV_caseA.yaml");
+  auto plant = x.make_plant();
+  plant->reset(3);
+  control::CerebellarController c(x.controller, x.reference);
+  Eigen::VectorXd tau(3);
+  int k = 0;
+  for (; k < 1500; ++k) {  // 30 s: the ball is on, learning from 20 s, corrections from 28 s
+    ASSERT_TRUE(control::succeeded(c.update(k * x.dt, plant->q(), plant->qdot(), tau)));
+    plant->step(tau, x.dt);
+  }
+  const int drops_before = dynamic_cast<const plants::MujocoPlant&>(*plant).drops();
+  g_allocations = 0;
+  g_counting = true;
+  bool all_ok = true;
+  for (; k < 3000; ++k) {
+    all_ok &= c.update(k * x.dt, plant->q(), plant->qdot(), tau) == control::ControllerStatus::ok;
+    plant->step(tau, x.dt);
+  }
+  g_counting = false;
+  EXPECT_TRUE(all_ok);
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(dynamic_cast<const plants::MujocoPlant&>(*plant).drops(), drops_before);  // the drop path ran while counting
 }
 
 }  // namespace
