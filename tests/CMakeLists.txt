@@ -105,3 +105,11 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)
   set_tests_properties(cli.demo_cross PROPERTIES PASS_REGULAR_EXPRESSION "test MSE 0\\.00[0-3][0-9]+")
 endif()
+
+# The example programs, run as a user would: the iCub example's tandem scheme must bring the
+# last-trial MAE of prosup and yaw below 0.05 rad (the PID alone leaves 0.75 and 0.39).
+if(TARGET mcnn_example_icub)
+  add_test(NAME example.icub_own_loop COMMAND mcnn_example_icub)
+  set_tests_properties(example.icub_own_loop PROPERTIES
+    PASS_REGULAR_EXPRESSION "archIV_caseA: last-trial MAE \\[rad\\] prosup 0\\.0[0-4][0-9]*, yaw 0\\.0[0-4][0-9]*, pitch [0-9.]+; ball dropped")
+endif()
