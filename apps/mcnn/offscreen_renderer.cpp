@@ -25,7 +25,7 @@ struct OffscreenRenderer::Impl {
 OffscreenRenderer::OffscreenRenderer(const mjModel_* model, int width, int height) : impl_(new Impl), width_(width), height_(height) {
   const auto fail = [&](const std::string& step) {
     const EGLint code = eglGetError();
-    this->~OffscreenRenderer();
+    release();
     throw std::runtime_error(fmt::format("cannot render headless: {} (EGL error 0x{:x}; needs Mesa's EGL: libegl1, libegl-mesa0, libgl1-mesa-dri)", step, code));
   };
   // Without a display server, Mesa's surfaceless platform gives a context without any window.
@@ -54,7 +54,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel_* model, int width, int heigh
   if (impl_->render.currentBuffer != mjFB_OFFSCREEN) fail("no offscreen framebuffer");
   if (width > impl_->render.offWidth || height > impl_->render.offHeight || width < 1 || height < 1) {
     const int w = impl_->render.offWidth, h = impl_->render.offHeight;
-    this->~OffscreenRenderer();
+    release();
     throw std::invalid_argument(fmt::format("render size {} x {} must be between 1 x 1 and the model's offscreen buffer {} x {} "
                                             "(<visual><global offwidth offheight>)", width, height, w, h));
   }
@@ -62,7 +62,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel_* model, int width, int heigh
   flipped_.resize(pixels_.size());
 }
 
-OffscreenRenderer::~OffscreenRenderer() {
+OffscreenRenderer::~OffscreenRenderer() { release(); }
+
+void OffscreenRenderer::release() noexcept {
   if (!impl_) return;
   if (impl_->render_made) mjr_freeContext(&impl_->render);
   if (impl_->scene_made) mjv_freeScene(&impl_->scene);

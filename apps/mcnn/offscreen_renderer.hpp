@@ -37,6 +37,7 @@ class OffscreenRenderer {
 
  private:
   struct Impl;
+  void release() noexcept;  // frees the contexts; safe to call twice
   Impl* impl_;
   int width_, height_;
   std::vector<std::uint8_t> pixels_, flipped_;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace mcnn::plants {
@@ -13,7 +14,13 @@ namespace mcnn::plants {
 MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
   if (!std::filesystem::exists(p.model_path)) throw std::runtime_error(fmt::format("MuJoCo model '{}': file not found", p.model_path));
   char error[1000] = "";
-  model_ = mj_loadXML(p.model_path.c_str(), nullptr, error, sizeof(error));
+  {
+    // Repetitions make their plants in parallel; MuJoCo's XML compiler is not documented as
+    // thread-safe, so loads are serialised (set-up only, never on the step path).
+    static std::mutex load_mutex;
+    const std::lock_guard<std::mutex> lock(load_mutex);
+    model_ = mj_loadXML(p.model_path.c_str(), nullptr, error, sizeof(error));
+  }
   if (!model_) throw std::runtime_error(fmt::format("MuJoCo rejected the model '{}': {}", p.model_path, error));
   const auto fail = [&](const std::string& why) {
     mj_deleteModel(model_);
