@@ -206,6 +206,30 @@ TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
   EXPECT_EQ(ja["receptive_fields"]["inverse"].size(), 3u);
 }
 
+TEST(Runner, TheMujocoIcubTaskIsBitForBitReproducibleAcrossThreadCounts) {
+  // 8 s of the shipped Appendix-C task with the ball (dropped at 5 s), 3 repetitions, on 2 threads
+  // and on 1: the same seeds give the same MAE and the same per-tick logs; repetitions differ.
+  ExperimentConfig x = load_experiment(kExamples + "icub/appendix_c/archIV_caseB.yaml");
+  x.duration = 8.0;
+  RunOptions o;
+  o.repetitions = 3;
+  o.jobs = 2;
+  const ExperimentResult a = run_experiment(x, temp("icub_det_a"), o);
+  o.jobs = 1;
+  const ExperimentResult b = run_experiment(x, temp("icub_det_b"), o);
+  ASSERT_EQ(a.repetitions.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(a.repetitions[i].completed);
+    EXPECT_EQ(a.repetitions[i].mae, b.repetitions[i].mae);
+    EXPECT_EQ(a.repetitions[i].plant_signals, b.repetitions[i].plant_signals);
+    EXPECT_EQ(io::read_file(temp("icub_det_a") + "/run_" + std::to_string(i) + ".csv"),
+              io::read_file(temp("icub_det_b") + "/run_" + std::to_string(i) + ".csv"));
+  }
+  EXPECT_NE(a.repetitions[0].mae[1][1], a.repetitions[1].mae[1][1]);
+  EXPECT_EQ(a.repetitions[0].plant_signals.back().first, "ball_drops");
+  EXPECT_GE(a.repetitions[0].plant_signals.back().second, 1.0);
+}
+
 TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
   // Gains of the wrong sign drive the arm away; the limit |q| ≤ 3 rad stops each repetition.
   const ExperimentConfig x = load_experiment(variant("div.yaml", 20, {{"kp: [2.9, 2.3]", "kp: [0, 0]"}, {"seed: 1", "seed: 1\ndivergence_limit: 3"},
