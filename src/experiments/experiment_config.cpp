@@ -275,8 +275,12 @@ std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, co
 }
 
 cerebellum::CircuitParameters parse_circuit(const YamlReader& rd, const YAML::Node& node, int N, const std::string& key) {
-  YAML::Node copy = node.IsNull() ? YAML::Node(YAML::NodeType::Map) : YAML::Clone(node);
-  if (!copy.IsMap()) rd.fail(node, key, "expected a map of circuit keys");
+  if (!node.IsNull() && !node.IsMap()) rd.fail(node, key, "expected a map of circuit keys");
+  // A shallow copy that links the file's key and value nodes, so messages keep their line numbers.
+  YAML::Node copy(YAML::NodeType::Map);
+  if (node.IsMap()) {
+    for (const auto& kv : node) copy.force_insert(kv.first, kv.second);
+  }
   for (const auto& [k, value] : {std::pair{"joints", N}, std::pair{"channels", 2}, std::pair{"inputs", 2 * N}}) {
     if (copy[k] && rd.integer(copy[k], key + "." + k) != value) {
       rd.fail(copy[k], key + "." + k, fmt::format("must be {} here (implied by the plant)", value));
@@ -412,15 +416,23 @@ YAML::Node parse_text(const std::string& text, const std::string& path) {
   }
 }
 
-/// `over` merged into a deep copy of `base`: maps merge key by key, anything else replaces.
-YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
+/// Merges `over` into `base` in place: maps merge key by key, anything else replaces. Nodes of `over`
+/// are linked, not copied, so they keep their line numbers for error messages.
+void merge_into(YAML::Node base, const YAML::Node& over, const char* skip = nullptr) {
   for (const auto& kv : over) {
     const std::string key = kv.first.as<std::string>();
-    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+    if (skip && key == skip) continue;
+    // A const lookup: yaml-cpp's non-const operator[] leaves an undefined entry for a missing key,
+    // which hides a pair inserted later from every later lookup.
+    const YAML::Node slot = static_cast<const YAML::Node&>(base)[key];
+    if (slot && slot.IsMap() && kv.second.IsMap()) {
+      merge_into(base[key], kv.second);
+    } else if (slot) {
+      base[key] = kv.second;
+    } else {
+      base.force_insert(kv.first, kv.second);  // the key node too, with its line
+    }
   }
-  return out;
 }
 
 /// The document of `path` with its `extends:` files (one name or a list, merged in order, then the
@@ -450,16 +462,24 @@ YAML::Node resolve_extends(const std::string& path, std::vector<std::string> anc
     names.push_back(base_name);
   }
   YAML::Node base;
+  bool first = true;
   for (const YAML::Node& name : names) {
     const std::string file = rd.scalar<std::string>(name, "extends", "a file name or a list of file names");
     const auto base_path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(path).parent_path() / file;
     if (!std::filesystem::exists(base_path)) rd.fail(name, "extends", fmt::format("file not found: {}", base_path.string()));
     const YAML::Node next = resolve_extends(base_path.lexically_normal().string(), ancestors, chain);
-    base = base ? merged(base, next) : next;
+    if (first) {
+      base = next;
+      first = false;
+      if (!base.IsMap()) rd.fail(name, "extends", "an extended file must be a map of keys");
+    } else if (base.IsMap() && next.IsMap()) {
+      merge_into(base, next);
+    } else {
+      rd.fail(name, "extends", "an extended file must be a map of keys");
+    }
   }
-  YAML::Node own = YAML::Clone(doc);
-  own.remove("extends");
-  return merged(base, own);
+  merge_into(base, doc, "extends");
+  return base;
 }
 
 }  // namespace

@@ -4,9 +4,11 @@
 #include "mcnn/experiments/statistics.hpp"
 #include "mcnn/io/atomic_file.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -106,6 +108,20 @@ TEST(ExperimentConfig, ShippedIcubFilesLoadWithTheirVariantsAndPresets) {
   EXPECT_EQ(t.controller.forward_circuit.at(2, 1).range_io.hi, 0.1);
   EXPECT_EQ(t.controller.inverse_circuit.joint[1].output_gain, 0.65);
   EXPECT_EQ(control::to_string(t.controller.architecture), "IV");
+}
+
+TEST(ExperimentConfig, CircuitKeyErrorsNameTheirLineAlsoThroughExtends) {
+  // The line of a bad circuit value, counted in the file itself.
+  const std::string path = variant("bad_gain.yaml", 12, {{"output_gain: 5 ", "output_gain: slow "}});
+  const std::string text = io::read_file(path);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("output_gain: slow")), '\n');
+  EXPECT_NE(error_of(path).find(fmt::format("(controller.inverse):{}: key 'output_gain': expected a number (got slow)", line)), std::string::npos)
+      << error_of(path);
+  // In an extending file, values and keys of that file keep their lines.
+  (void)variant("good_base.yaml", 12);
+  io::write_file_atomically(temp("ext_bad.yaml"), "extends: good_base.yaml\nname: x\ncontroller:\n  forward: {outptu_gain: 3}\n");
+  EXPECT_NE(error_of(temp("ext_bad.yaml")).find("(controller.forward):4: key 'outptu_gain': unknown key"), std::string::npos)
+      << error_of(temp("ext_bad.yaml"));
 }
 
 TEST(ExperimentConfig, ExtendsMergesMapsInOrderAndReportsItsErrors) {
