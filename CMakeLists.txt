@@ -66,6 +66,7 @@ add_library(mcnn
   src/plants/torque_disturbance.cpp
   src/plants/mujoco_plant.cpp
   src/experiments/experiment_config.cpp
+  src/experiments/experiment_document.cpp
   src/experiments/statistics.cpp
   src/experiments/runner.cpp
 )

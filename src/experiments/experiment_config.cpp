@@ -1,5 +1,7 @@
 #include "mcnn/experiments/experiment_config.hpp"
 
+#include "experiments/experiment_document.hpp"
+
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/plants/joint_chain.hpp"
@@ -9,11 +11,8 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace mcnn::experiments {
@@ -398,105 +397,11 @@ std::function<plants::TorqueDisturbance()> parse_disturbance(const YamlReader& r
 
 }  // namespace
 
-namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-YAML::Node parse_text(const std::string& text, const std::string& path) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(fmt::format("{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.msg));
-  }
-}
-
-/// Merges `over` into `base` in place: maps merge key by key, anything else replaces. Nodes of `over`
-/// are linked, not copied, so they keep their line numbers for error messages.
-void merge_into(YAML::Node base, const YAML::Node& over, const char* skip = nullptr) {
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    if (skip && key == skip) continue;
-    // A const lookup: yaml-cpp's non-const operator[] leaves an undefined entry for a missing key,
-    // which hides a pair inserted later from every later lookup.
-    const YAML::Node slot = static_cast<const YAML::Node&>(base)[key];
-    if (slot && slot.IsMap() && kv.second.IsMap()) {
-      merge_into(base[key], kv.second);
-    } else if (slot) {
-      base[key] = kv.second;
-    } else {
-      base.force_insert(kv.first, kv.second);  // the key node too, with its line
-    }
-  }
-}
-
-/// The document of `path` with its `extends:` files (one name or a list, merged in order, then the
-/// file's own keys over them; paths relative to the extending file) resolved recursively. `chain`
-/// collects the files read, for messages; a file that extends itself through others is an error.
-YAML::Node resolve_extends(const std::string& path, std::vector<std::string> ancestors, std::vector<std::string>& chain) {
-  const std::string canonical = std::filesystem::weakly_canonical(path).string();
-  if (std::find(ancestors.begin(), ancestors.end(), canonical) != ancestors.end()) {
-    throw std::invalid_argument(fmt::format("{}: 'extends' forms a cycle ({} -> {})", path, fmt::join(ancestors, " -> "), canonical));
-  }
-  ancestors.push_back(canonical);
-  if (std::find(chain.begin(), chain.end(), path) == chain.end()) chain.push_back(path);
-  YAML::Node doc = parse_text(read_text(path), path);
-  // File names inside an extended file are relative to that file: make them absolute before merging.
-  for (const auto& [section, key] : {std::pair{"plant", "model"}, std::pair{"reference", "file"}}) {
-    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar()) continue;
-    const std::filesystem::path file = doc[section][key].as<std::string>();
-    if (file.is_relative()) doc[section][key] = std::filesystem::absolute(std::filesystem::path(path).parent_path() / file).lexically_normal().string();
-  }
-  const YAML::Node base_name = doc.IsMap() ? doc["extends"] : YAML::Node();
-  if (!base_name) return doc;
-  const YamlReader rd(path);
-  std::vector<YAML::Node> names;
-  if (base_name.IsSequence()) {
-    for (const auto& item : base_name) names.push_back(item);
-  } else {
-    names.push_back(base_name);
-  }
-  YAML::Node base;
-  bool first = true;
-  for (const YAML::Node& name : names) {
-    const std::string file = rd.scalar<std::string>(name, "extends", "a file name or a list of file names");
-    const auto base_path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(path).parent_path() / file;
-    if (!std::filesystem::exists(base_path)) rd.fail(name, "extends", fmt::format("file not found: {}", base_path.string()));
-    const YAML::Node next = resolve_extends(base_path.lexically_normal().string(), ancestors, chain);
-    if (first) {
-      base = next;
-      first = false;
-      if (!base.IsMap()) rd.fail(name, "extends", "an extended file must be a map of keys");
-    } else if (base.IsMap() && next.IsMap()) {
-      merge_into(base, next);
-    } else {
-      rd.fail(name, "extends", "an extended file must be a map of keys");
-    }
-  }
-  merge_into(base, doc, "extends");
-  return base;
-}
-
-}  // namespace
-
 ExperimentConfig load_experiment(const std::string& path) {
-  const std::string text = read_text(path);
-  YAML::Node root = parse_text(text, path);
-  std::string where = path;
-  std::string resolved = text;
-  if (root.IsMap() && root["extends"]) {
-    std::vector<std::string> chain;
-    root = resolve_extends(path, {}, chain);
-    where = fmt::format("{} (extending {})", path, fmt::join(chain.begin() + 1, chain.end(), ", "));
-    YAML::Emitter emitter;
-    emitter << root;
-    resolved = std::string("# ") + where + " resolved\n" + emitter.c_str() + "\n";
-  }
+  const ExperimentDocument doc = read_experiment_document(path);
+  const YAML::Node& root = doc.root;
+  const std::string& where = doc.where;
+  const std::string& resolved = doc.text;
   const YamlReader rd(where);
   ExperimentConfig x;
   x.source = path;
