@@ -10,3 +10,7 @@ target_link_libraries(mcnn_bench_cerebellum PRIVATE mcnn::mcnn fmt::fmt mcnn_war
 # Real-time factor of the closed loop (2-link arm, architectures I–IV): `mcnn_bench_closed_loop`.
 add_executable(mcnn_bench_closed_loop closed_loop_main.cpp)
 target_link_libraries(mcnn_bench_closed_loop PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)
+# The MuJoCo iCub task: real-time factor and the controller / physics split per tick: `mcnn_bench_icub`.
+add_executable(mcnn_bench_icub icub_closed_loop_main.cpp)
+target_link_libraries(mcnn_bench_icub PRIVATE mcnn::mcnn fmt::fmt mcnn_warnings)
+target_compile_definitions(mcnn_bench_icub PRIVATE MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
