@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -49,13 +50,17 @@ int render(const RenderOptions& o) {
   ro.jobs = 1;
   ro.write_csv = false;
   if (o.seed >= 0) ro.seed = static_cast<std::uint64_t>(o.seed);
-  ro.stop = &InterruptScope::flag();
+  // Stops the run at Ctrl-C, or as soon as rendering fails (no point simulating on without frames).
+  std::atomic<bool> stop{false};
+  ro.stop = &stop;
   std::string error;
   ro.observer = [&](int, double t, const plants::Plant& plant) {
-    if (t + 1e-9 < next || !error.empty()) return;
+    if (InterruptScope::flag().load()) stop.store(true);
+    if (t + 1e-9 < next) return;
     const auto* mujoco = dynamic_cast<const plants::MujocoPlant*>(&plant);
     if (!mujoco) {
       error = "render: the experiment's plant is not a MuJoCo plant (plant.type: mujoco)";
+      stop.store(true);
       return;
     }
     try {
@@ -63,6 +68,7 @@ int render(const RenderOptions& o) {
       write_ppm(fmt::format("{}/frame_{:05d}.ppm", frames, count++), renderer->render(mujoco->data(), camera), o.width, o.height);
     } catch (const std::exception& e) {
       error = e.what();
+      stop.store(true);
     }
     next += 1.0 / o.fps;
   };
