@@ -100,6 +100,18 @@ if(TARGET mcnn_cli)
                                      --out ${CMAKE_CURRENT_BINARY_DIR}/render_out --from 5 --until 6 --fps 4 --width 160 --height 120)
     set_tests_properties(cli.render PROPERTIES PASS_REGULAR_EXPRESSION "5 frames of archIV_caseA \\(160 x 120.*animation: .*render_out/scene.gif")
   endif()
+  # Figures recorded before the architecture change (tests/golden/recorded.json) must stay bit for bit:
+  # demo-cross, learn on icubdyn, replay, reproduce appendix-c --reps 2. Release build only (the record is
+  # the optimised build's floating point).
+  if(NOT MCNN_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+    find_package(Python3 COMPONENTS Interpreter)
+    if(Python3_Interpreter_FOUND)
+      add_test(NAME invariance.recorded_figures
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_invariance.py $<TARGET_FILE:mcnn_cli>
+                       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/invariance_out)
+      set_tests_properties(invariance.recorded_figures PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "invariance check: 1 passed")
+    endif()
+  endif()
   add_test(NAME cli.run_rejects_bad_plant COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/bad_experiment.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.run_rejects_bad_plant PROPERTIES PASS_REGULAR_EXPRESSION "bad_experiment.yaml:1: key 'plant.type': expected two_link_arm, pendulum, joint_chain or mujoco \\(got robot\\)")
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)
