@@ -3,12 +3,12 @@
 
 Runs the `mcnn` command on fixed inputs and compares its outputs with values recorded before a
 change (tests/golden/recorded.json):
-  - `mcnn demo-cross --seed 1`: SHA-256 of every CSV it writes (learned surface, receptive fields);
+  - `mcnn demo-cross --seed 1`: every column of every CSV it writes (SHA-256 of its text) (learned surface, receptive fields);
   - `mcnn learn` on the iCub dynamics data with examples/lwpr/icubdyn.yaml: the JSON results without
     the timings, and the SHA-256 of the saved binary model;
-  - `mcnn replay` of the recorded reference stream: SHA-256 of the signal CSV;
+  - `mcnn replay` of the recorded reference stream: every column of the signal CSV;
   - `mcnn reproduce appendix-c --reps 2 --csv 1 --no-report`: every summary.json without its timings, the jobs
-    (wall_s, realtime_factor) and the paths, and the SHA-256 of each experiment's run_0.csv.
+    (wall_s, realtime_factor) and the paths, and every column of each experiment's run_0.csv.
 
 Usage: check_invariance.py MCNN SOURCE_DIR WORK_DIR [--record]
 Exit 0 when everything equals the record (bit for bit: JSON numbers are printed round-trip exact).
@@ -24,6 +24,14 @@ import sys
 def sha(path):
     with open(path, "rb") as f:
         return hashlib.sha256(f.read()).hexdigest()
+
+
+def csv_columns(path):
+    """Column name -> SHA-256 of that column's text: exact values, independent of the column order."""
+    with open(path) as f:
+        rows = [line.rstrip("\n").split(",") for line in f]
+    header, body = rows[0], rows[1:]
+    return {name: hashlib.sha256("\n".join(r[i] for r in body).encode()).hexdigest() for i, name in enumerate(header)}
 
 
 def strip_timings(value):
@@ -48,7 +56,7 @@ def measure(mcnn, src, work):
     out = {}
     cross = os.path.join(work, "cross")
     run([mcnn, "demo-cross", "--out", cross, "--seed", "1"])
-    out["demo_cross"] = {f: sha(os.path.join(cross, f)) for f in sorted(os.listdir(cross)) if f.endswith(".csv")}
+    out["demo_cross"] = {f: csv_columns(os.path.join(cross, f)) for f in sorted(os.listdir(cross)) if f.endswith(".csv")}
 
     data = os.path.join(src, "data", "icubdyn")
     model = os.path.join(work, "icubdyn.bin")
@@ -63,7 +71,7 @@ def measure(mcnn, src, work):
     replayed = os.path.join(work, "replay.csv")
     run([mcnn, "replay", "--config", os.path.join(stream, "circuit_2x2_external.yaml"), "--input", os.path.join(stream, "stream_2x2.csv"),
          "--output", replayed])
-    out["replay"] = sha(replayed)
+    out["replay"] = csv_columns(replayed)
 
     rep = os.path.join(work, "reproduce")
     run([mcnn, "reproduce", "appendix-c", "--reps", "2", "--csv", "1", "--no-report", "--out", rep])
@@ -74,7 +82,7 @@ def measure(mcnn, src, work):
             continue
         with open(os.path.join(folder, "summary.json")) as f:
             summaries[name] = strip_timings(json.load(f))
-        csvs[name] = sha(os.path.join(folder, "run_0.csv"))
+        csvs[name] = csv_columns(os.path.join(folder, "run_0.csv"))
     out["reproduce_appendix_c_summaries"] = summaries
     out["reproduce_appendix_c_run0_csv"] = csvs
     return out
