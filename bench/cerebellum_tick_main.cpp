@@ -70,8 +70,12 @@ Result run(int N, int ticks) {
   double mean = 0.0;
   for (double v : us) mean += v;
   mean /= static_cast<double>(us.size());
-  return {N, sorted[sorted.size() / 2], sorted[static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1))], mean,
-          net.circuit(0).state().receptive_fields.maxCoeff(), net.circuit(1).state().receptive_fields.maxCoeff()};
+  return {N,
+          sorted[sorted.size() / 2],
+          sorted[static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1))],
+          mean,
+          net.circuit(0).state().receptive_fields.maxCoeff(),
+          net.circuit(1).state().receptive_fields.maxCoeff()};
 }
 
 }  // namespace
@@ -92,18 +96,21 @@ int main(int argc, char** argv) {
     fmt::print("[");
     for (std::size_t i = 0; i < results.size(); ++i) {
       const Result& r = results[i];
-      fmt::print("{}{{\"joints\": {}, \"median_us\": {:.3f}, \"p99_us\": {:.3f}, \"mean_us\": {:.3f}, \"fields_forward\": {}, "
-                 "\"fields_inverse\": {}}}",
-                 i ? ", " : "", r.joints, r.median_us, r.p99_us, r.mean_us, r.fields_forward, r.fields_inverse);
+      fmt::print(
+          "{}{{\"joints\": {}, \"median_us\": {:.3f}, \"p99_us\": {:.3f}, \"mean_us\": {:.3f}, \"fields_forward\": {}, "
+          "\"fields_inverse\": {}}}",
+          i ? ", " : "", r.joints, r.median_us, r.p99_us, r.mean_us, r.fields_forward, r.fields_inverse);
     }
     fmt::print("]\n");
     return 0;
   }
-  fmt::print("tandem network tick (forward + inverse circuit, C = 2, D = 2N, LWPR granular layers), {} timed ticks\n", ticks);
-  fmt::print("{:>6} {:>12} {:>10} {:>10} {:>22}\n", "joints", "median µs", "p99 µs", "mean µs", "fields/output fwd, inv");
+  fmt::print("tandem network tick (forward + inverse circuit, C = 2, D = 2N, LWPR granular layers), {} timed ticks\n",
+             ticks);
+  fmt::print("{:>6} {:>12} {:>10} {:>10} {:>22}\n", "joints", "median µs", "p99 µs", "mean µs",
+             "fields/output fwd, inv");
   for (const Result& r : results) {
-    fmt::print("{:>6} {:>12.2f} {:>10.2f} {:>10.2f} {:>14}, {}\n", r.joints, r.median_us, r.p99_us, r.mean_us, r.fields_forward,
-               r.fields_inverse);
+    fmt::print("{:>6} {:>12.2f} {:>10.2f} {:>10.2f} {:>14}, {}\n", r.joints, r.median_us, r.p99_us, r.mean_us,
+               r.fields_forward, r.fields_inverse);
   }
   return 0;
 }

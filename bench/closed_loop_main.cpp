@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
       best_ctrl = std::min(best_ctrl, ctrl);
       best_plant = std::min(best_plant, plant);
     }
-    fmt::print("{:<5} {:>17.0f}x {:>22.2f} {:>22.2f}\n", control::to_string(a), seconds / best_total, 1e6 * best_ctrl / ticks,
-               1e6 * best_plant / ticks);
+    fmt::print("{:<5} {:>17.0f}x {:>22.2f} {:>22.2f}\n", control::to_string(a), seconds / best_total,
+               1e6 * best_ctrl / ticks, 1e6 * best_plant / ticks);
   }
   return 0;
 }

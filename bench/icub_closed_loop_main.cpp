@@ -19,9 +19,10 @@ using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-  fmt::print("iCub wrist + tray + ball (MuJoCo 2.2.2, Euler 1 ms), 50 Hz, 80 s per run, best of {} runs, one thread\n", runs);
-  fmt::print("{:<5} {:>17} {:>20} {:>20} {:>20} {:>16}\n", "arch", "real-time factor", "controller µs/tick", "controller p99 µs",
-             "plant µs/tick", "fields/output");
+  fmt::print("iCub wrist + tray + ball (MuJoCo 2.2.2, Euler 1 ms), 50 Hz, 80 s per run, best of {} runs, one thread\n",
+             runs);
+  fmt::print("{:<5} {:>17} {:>20} {:>20} {:>20} {:>16}\n", "arch", "real-time factor", "controller µs/tick",
+             "controller p99 µs", "plant µs/tick", "fields/output");
   for (const char* a : {"I", "II", "III", "IV"}) {
     const experiments::ExperimentConfig x =
         experiments::load_experiment(std::string(MCNN_SOURCE_DIR "/examples/icub/appendix_c/arch") + a + "_caseA.yaml");
@@ -55,8 +56,8 @@ int main(int argc, char** argv) {
       const cerebellum::Circuit* circuit = c.forward_circuit() ? c.forward_circuit() : c.inverse_circuit();
       fields = circuit ? circuit->state().receptive_fields[0] : 0;
     }
-    fmt::print("{:<5} {:>16.0f}x {:>20.2f} {:>20.2f} {:>20.1f} {:>16}\n", a, x.duration / best_total, 1e6 * best_ctrl / ticks, 1e6 * best_p99,
-               1e6 * best_plant / ticks, fields);
+    fmt::print("{:<5} {:>16.0f}x {:>20.2f} {:>20.2f} {:>20.1f} {:>16}\n", a, x.duration / best_total,
+               1e6 * best_ctrl / ticks, 1e6 * best_p99, 1e6 * best_plant / ticks, fields);
   }
   return 0;
 }

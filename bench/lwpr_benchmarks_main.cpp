@@ -52,22 +52,26 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<Summary> out;
-  out.push_back(run("cross", seeds, [](std::uint64_t s) { return run_cross_benchmark(s, cross_benchmark_parameters(), nullptr, kRepetitions); }));
-  out.push_back(run("six_input", seeds,
-                    [](std::uint64_t s) { return run_six_input_benchmark(s, six_input_benchmark_parameters(), 50000, nullptr, kRepetitions); }));
+  out.push_back(run("cross", seeds, [](std::uint64_t s) {
+    return run_cross_benchmark(s, cross_benchmark_parameters(), nullptr, kRepetitions);
+  }));
+  out.push_back(run("six_input", seeds, [](std::uint64_t s) {
+    return run_six_input_benchmark(s, six_input_benchmark_parameters(), 50000, nullptr, kRepetitions);
+  }));
   if (json) {
     fmt::print("{{");
     for (std::size_t i = 0; i < out.size(); ++i) {
       const auto& r = out[i];
-      fmt::print("{}\"{}\": {{\"test_mse\": {:.6g}, \"test_nmse\": {:.6g}, \"receptive_fields\": {}, \"update_us\": {:.4g}, "
-                 "\"predict_us\": {:.4g}}}",
-                 i ? ", " : "", r.name, r.mse, r.nmse, r.rfs, r.update_us, r.predict_us);
+      fmt::print(
+          "{}\"{}\": {{\"test_mse\": {:.6g}, \"test_nmse\": {:.6g}, \"receptive_fields\": {}, \"update_us\": {:.4g}, "
+          "\"predict_us\": {:.4g}}}",
+          i ? ", " : "", r.name, r.mse, r.nmse, r.rfs, r.update_us, r.predict_us);
     }
     fmt::print(", \"seeds\": {}}}\n", seeds);
     return 0;
   }
-  fmt::print("median over {} seeds (timings: fastest of {} passes per seed)\n{:<10} {:>10} {:>8} {:>6} {:>11} {:>12}\n", seeds, kRepetitions, "problem", "test MSE", "nMSE", "RFs",
-             "update µs", "predict µs");
+  fmt::print("median over {} seeds (timings: fastest of {} passes per seed)\n{:<10} {:>10} {:>8} {:>6} {:>11} {:>12}\n",
+             seeds, kRepetitions, "problem", "test MSE", "nMSE", "RFs", "update µs", "predict µs");
   for (const auto& r : out) {
     fmt::print("{:<10} {:>10.5f} {:>8.4f} {:>6} {:>11.3f} {:>12.3f}\n", r.name, r.mse, r.nmse, r.rfs, r.update_us,
                r.predict_us);

@@ -18,17 +18,20 @@ std::function<int()> add_compare_command(CLI::App& app) {
     std::string out = "out/compare";
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("compare", "Compare several result folders of `mcnn run` (e.g. architectures I-IV)");
+  CLI::App* cmd =
+      app.add_subcommand("compare", "Compare several result folders of `mcnn run` (e.g. architectures I-IV)");
   cmd->add_option("folders", o->folders, "Result folders (each with a summary.json)")->required()->expected(1, -1);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   return [o] {
     for (const std::string& f : o->folders) {
-      if (!std::filesystem::exists(f + "/summary.json")) throw std::runtime_error(fmt::format("{}: no summary.json (not a result folder of `mcnn run`)", f));
+      if (!std::filesystem::exists(f + "/summary.json"))
+        throw std::runtime_error(fmt::format("{}: no summary.json (not a result folder of `mcnn run`)", f));
     }
     std::vector<std::string> args{o->out};
     args.insert(args.end(), o->folders.begin(), o->folders.end());
     const int rc = run_python_script("compare.py", args);
-    if (rc != 0) throw std::runtime_error("compare.py failed (it needs python3 with matplotlib: scripts/install-deps --plots)");
+    if (rc != 0)
+      throw std::runtime_error("compare.py failed (it needs python3 with matplotlib: scripts/install-deps --plots)");
     return 0;
   };
 }

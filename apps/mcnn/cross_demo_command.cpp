@@ -21,7 +21,8 @@ struct CrossDemoOptions {
 int run_cross_demo(const CrossDemoOptions& o) {
   std::filesystem::create_directories(o.out);
   learning::Lwpr model(learning::cross_benchmark_parameters());
-  const learning::LwprBenchmarkResult r = learning::run_cross_benchmark(o.seed, learning::cross_benchmark_parameters(), &model);
+  const learning::LwprBenchmarkResult r =
+      learning::run_cross_benchmark(o.seed, learning::cross_benchmark_parameters(), &model);
 
   std::string surface = "x1,x2,truth,prediction,sigma\n";
   Eigen::VectorXd x(2), y(1), sigma(1);
@@ -29,8 +30,8 @@ int run_cross_demo(const CrossDemoOptions& o) {
     for (int b = 0; b < 81; ++b) {
       x << -1.0 + 0.025 * a, -1.0 + 0.025 * b;
       if (!learning::succeeded(model.predict_with_confidence(x, y, sigma))) throw std::runtime_error("predict failed");
-      surface += fmt::format("{:.4f},{:.4f},{:.6f},{:.6f},{:.6f}\n", x[0], x[1], learning::cross_function(x[0], x[1]), y[0],
-                             sigma[0]);
+      surface += fmt::format("{:.4f},{:.4f},{:.6f},{:.6f},{:.6f}\n", x[0], x[1], learning::cross_function(x[0], x[1]),
+                             y[0], sigma[0]);
     }
   }
   io::write_file_atomically(o.out + "/cross_surface.csv", surface);
@@ -38,8 +39,8 @@ int run_cross_demo(const CrossDemoOptions& o) {
   std::string fields = "c1,c2,D11,D12,D22,trustworthy\n";
   for (int k = 0; k < model.num_receptive_fields(0); ++k) {
     const auto f = model.receptive_field(0, k);
-    fields += fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", f.center[0], f.center[1], f.metric(0, 0), f.metric(0, 1),
-                          f.metric(1, 1), f.trustworthy ? 1 : 0);
+    fields += fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", f.center[0], f.center[1], f.metric(0, 0),
+                          f.metric(0, 1), f.metric(1, 1), f.trustworthy ? 1 : 0);
   }
   io::write_file_atomically(o.out + "/receptive_fields.csv", fields);
   fmt::print("cross function, seed {}: test MSE {:.5f} (nMSE {:.4f}) on the 41x41 grid, {} receptive fields\n", o.seed,
@@ -52,7 +53,8 @@ int run_cross_demo(const CrossDemoOptions& o) {
 
 std::function<int()> add_cross_demo_command(CLI::App& app) {
   auto o = std::make_shared<CrossDemoOptions>();
-  CLI::App* cmd = app.add_subcommand("demo-cross", "Train LWPR on the 2-D cross function; write the learned surface and receptive fields as CSV");
+  CLI::App* cmd = app.add_subcommand(
+      "demo-cross", "Train LWPR on the 2-D cross function; write the learned surface and receptive fields as CSV");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the training data")->capture_default_str();
   return [o] { return run_cross_demo(*o); };

@@ -30,8 +30,8 @@ Eigen::MatrixXd select(const io::NumericTable& table, const std::vector<int>& co
   Eigen::MatrixXd out(static_cast<Eigen::Index>(cols.size()), table.data.rows());
   for (std::size_t c = 0; c < cols.size(); ++c) {
     if (cols[c] >= table.data.cols()) {
-      throw std::invalid_argument(
-          fmt::format("{}: column {} requested, but the file has {} columns", table.path, cols[c] + 1, table.data.cols()));
+      throw std::invalid_argument(fmt::format("{}: column {} requested, but the file has {} columns", table.path,
+                                              cols[c] + 1, table.data.cols()));
     }
     out.row(static_cast<Eigen::Index>(c)) = table.data.col(cols[c]).transpose();
   }
@@ -130,17 +130,22 @@ int run_learn(const LearnOptions& o) {
     fmt::print("{}\n", out.dump());
     return 0;
   }
-  fmt::print("trained on {} rows x {} epoch(s) of '{}' ({} inputs, {} outputs)\n", X.cols(), cfg.epochs, o.train, n_in, n_out);
-  fmt::print("online nMSE (first epoch, predict-then-update): {::.4f}\n", std::vector<double>(online_nmse.data(), online_nmse.data() + n_out));
+  fmt::print("trained on {} rows x {} epoch(s) of '{}' ({} inputs, {} outputs)\n", X.cols(), cfg.epochs, o.train, n_in,
+             n_out);
+  fmt::print("online nMSE (first epoch, predict-then-update): {::.4f}\n",
+             std::vector<double>(online_nmse.data(), online_nmse.data() + n_out));
   fmt::print("  of which the first row (empty model, predicts 0):  {::.4f}\n",
              std::vector<double>(first_row_nmse.data(), first_row_nmse.data() + n_out));
   if (cfg.epochs > 1) {
-    fmt::print("online nMSE (last epoch):                       {::.4f}\n", std::vector<double>(last_nmse.data(), last_nmse.data() + n_out));
+    fmt::print("online nMSE (last epoch):                       {::.4f}\n",
+               std::vector<double>(last_nmse.data(), last_nmse.data() + n_out));
   }
   if (!test_nmse.empty()) fmt::print("test nMSE ('{}'): {::.4f}\n", o.test, test_nmse);
   fmt::print("receptive fields per output: {}\n", rfs);
   fmt::print("time: {:.3f} µs per update, {:.3f} µs per predict\n", update_us, predict_us);
-  if (growths > 0) fmt::print("note: the receptive-field store grew {} time(s) beyond its capacity ({} per output)\n", growths, cfg.params.capacity);
+  if (growths > 0)
+    fmt::print("note: the receptive-field store grew {} time(s) beyond its capacity ({} per output)\n", growths,
+               cfg.params.capacity);
   if (!o.save.empty()) fmt::print("model saved to '{}'\n", o.save);
   return 0;
 }
@@ -149,13 +154,16 @@ int run_learn(const LearnOptions& o) {
 
 std::function<int()> add_learn_command(CLI::App& app) {
   auto o = std::make_shared<LearnOptions>();
-  CLI::App* cmd = app.add_subcommand("learn", "Learn a mapping online with LWPR from a numeric text file (predict, then update, row by row)");
-  cmd->add_option("--train", o->train, "Training file: whitespace- or comma-separated numbers, one sample per row")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "learn", "Learn a mapping online with LWPR from a numeric text file (predict, then update, row by row)");
+  cmd->add_option("--train", o->train, "Training file: whitespace- or comma-separated numbers, one sample per row")
+      ->required();
   cmd->add_option("--test", o->test, "Test file, same columns");
   cmd->add_option("--inputs", o->inputs, "Input columns, 1-based: '1-12' or '1,3,5-7'")->required();
   cmd->add_option("--outputs", o->outputs, "Output columns, 1-based")->required();
   cmd->add_option("--config", o->config, "YAML file of LWPR parameters (reference-library names) and 'epochs'");
-  cmd->add_option("--epochs", o->epochs, "Passes over the training file (overrides the config)")->check(CLI::PositiveNumber);
+  cmd->add_option("--epochs", o->epochs, "Passes over the training file (overrides the config)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--save", o->save, "Save the trained model (JSON if the name ends in .json, else binary)");
   cmd->add_flag("--json", o->json, "Print the results as one JSON object");
   return [o] { return run_learn(*o); };

@@ -22,26 +22,44 @@ struct OffscreenRenderer::Impl {
   bool scene_made = false, render_made = false;
 };
 
-OffscreenRenderer::OffscreenRenderer(const mjModel_* model, int width, int height) : impl_(new Impl), width_(width), height_(height) {
+OffscreenRenderer::OffscreenRenderer(const mjModel_* model, int width, int height)
+    : impl_(new Impl), width_(width), height_(height) {
   const auto fail = [&](const std::string& step) {
     const EGLint code = eglGetError();
     release();
-    throw std::runtime_error(fmt::format("cannot render headless: {} (EGL error 0x{:x}; needs Mesa's EGL: libegl1, libegl-mesa0, libgl1-mesa-dri)", step, code));
+    throw std::runtime_error(fmt::format(
+        "cannot render headless: {} (EGL error 0x{:x}; needs Mesa's EGL: libegl1, libegl-mesa0, libgl1-mesa-dri)", step,
+        code));
   };
   // Without a display server, Mesa's surfaceless platform gives a context without any window.
   ::setenv("EGL_PLATFORM", "surfaceless", 0);
   impl_->display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
   EGLint major = 0, minor = 0;
   if (impl_->display == EGL_NO_DISPLAY || !eglInitialize(impl_->display, &major, &minor)) fail("no EGL display");
-  const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                      EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const EGLint config_attributes[] = {EGL_SURFACE_TYPE,
+                                      EGL_PBUFFER_BIT,
+                                      EGL_RED_SIZE,
+                                      8,
+                                      EGL_GREEN_SIZE,
+                                      8,
+                                      EGL_BLUE_SIZE,
+                                      8,
+                                      EGL_ALPHA_SIZE,
+                                      8,
+                                      EGL_DEPTH_SIZE,
+                                      24,
+                                      EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_BIT,
+                                      EGL_NONE};
   EGLConfig config;
   EGLint configs = 0;
-  if (!eglChooseConfig(impl_->display, config_attributes, &config, 1, &configs) || configs < 1) fail("no OpenGL configuration");
+  if (!eglChooseConfig(impl_->display, config_attributes, &config, 1, &configs) || configs < 1)
+    fail("no OpenGL configuration");
   if (!eglBindAPI(EGL_OPENGL_API)) fail("no desktop OpenGL API");
   impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, nullptr);
   if (impl_->context == EGL_NO_CONTEXT) fail("no OpenGL context");
-  if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context)) fail("cannot make the context current");
+  if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
+    fail("cannot make the context current");
   impl_->model = model;
   mjv_defaultScene(&impl_->scene);
   mjv_defaultOption(&impl_->option);
@@ -55,8 +73,10 @@ OffscreenRenderer::OffscreenRenderer(const mjModel_* model, int width, int heigh
   if (width > impl_->render.offWidth || height > impl_->render.offHeight || width < 1 || height < 1) {
     const int w = impl_->render.offWidth, h = impl_->render.offHeight;
     release();
-    throw std::invalid_argument(fmt::format("render size {} x {} must be between 1 x 1 and the model's offscreen buffer {} x {} "
-                                            "(<visual><global offwidth offheight>)", width, height, w, h));
+    throw std::invalid_argument(
+        fmt::format("render size {} x {} must be between 1 x 1 and the model's offscreen buffer {} x {} "
+                    "(<visual><global offwidth offheight>)",
+                    width, height, w, h));
   }
   pixels_.resize(static_cast<std::size_t>(3 * width * height));
   flipped_.resize(pixels_.size());
@@ -92,7 +112,8 @@ const std::vector<std::uint8_t>& OffscreenRenderer::render(const mjData_* data, 
   mjr_readPixels(pixels_.data(), nullptr, viewport, &impl_->render);
   const std::size_t row = static_cast<std::size_t>(3 * width_);
   for (int y = 0; y < height_; ++y) {  // OpenGL's first row is the bottom one
-    std::memcpy(flipped_.data() + static_cast<std::size_t>(y) * row, pixels_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+    std::memcpy(flipped_.data() + static_cast<std::size_t>(y) * row,
+                pixels_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
   }
   return flipped_;
 }

@@ -65,7 +65,8 @@ int render(const RenderOptions& o) {
     }
     try {
       if (!renderer) renderer = std::make_unique<OffscreenRenderer>(mujoco->model(), o.width, o.height);
-      write_ppm(fmt::format("{}/frame_{:05d}.ppm", frames, count++), renderer->render(mujoco->data(), camera), o.width, o.height);
+      write_ppm(fmt::format("{}/frame_{:05d}.ppm", frames, count++), renderer->render(mujoco->data(), camera), o.width,
+                o.height);
     } catch (const std::exception& e) {
       error = e.what();
       stop.store(true);
@@ -75,7 +76,8 @@ int render(const RenderOptions& o) {
   const InterruptScope interrupt;
   (void)experiments::run_experiment(x, o.out, ro);
   if (!error.empty()) throw std::runtime_error(error);
-  fmt::print("{} frames of {} ({} x {}, {} per simulated second) in {}\n", count, x.name, o.width, o.height, o.fps, frames);
+  fmt::print("{} frames of {} ({} x {}, {} per simulated second) in {}\n", count, x.name, o.width, o.height, o.fps,
+             frames);
   if (run_python_script("frames_to_animation.py", {frames, fmt::format("{}", o.fps)}) == 0) {
     fmt::print("animation: {}/scene.gif, frames as PNG in {}\n", o.out, frames);
   } else {
@@ -88,7 +90,8 @@ int render(const RenderOptions& o) {
 
 std::function<int()> add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Run one repetition of a MuJoCo experiment and render it headless to frames and a GIF");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Run one repetition of a MuJoCo experiment and render it headless to frames and a GIF");
   cmd->add_option("experiment", o->experiment, "Experiment file (YAML) with a MuJoCo plant")->required();
   cmd->add_option("--out", o->out, "Output folder (frames/, scene.gif)")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the repetition (default: the file's)")->check(CLI::NonNegativeNumber);

@@ -33,7 +33,8 @@ struct Experiment {
 
 std::vector<Experiment> appendix_b() {
   std::vector<Experiment> list;
-  for (const char* e : {"I", "II", "III", "IV"}) list.push_back({fmt::format("exp{}", e), fmt::format("icub/appendix_b/exp{}.yaml", e), ""});
+  for (const char* e : {"I", "II", "III", "IV"})
+    list.push_back({fmt::format("exp{}", e), fmt::format("icub/appendix_b/exp{}.yaml", e), ""});
   return list;
 }
 
@@ -70,21 +71,25 @@ int reproduce(const ReproduceOptions& o) {
     throw std::invalid_argument(fmt::format("reproduce: expected appendix-b or appendix-c (got '{}')", o.appendix));
   }
   const std::string preset = find_example(fmt::format("icub/presets/{}.yaml", o.preset));
-  if (preset.empty()) throw std::invalid_argument(fmt::format("reproduce: no preset '{}' (expected quarter_ranges or thesis_ranges)", o.preset));
+  if (preset.empty())
+    throw std::invalid_argument(
+        fmt::format("reproduce: no preset '{}' (expected quarter_ranges or thesis_ranges)", o.preset));
   const std::vector<Experiment> list = o.appendix == "appendix-b" ? appendix_b() : appendix_c(o.studies);
   std::filesystem::create_directories(o.out);
   const InterruptScope interrupt;
   double wall = 0.0;
   for (const Experiment& e : list) {
     const std::string variant = find_example(e.variant);
-    if (variant.empty()) throw std::runtime_error(fmt::format("reproduce: shipped experiment file examples/{} not found", e.variant));
+    if (variant.empty())
+      throw std::runtime_error(fmt::format("reproduce: shipped experiment file examples/{} not found", e.variant));
     // Each folder records exactly what ran: the variant, the preset over it, the study's overrides.
     const std::string dir = o.out + "/" + e.name;
     std::filesystem::create_directories(dir);
     const std::string file = dir + "/experiment.yaml";
-    io::write_file_atomically(file, fmt::format("# written by `mcnn reproduce {}`\nextends: ['{}', '{}']\nname: {}\n{}", o.appendix,
-                                                std::filesystem::absolute(variant).lexically_normal().string(),
-                                                std::filesystem::absolute(preset).lexically_normal().string(), e.name, e.overrides));
+    io::write_file_atomically(
+        file, fmt::format("# written by `mcnn reproduce {}`\nextends: ['{}', '{}']\nname: {}\n{}", o.appendix,
+                          std::filesystem::absolute(variant).lexically_normal().string(),
+                          std::filesystem::absolute(preset).lexically_normal().string(), e.name, e.overrides));
     const experiments::ExperimentConfig x = experiments::load_experiment(file);
     experiments::RunOptions ro;
     ro.repetitions = o.reps;
@@ -94,7 +99,8 @@ int reproduce(const ReproduceOptions& o) {
     ro.progress = progress_printer(e.name);
     const experiments::ExperimentResult r = experiments::run_experiment(x, dir, ro);
     wall += r.wall_s;
-    fmt::print("{}: {} repetitions in {:.1f} s ({:.0f}x real time per thread)\n", e.name, r.repetitions.size(), r.wall_s, r.realtime_factor);
+    fmt::print("{}: {} repetitions in {:.1f} s ({:.0f}x real time per thread)\n", e.name, r.repetitions.size(),
+               r.wall_s, r.realtime_factor);
     if (r.interrupted) {
       fmt::print("interrupted: {} and the experiments before it are complete\n", dir);
       return 130;
@@ -105,7 +111,8 @@ int reproduce(const ReproduceOptions& o) {
   if (run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset}) == 0) {
     fmt::print("report: {}/report/report.md\n", o.out);
   } else {
-    fmt::print("no report: scripts/reproduction_report.py needs python3 with matplotlib (scripts/install-deps --plots)\n");
+    fmt::print(
+        "no report: scripts/reproduction_report.py needs python3 with matplotlib (scripts/install-deps --plots)\n");
   }
   return 0;
 }
@@ -114,18 +121,24 @@ int reproduce(const ReproduceOptions& o) {
 
 std::function<int()> add_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
-  CLI::App* cmd = app.add_subcommand("reproduce", "Run the thesis's experiments on the MuJoCo iCub task and write a reproduction report");
-  cmd->add_option("appendix", o->appendix, "appendix-b (experiments I-IV, architecture II) or appendix-c (architectures I-IV x cases A, B)")
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce", "Run the thesis's experiments on the MuJoCo iCub task and write a reproduction report");
+  cmd->add_option("appendix", o->appendix,
+                  "appendix-b (experiments I-IV, architecture II) or appendix-c (architectures I-IV x cases A, B)")
       ->required();
-  cmd->add_option("--out", o->out, "Output folder: one result folder per experiment, and report/")->capture_default_str();
-  cmd->add_option("--reps", o->reps, "Repetitions per experiment (default: as in the files, 20)")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", o->out, "Output folder: one result folder per experiment, and report/")
+      ->capture_default_str();
+  cmd->add_option("--reps", o->reps, "Repetitions per experiment (default: as in the files, 20)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
-  cmd->add_option("--preset", o->preset, "Circuit setting: quarter_ranges (headline) or thesis_ranges")->capture_default_str();
+  cmd->add_option("--preset", o->preset, "Circuit setting: quarter_ranges (headline) or thesis_ranges")
+      ->capture_default_str();
   cmd->add_option("--csv", o->csv, "Write the per-tick CSV of the first this many repetitions of each experiment")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--studies", o->studies,
-                "appendix-c: also the ablation of IV (PC, MF, IO off), the input scaling of Table C.2 and the plasticity of Table C.1");
+                "appendix-c: also the ablation of IV (PC, MF, IO off), the input scaling of Table C.2 and the "
+                "plasticity of Table C.1");
   cmd->add_flag("--no-report", o->no_report, "Do not write the report");
   return [o] { return reproduce(*o); };
 }

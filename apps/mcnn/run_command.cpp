@@ -41,8 +41,10 @@ int run(const RunCommandOptions& o) {
     completed += rep.completed;
     if (rep.diverged) fmt::print(stderr, "repetition {} (seed {}): {}\n", rep.index, rep.seed, rep.message);
   }
-  fmt::print("{}: {} of {} repetitions completed in {:.2f} s on {} thread(s) ({:.0f}x real time per thread); wrote {}/summary.json\n",
-             x.name, completed, r.repetitions.size(), r.wall_s, r.jobs, r.realtime_factor, o.out);
+  fmt::print(
+      "{}: {} of {} repetitions completed in {:.2f} s on {} thread(s) ({:.0f}x real time per thread); wrote "
+      "{}/summary.json\n",
+      x.name, completed, r.repetitions.size(), r.wall_s, r.jobs, r.realtime_factor, o.out);
   if (r.interrupted) fmt::print("interrupted: the summary and the files of the finished repetitions are complete\n");
   if (!o.no_report && completed > 0) {
     if (run_python_script("report.py", {o.out}) == 0) {
@@ -58,7 +60,8 @@ int run(const RunCommandOptions& o) {
 
 std::function<int()> add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Run an experiment file: repetitions in parallel, per-run CSV, summary.json, report.html");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run an experiment file: repetitions in parallel, per-run CSV, summary.json, report.html");
   cmd->add_option("experiment", o->experiment, "Experiment file (YAML)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--reps", o->reps, "Repetitions (default: as in the file)")->check(CLI::PositiveNumber);

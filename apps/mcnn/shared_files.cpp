@@ -16,11 +16,13 @@ std::string first_existing(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string find_script(const std::string& name) {
-  return first_existing(std::string(MCNN_SOURCE_DIR "/scripts/") + name, std::string(MCNN_INSTALLED_DATA_DIR "/scripts/") + name);
+  return first_existing(std::string(MCNN_SOURCE_DIR "/scripts/") + name,
+                        std::string(MCNN_INSTALLED_DATA_DIR "/scripts/") + name);
 }
 
 std::string find_example(const std::string& relative) {
-  return first_existing(std::string(MCNN_SOURCE_DIR "/examples/") + relative, std::string(MCNN_INSTALLED_DATA_DIR "/examples/") + relative);
+  return first_existing(std::string(MCNN_SOURCE_DIR "/examples/") + relative,
+                        std::string(MCNN_INSTALLED_DATA_DIR "/examples/") + relative);
 }
 
 int run_python_script(const std::string& name, const std::vector<std::string>& args) {

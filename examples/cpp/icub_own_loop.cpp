@@ -21,7 +21,8 @@ int main(int argc, char** argv) try {
   control::CerebellarController controller(x.controller, x.reference);
   const int N = plant->joints();
   Eigen::VectorXd tau(N), mae = Eigen::VectorXd::Zero(N);
-  const int ticks = static_cast<int>(std::lround(x.duration / x.dt)), last = static_cast<int>(std::lround(x.period / x.dt));
+  const int ticks = static_cast<int>(std::lround(x.duration / x.dt)),
+            last = static_cast<int>(std::lround(x.period / x.dt));
   for (int k = 0; k < ticks; ++k) {
     const double t = k * x.dt;
     if (!control::succeeded(controller.update(t, plant->q(), plant->qdot(), tau))) return 1;
@@ -29,7 +30,8 @@ int main(int argc, char** argv) try {
     plant->step(tau, x.dt);  // 1 ms MuJoCo steps for one control period, the command held
   }
   std::printf("%s: last-trial MAE [rad] prosup %.4f, yaw %.4f, pitch %.4f", x.name.c_str(), mae[0], mae[1], mae[2]);
-  if (const auto* mujoco = dynamic_cast<const plants::MujocoPlant*>(plant.get())) std::printf("; ball dropped %d times", mujoco->drops());
+  if (const auto* mujoco = dynamic_cast<const plants::MujocoPlant*>(plant.get()))
+    std::printf("; ball dropped %d times", mujoco->drops());
   std::printf("\n");
   return 0;
 } catch (const std::exception& e) {

@@ -12,15 +12,24 @@ namespace mcnn::cerebellum {
 
 const char* describe(CircuitStatus s) noexcept {
   switch (s) {
-    case CircuitStatus::ok: return "ok";
-    case CircuitStatus::granular_capacity_grown: return "ok (the granular layer's receptive-field store grew)";
-    case CircuitStatus::wrong_mossy_size: return "mossy-fibre vector has the wrong number of entries (expected D)";
-    case CircuitStatus::wrong_teach_size: return "teaching vector has the wrong number of entries (expected N)";
-    case CircuitStatus::wrong_error_size: return "error matrix has the wrong shape (expected N x C)";
-    case CircuitStatus::wrong_output_size: return "output vector has the wrong number of entries (expected N)";
-    case CircuitStatus::missing_granular_signal: return "an external granular layer needs the parallel-fibre signal (N entries)";
-    case CircuitStatus::non_finite_input: return "an input contains NaN or Inf";
-    case CircuitStatus::granular_rejected: return "the granular layer rejected the tick";
+    case CircuitStatus::ok:
+      return "ok";
+    case CircuitStatus::granular_capacity_grown:
+      return "ok (the granular layer's receptive-field store grew)";
+    case CircuitStatus::wrong_mossy_size:
+      return "mossy-fibre vector has the wrong number of entries (expected D)";
+    case CircuitStatus::wrong_teach_size:
+      return "teaching vector has the wrong number of entries (expected N)";
+    case CircuitStatus::wrong_error_size:
+      return "error matrix has the wrong shape (expected N x C)";
+    case CircuitStatus::wrong_output_size:
+      return "output vector has the wrong number of entries (expected N)";
+    case CircuitStatus::missing_granular_signal:
+      return "an external granular layer needs the parallel-fibre signal (N entries)";
+    case CircuitStatus::non_finite_input:
+      return "an input contains NaN or Inf";
+    case CircuitStatus::granular_rejected:
+      return "the granular layer rejected the tick";
   }
   return "unknown status";
 }
@@ -64,7 +73,8 @@ Circuit::Circuit(CircuitParameters params) : params_(std::move(params)) {
 Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer) : params_(std::move(params)) {
   if (!layer) throw std::invalid_argument("circuit: the granular layer must not be null");
   params_.granular = GranularKind::lwpr;
-  params_.lwpr = learning::LwprParameters::defaults(params_.inputs, params_.joints);  // not used; keeps validate() meaningful
+  params_.lwpr =
+      learning::LwprParameters::defaults(params_.inputs, params_.joints);  // not used; keeps validate() meaningful
   params_.validate();
   state_.resize(params_.joints, params_.channels);
   layer_ = std::move(layer);
@@ -72,8 +82,11 @@ Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer)
 }
 
 Circuit::Circuit(const Circuit& other)
-    : params_(other.params_), state_(other.state_), layer_(other.layer_ ? other.layer_->clone() : nullptr),
-      x_pf_external_(other.x_pf_external_), learning_enabled_(other.learning_enabled_) {}
+    : params_(other.params_),
+      state_(other.state_),
+      layer_(other.layer_ ? other.layer_->clone() : nullptr),
+      x_pf_external_(other.x_pf_external_),
+      learning_enabled_(other.learning_enabled_) {}
 
 Circuit& Circuit::operator=(const Circuit& other) {
   if (this != &other) *this = Circuit(other);
@@ -92,13 +105,15 @@ bool finite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
 }  // namespace
 
 CircuitStatus Circuit::tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
-                            const Eigen::Ref<const Eigen::MatrixXd>& errors, Eigen::Ref<Eigen::VectorXd> output) noexcept {
+                            const Eigen::Ref<const Eigen::MatrixXd>& errors,
+                            Eigen::Ref<Eigen::VectorXd> output) noexcept {
   if (!layer_) return CircuitStatus::missing_granular_signal;
   return run(mf, teach, errors, nullptr, output);
 }
 
 CircuitStatus Circuit::tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
-                            const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::Ref<const Eigen::VectorXd>& x_pf,
+                            const Eigen::Ref<const Eigen::MatrixXd>& errors,
+                            const Eigen::Ref<const Eigen::VectorXd>& x_pf,
                             Eigen::Ref<Eigen::VectorXd> output) noexcept {
   if (x_pf.size() != params_.joints) return CircuitStatus::missing_granular_signal;
   if (!finite(x_pf)) return CircuitStatus::non_finite_input;
@@ -136,9 +151,9 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     const double x_dcn_previous = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
-      const MicrocircuitSignals m =
-          microcircuit_step(P.at(n, c), jp.range_signal, bound, P.learn_synapses && learning_enabled_, errors(n, c), S.x_pf[n], teach[n],
-                            x_dcn_previous, {S.w_pfpc(n, c), S.w_pcdcn(n, c), S.w_mfdcn(n, c), S.w_iodcn(n, c)});
+      const MicrocircuitSignals m = microcircuit_step(
+          P.at(n, c), jp.range_signal, bound, P.learn_synapses && learning_enabled_, errors(n, c), S.x_pf[n], teach[n],
+          x_dcn_previous, {S.w_pfpc(n, c), S.w_pcdcn(n, c), S.w_mfdcn(n, c), S.w_iodcn(n, c)});
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;
       S.p(n, c) = m.p;

@@ -100,7 +100,8 @@ CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std
     if (key == "joints" || key == "channels" || key == "inputs" || key == "preset") {
       continue;
     } else if (key == "granular") {
-      p.granular = rd.choice<GranularKind>(v, key, {{"lwpr", GranularKind::lwpr}, {"external", GranularKind::external}});
+      p.granular =
+          rd.choice<GranularKind>(v, key, {{"lwpr", GranularKind::lwpr}, {"external", GranularKind::external}});
     } else if (key == "lwpr") {
       learning::apply_lwpr_yaml(v, p.lwpr, where + " (lwpr)");
     } else if (key == "dcn") {
@@ -134,7 +135,8 @@ CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std
         if (!v.IsSequence() || static_cast<int>(v.size()) != N) {
           rd.fail(v, key, fmt::format("expected [lo, hi] or a list of {} ranges, one per joint", N));
         }
-        for (int n = 0; n < N; ++n) p.joint[static_cast<std::size_t>(n)].range_signal = ps.range(v[static_cast<std::size_t>(n)], key);
+        for (int n = 0; n < N; ++n)
+          p.joint[static_cast<std::size_t>(n)].range_signal = ps.range(v[static_cast<std::size_t>(n)], key);
       }
     } else if (key == "range_io") {
       if (ps.is_range(v)) {
@@ -142,8 +144,9 @@ CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std
         for (auto& ch : p.channel) ch.range_io = r;
       } else {
         if (!v.IsSequence() || static_cast<int>(v.size()) != N) {
-          rd.fail(v, key, fmt::format("expected [lo, hi] or {} joints, each a list of {} ranges (got {} entries)", N, C,
-                                      v.IsSequence() ? v.size() : 1));
+          rd.fail(v, key,
+                  fmt::format("expected [lo, hi] or {} joints, each a list of {} ranges (got {} entries)", N, C,
+                              v.IsSequence() ? v.size() : 1));
         }
         for (int n = 0; n < N; ++n) {
           const YAML::Node row = v[static_cast<std::size_t>(n)];

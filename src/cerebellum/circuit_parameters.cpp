@@ -61,8 +61,9 @@ void CircuitParameters::apply_preset(PlasticityPreset preset) {
     return;
   }
   if (joints != 3 || channels != 2) {
-    throw std::invalid_argument(fmt::format("plasticity preset {} is defined for 3 joints and 2 channels (got {} and {})",
-                                            to_string(preset), joints, channels));
+    throw std::invalid_argument(
+        fmt::format("plasticity preset {} is defined for 3 joints and 2 channels (got {} and {})", to_string(preset),
+                    joints, channels));
   }
   const auto& table = preset == PlasticityPreset::table_c1_forward ? kTableC1Forward : kTableC1Inverse;
   for (int n = 0; n < 3; ++n) {
@@ -84,7 +85,8 @@ void require(bool ok, const std::string& message) {
 }
 bool ok_rate(double v) { return std::isfinite(v) && v >= 0.0; }
 void check_range(const SignalRange& r, const std::string& name) {
-  require(std::isfinite(r.lo) && std::isfinite(r.hi), fmt::format("{}: bounds must be finite (got [{}, {}])", name, r.lo, r.hi));
+  require(std::isfinite(r.lo) && std::isfinite(r.hi),
+          fmt::format("{}: bounds must be finite (got [{}, {}])", name, r.lo, r.hi));
   require(r.lo < r.hi, fmt::format("{}: lo must be < hi (got [{}, {}])", name, r.lo, r.hi));
 }
 }  // namespace
@@ -106,10 +108,11 @@ void CircuitParameters::validate() const {
       const ChannelParameters& ch = at(n, c);
       const std::string where = fmt::format("[joint {}][channel {}]", n + 1, c + 1);
       check_range(ch.range_io, "range_io" + where);
-      const auto rule = [&](const char* name, const char* a_name, const char* b_name, double a, double b, double alpha) {
+      const auto rule = [&](const char* name, const char* a_name, const char* b_name, double a, double b,
+                            double alpha) {
         require(ok_rate(a) && ok_rate(b) && ok_rate(alpha),
-                fmt::format("plasticity.{}{}: {}, {}, alpha must be finite and >= 0 (got {}, {}, {})", name, where, a_name, b_name, a,
-                            b, alpha));
+                fmt::format("plasticity.{}{}: {}, {}, alpha must be finite and >= 0 (got {}, {}, {})", name, where,
+                            a_name, b_name, a, b, alpha));
       };
       rule("pf_pc", "ltp", "ltd", ch.pf_pc.ltp, ch.pf_pc.ltd, ch.pf_pc.alpha);
       rule("pc_dcn", "ltp", "ltd", ch.pc_dcn.ltp, ch.pc_dcn.ltd, ch.pc_dcn.alpha);
@@ -133,9 +136,12 @@ std::string to_string(GranularKind k) { return k == GranularKind::lwpr ? "lwpr" 
 std::string to_string(DcnKind k) { return k == DcnKind::nested_tanh ? "nested_tanh" : "plain_sum"; }
 std::string to_string(PlasticityPreset p) {
   switch (p) {
-    case PlasticityPreset::appendix_b: return "appendix_b";
-    case PlasticityPreset::table_c1_forward: return "table_c1_forward";
-    case PlasticityPreset::table_c1_inverse: return "table_c1_inverse";
+    case PlasticityPreset::appendix_b:
+      return "appendix_b";
+    case PlasticityPreset::table_c1_forward:
+      return "table_c1_forward";
+    case PlasticityPreset::table_c1_inverse:
+      return "table_c1_inverse";
   }
   return "?";
 }

@@ -127,7 +127,8 @@ constexpr std::int32_t kVersion = 1;
 
 // The order in which the state is written: weights first, then the last tick's signals.
 std::array<Eigen::MatrixXd*, 11> state_matrices(CircuitState& s) {
-  return {&s.w_pfpc, &s.w_pcdcn, &s.w_mfdcn, &s.w_iodcn, &s.io, &s.x_pc, &s.p, &s.d, &s.x_pcdcn, &s.x_mfdcn, &s.x_iodcn};
+  return {&s.w_pfpc, &s.w_pcdcn, &s.w_mfdcn, &s.w_iodcn, &s.io,     &s.x_pc,
+          &s.p,      &s.d,       &s.x_pcdcn, &s.x_mfdcn, &s.x_iodcn};
 }
 std::array<Eigen::VectorXd*, 6> state_vectors(CircuitState& s) {
   return {&s.x_pf, &s.dcn_pc, &s.dcn_mf, &s.dcn_io, &s.x_dcn, &s.output};
@@ -170,14 +171,17 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     io::detail::BinaryReader header(bytes.data() + sizeof(kMagic), 12);
     int version = 0;
     header.scalar("version", version);
-    if (version != kVersion) fail(fmt::format("format version {} is not supported (this build reads version {})", version, kVersion));
+    if (version != kVersion)
+      fail(fmt::format("format version {} is not supported (this build reads version {})", version, kVersion));
     std::int64_t payload = 0;
     header.scalar("payload size", payload);
     const std::size_t start = sizeof(kMagic) + 12;
-    if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8) fail("truncated or extended file");
+    if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8)
+      fail("truncated or extended file");
     std::uint64_t checksum;
     std::memcpy(&checksum, bytes.data() + start + payload, 8);
-    if (checksum != io::detail::fnv1a(bytes.data() + start, static_cast<std::size_t>(payload))) fail("checksum mismatch: the file is corrupt");
+    if (checksum != io::detail::fnv1a(bytes.data() + start, static_cast<std::size_t>(payload)))
+      fail("checksum mismatch: the file is corrupt");
     io::detail::BinaryReader body(bytes.data() + start, static_cast<std::size_t>(payload));
     std::string config;
     body.scalar("config", config);

@@ -42,7 +42,8 @@ void Network::load_state(const std::string& path) {
   const auto fail = [&](const std::string& why) {
     throw std::runtime_error(fmt::format("cannot load network state '{}': {}", path, why));
   };
-  if (bytes.size() < sizeof(kMagic) + 4 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) fail("not an mcnn network file");
+  if (bytes.size() < sizeof(kMagic) + 4 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+    fail("not an mcnn network file");
   try {
     io::detail::BinaryReader r(bytes.data() + sizeof(kMagic), bytes.size() - sizeof(kMagic));
     int count = 0;

@@ -29,8 +29,17 @@ long replay_stream(const CircuitParameters& params, const std::string& input_csv
   Circuit circuit(params);
   const CircuitState& s = circuit.state();
   const std::array<std::pair<const char*, const Eigen::MatrixXd*>, 11> matrices = {{
-      {"io", &s.io}, {"x_pc", &s.x_pc}, {"p", &s.p}, {"d", &s.d}, {"w_pfpc", &s.w_pfpc}, {"w_pcdcn", &s.w_pcdcn},
-      {"w_mfdcn", &s.w_mfdcn}, {"w_iodcn", &s.w_iodcn}, {"x_pcdcn", &s.x_pcdcn}, {"x_mfdcn", &s.x_mfdcn}, {"x_iodcn", &s.x_iodcn},
+      {"io", &s.io},
+      {"x_pc", &s.x_pc},
+      {"p", &s.p},
+      {"d", &s.d},
+      {"w_pfpc", &s.w_pfpc},
+      {"w_pcdcn", &s.w_pcdcn},
+      {"w_mfdcn", &s.w_mfdcn},
+      {"w_iodcn", &s.w_iodcn},
+      {"x_pcdcn", &s.x_pcdcn},
+      {"x_mfdcn", &s.x_mfdcn},
+      {"x_iodcn", &s.x_iodcn},
   }};
   std::string out;
   for (int n = 1; n <= N; ++n) out += fmt::format("{}dcn{}", n > 1 ? "," : "", n);
@@ -57,7 +66,8 @@ long replay_stream(const CircuitParameters& params, const std::string& input_csv
     } else {
       st = circuit.tick(mf, teach, e, y);
     }
-    if (!succeeded(st)) throw std::runtime_error(fmt::format("{}: tick {} (data row {}): {}", input_csv, r + 1, r + 1, describe(st)));
+    if (!succeeded(st))
+      throw std::runtime_error(fmt::format("{}: tick {} (data row {}): {}", input_csv, r + 1, r + 1, describe(st)));
     for (int n = 0; n < N; ++n) out += fmt::format("{}{:.17g}", n ? "," : "", y[n]);
     for (int n = 0; n < N; ++n) {
       for (int c = 0; c < C; ++c) {

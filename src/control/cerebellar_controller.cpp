@@ -10,10 +10,14 @@ namespace mcnn::control {
 
 std::string to_string(Architecture a) {
   switch (a) {
-    case Architecture::feedback_only: return "I";
-    case Architecture::inverse: return "II";
-    case Architecture::forward: return "III";
-    case Architecture::tandem: return "IV";
+    case Architecture::feedback_only:
+      return "I";
+    case Architecture::inverse:
+      return "II";
+    case Architecture::forward:
+      return "III";
+    case Architecture::tandem:
+      return "IV";
   }
   return "?";
 }
@@ -23,16 +27,22 @@ Architecture architecture_from_string(const std::string& s) {
   if (s == "II" || s == "inverse") return Architecture::inverse;
   if (s == "III" || s == "forward") return Architecture::forward;
   if (s == "IV" || s == "tandem") return Architecture::tandem;
-  throw std::invalid_argument("architecture must be I, II, III or IV (or feedback_only, inverse, forward, tandem), got '" + s + "'");
+  throw std::invalid_argument(
+      "architecture must be I, II, III or IV (or feedback_only, inverse, forward, tandem), got '" + s + "'");
 }
 
 const char* describe(ControllerStatus s) noexcept {
   switch (s) {
-    case ControllerStatus::ok: return "ok";
-    case ControllerStatus::granular_capacity_grown: return "ok (a granular layer's receptive-field store grew)";
-    case ControllerStatus::wrong_size: return "q, qdot or tau has the wrong number of entries";
-    case ControllerStatus::non_finite_measurement: return "time or measurement contains NaN or Inf";
-    case ControllerStatus::circuit_rejected: return "a cerebellar circuit rejected its tick";
+    case ControllerStatus::ok:
+      return "ok";
+    case ControllerStatus::granular_capacity_grown:
+      return "ok (a granular layer's receptive-field store grew)";
+    case ControllerStatus::wrong_size:
+      return "q, qdot or tau has the wrong number of entries";
+    case ControllerStatus::non_finite_measurement:
+      return "time or measurement contains NaN or Inf";
+    case ControllerStatus::circuit_rejected:
+      return "a cerebellar circuit rejected its tick";
   }
   return "unknown status";
 }
@@ -42,8 +52,9 @@ void ControllerParameters::validate() const {
   const int N = joints();
   const auto check_circuit = [&](const cerebellum::CircuitParameters& c, const char* name) {
     if (c.joints != N || c.channels != 2 || c.inputs != 2 * N) {
-      throw std::invalid_argument(fmt::format("controller: the {} circuit must have {} joints, 2 channels and {} inputs (got {}, {}, {})",
-                                              name, N, 2 * N, c.joints, c.channels, c.inputs));
+      throw std::invalid_argument(
+          fmt::format("controller: the {} circuit must have {} joints, 2 channels and {} inputs (got {}, {}, {})", name,
+                      N, 2 * N, c.joints, c.channels, c.inputs));
     }
     c.validate();
   };
@@ -65,8 +76,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   }
   if (uses_inverse(params_.architecture)) inverse_.emplace(params_.inverse_circuit);
   if (uses_forward(params_.architecture)) forward_.emplace(params_.forward_circuit);
-  for (Eigen::VectorXd* v : {&signals_.q_r, &signals_.qdot_r, &signals_.epsilon, &signals_.e_fb, &signals_.e_tot, &signals_.tau_fb,
-                             &signals_.dtau_c, &signals_.dqdot_c, &signals_.tau_tot}) {
+  for (Eigen::VectorXd* v : {&signals_.q_r, &signals_.qdot_r, &signals_.epsilon, &signals_.e_fb, &signals_.e_tot,
+                             &signals_.tau_fb, &signals_.dtau_c, &signals_.dqdot_c, &signals_.tau_tot}) {
     *v = Eigen::VectorXd::Zero(N);
   }
   mf_ = Eigen::VectorXd::Zero(2 * N);
@@ -78,7 +89,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
 }
 
 ControllerStatus CerebellarController::update(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                              const Eigen::Ref<const Eigen::VectorXd>& qdot, Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+                                              const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                                              Eigen::Ref<Eigen::VectorXd> tau) noexcept {
   const int N = params_.joints();
   if (q.size() != N || qdot.size() != N || tau.size() != N) return ControllerStatus::wrong_size;
   if (!std::isfinite(t) || !q.allFinite() || !qdot.allFinite()) return ControllerStatus::non_finite_measurement;
@@ -124,7 +136,8 @@ ControllerStatus CerebellarController::update(double t, const Eigen::Ref<const E
   e_pid_ = forward_ ? s.e_tot : s.e_fb;
   pid_.step(e_pid_, s.tau_fb);
   s.tau_tot = s.tau_fb + s.dtau_c;
-  if (params_.torque_limit.size() != 0) s.tau_tot = s.tau_tot.cwiseMax(-params_.torque_limit).cwiseMin(params_.torque_limit);
+  if (params_.torque_limit.size() != 0)
+    s.tau_tot = s.tau_tot.cwiseMax(-params_.torque_limit).cwiseMin(params_.torque_limit);
   tau_prev_ = s.tau_tot;
   tau = s.tau_tot;
   return status;

@@ -20,7 +20,8 @@ void PidParameters::validate() const {
   const auto n = kp.size();
   const auto fail = [](const std::string& m) { throw std::invalid_argument("PID parameter " + m); };
   if (n == 0) fail("kp: needs one gain per joint");
-  if (ki.size() != n || kd.size() != n) fail(fmt::format("ki, kd: need {} entries like kp (got {} and {})", n, ki.size(), kd.size()));
+  if (ki.size() != n || kd.size() != n)
+    fail(fmt::format("ki, kd: need {} entries like kp (got {} and {})", n, ki.size(), kd.size()));
   for (const auto* g : {&kp, &ki, &kd}) {
     if (!g->allFinite() || g->minCoeff() < 0.0) fail("gains must be finite and >= 0");
   }

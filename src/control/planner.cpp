@@ -11,11 +11,13 @@
 
 namespace mcnn::control {
 
-SinusoidPlanner::SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase, Eigen::VectorXd offset)
+SinusoidPlanner::SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase,
+                                 Eigen::VectorXd offset)
     : amplitude_(std::move(amplitude)), phase_(std::move(phase)), offset_(std::move(offset)), frequency_(frequency) {
   if (phase_.size() != amplitude_.size() || offset_.size() != amplitude_.size() || amplitude_.size() == 0) {
-    throw std::invalid_argument(fmt::format("sinusoid planner: amplitude, phase and offset need one entry per joint (got {}, {}, {})",
-                                            amplitude_.size(), phase_.size(), offset_.size()));
+    throw std::invalid_argument(
+        fmt::format("sinusoid planner: amplitude, phase and offset need one entry per joint (got {}, {}, {})",
+                    amplitude_.size(), phase_.size(), offset_.size()));
   }
   if (!(frequency_ > 0.0) || !std::isfinite(frequency_)) {
     throw std::invalid_argument(fmt::format("sinusoid planner: frequency must be finite and > 0 (got {})", frequency_));
@@ -37,18 +39,21 @@ void SinusoidPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref
 MinimumJerkPlanner::MinimumJerkPlanner(Eigen::VectorXd start, Eigen::VectorXd goal, double t0, double duration)
     : start_(std::move(start)), goal_(std::move(goal)), t0_(t0), duration_(duration) {
   if (start_.size() != goal_.size() || start_.size() == 0) {
-    throw std::invalid_argument(fmt::format("minimum-jerk planner: start and goal need one entry per joint (got {} and {})",
-                                            start_.size(), goal_.size()));
+    throw std::invalid_argument(fmt::format(
+        "minimum-jerk planner: start and goal need one entry per joint (got {} and {})", start_.size(), goal_.size()));
   }
   if (!(duration_ > 0.0) || !std::isfinite(duration_) || !std::isfinite(t0_)) {
-    throw std::invalid_argument(fmt::format("minimum-jerk planner: duration must be finite and > 0 (got {})", duration_));
+    throw std::invalid_argument(
+        fmt::format("minimum-jerk planner: duration must be finite and > 0 (got {})", duration_));
   }
 }
 
-void MinimumJerkPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+void MinimumJerkPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q,
+                                Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
   const double tau = std::clamp((t - t0_) / duration_, 0.0, 1.0);
   const double s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
-  const double ds = (t > t0_ && t < t0_ + duration_) ? tau * tau * (30.0 + tau * (-60.0 + 30.0 * tau)) / duration_ : 0.0;
+  const double ds =
+      (t > t0_ && t < t0_ + duration_) ? tau * tau * (30.0 + tau * (-60.0 + 30.0 * tau)) / duration_ : 0.0;
   for (Eigen::Index n = 0; n < start_.size(); ++n) {
     const double delta = goal_[n] - start_[n];
     q[n] = start_[n] + delta * s;
@@ -58,16 +63,16 @@ void MinimumJerkPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::
 
 TableTrajectoryPlanner::TableTrajectoryPlanner(const Eigen::MatrixXd& table) : table_(table) {
   if (table_.cols() < 3 || (table_.cols() - 1) % 2 != 0) {
-    throw std::invalid_argument(
-        fmt::format("trajectory table: expected 1 + 2N columns (time, N positions, N velocities), got {}", table_.cols()));
+    throw std::invalid_argument(fmt::format(
+        "trajectory table: expected 1 + 2N columns (time, N positions, N velocities), got {}", table_.cols()));
   }
   joints_ = static_cast<int>((table_.cols() - 1) / 2);
   if (table_.rows() < 2) throw std::invalid_argument("trajectory table: needs at least two rows");
   if (!table_.allFinite()) throw std::invalid_argument("trajectory table: values must be finite");
   for (Eigen::Index r = 1; r < table_.rows(); ++r) {
     if (!(table_(r, 0) > table_(r - 1, 0))) {
-      throw std::invalid_argument(fmt::format("trajectory table: row {}: time {} does not increase (previous {})", r + 1,
-                                              table_(r, 0), table_(r - 1, 0)));
+      throw std::invalid_argument(fmt::format("trajectory table: row {}: time {} does not increase (previous {})",
+                                              r + 1, table_(r, 0), table_(r - 1, 0)));
     }
   }
 }
@@ -85,7 +90,8 @@ TableTrajectoryPlanner TableTrajectoryPlanner::from_file(const std::string& path
   }
 }
 
-void TableTrajectoryPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+void TableTrajectoryPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q,
+                                    Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
   const Eigen::Index rows = table_.rows();
   const int N = joints_;
   if (t <= table_(0, 0) || t >= table_(rows - 1, 0)) {

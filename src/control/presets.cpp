@@ -31,7 +31,8 @@ ControllerParameters arm2_spec_setting(Architecture architecture) {
 }
 
 std::shared_ptr<SinusoidPlanner> arm2_spec_reference() {
-  return std::make_shared<SinusoidPlanner>(Eigen::Vector2d(0.4, 0.5), 0.25, Eigen::Vector2d::Zero(), Eigen::Vector2d(-1.0, 0.5));
+  return std::make_shared<SinusoidPlanner>(Eigen::Vector2d(0.4, 0.5), 0.25, Eigen::Vector2d::Zero(),
+                                           Eigen::Vector2d(-1.0, 0.5));
 }
 
 plants::TwoLinkArmParameters arm2_spec_plant() { return plants::TwoLinkArmParameters{}; }

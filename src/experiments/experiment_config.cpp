@@ -22,18 +22,22 @@ namespace {
 using io::YamlReader;
 
 /// Calls `f(key, value)` for every entry of the map `node`, failing on keys not in `allowed`.
-void for_each_key(const YamlReader& rd, const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,
+void for_each_key(const YamlReader& rd, const YAML::Node& node, const std::string& where,
+                  const std::set<std::string>& allowed,
                   const std::function<void(const std::string&, const YAML::Node&)>& f) {
   if (!node.IsMap()) rd.fail(node, where, "expected a map");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const std::string full = where.empty() ? key : where + "." + key;
-    if (allowed.count(key) == 0) rd.fail(kv.first, full, fmt::format("unknown key (expected one of: {})", fmt::join(allowed, ", ")));
+    if (allowed.count(key) == 0)
+      rd.fail(kv.first, full, fmt::format("unknown key (expected one of: {})", fmt::join(allowed, ", ")));
     f(key, kv.second);
   }
 }
 
-Eigen::VectorXd vec(const YamlReader& rd, const YAML::Node& v, const std::string& key, int n) { return rd.vector(v, key, n); }
+Eigen::VectorXd vec(const YamlReader& rd, const YAML::Node& v, const std::string& key, int n) {
+  return rd.vector(v, key, n);
+}
 
 struct PlantSpec {
   std::function<std::unique_ptr<plants::Plant>()> make;
@@ -42,13 +46,15 @@ struct PlantSpec {
 
 PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
   plants::MujocoPlantParameters m;
-  for_each_key(rd, node, "plant", {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start", "logged_bodies",
-                                    "initial_spread", "held_spread", "dropped_body"},
+  for_each_key(rd, node, "plant",
+               {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start",
+                "logged_bodies", "initial_spread", "held_spread", "dropped_body"},
                [&](const std::string& k, const YAML::Node& v) {
                  const std::string key = "plant." + k;
                  if (k == "model") {
                    const std::string file = rd.scalar<std::string>(v, key, "a file name");
-                   m.model_path = std::filesystem::path(file).is_absolute() ? file : (std::filesystem::path(dir) / file).string();
+                   m.model_path =
+                       std::filesystem::path(file).is_absolute() ? file : (std::filesystem::path(dir) / file).string();
                  } else if (k == "joints" || k == "logged_bodies") {
                    if (!v.IsSequence()) rd.fail(v, key, "expected a list of names");
                    auto& list = k == "joints" ? m.joints : m.logged_bodies;
@@ -57,16 +63,17 @@ PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const
                    if (!v.IsSequence()) rd.fail(v, key, "expected a list of {joint, position, kp, kd, start}");
                    for (const auto& item : v) {
                      plants::MujocoPlantParameters::HeldJoint h;
-                     for_each_key(rd, item, key, {"joint", "position", "kp", "kd", "start", "initial", "effort", "release"},
+                     for_each_key(rd, item, key,
+                                  {"joint", "position", "kp", "kd", "start", "initial", "effort", "release"},
                                   [&](const std::string& hk, const YAML::Node& hv) {
                                     if (hk == "joint") {
                                       h.joint = rd.scalar<std::string>(hv, key + ".joint", "a joint name");
                                       return;
                                     }
-                                    double& field = hk == "position" ? h.position
-                                                    : hk == "kp"     ? h.kp
-                                                    : hk == "kd"     ? h.kd
-                                                    : hk == "start"  ? h.start
+                                    double& field = hk == "position"  ? h.position
+                                                    : hk == "kp"      ? h.kp
+                                                    : hk == "kd"      ? h.kd
+                                                    : hk == "start"   ? h.start
                                                     : hk == "initial" ? h.initial
                                                     : hk == "effort"  ? h.effort
                                                                       : h.release;
@@ -100,13 +107,15 @@ PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const
                                                                      : d.fall_below;
                                   field = rd.number(dv, dkey);
                                 });
-                   if (d.body.empty() || d.site.empty()) rd.fail(v, key, "needs 'body' (with a free joint) and 'site' (where it is dropped)");
+                   if (d.body.empty() || d.site.empty())
+                     rd.fail(v, key, "needs 'body' (with a free joint) and 'site' (where it is dropped)");
                    m.dropped = d;
                  }
                });
   if (m.model_path.empty()) rd.fail(node, "plant.model", "missing: a mujoco plant needs 'model' (an MJCF file)");
   if (m.joints.empty()) rd.fail(node, "plant.joints", "missing: a mujoco plant needs the list of controlled 'joints'");
-  if (const YAML::Node v = node["effort_limit"]) m.effort_limit = rd.vector(v, "plant.effort_limit", static_cast<int>(m.joints.size()));
+  if (const YAML::Node v = node["effort_limit"])
+    m.effort_limit = rd.vector(v, "plant.effort_limit", static_cast<int>(m.joints.size()));
   try {
     plants::MujocoPlant probe(m);  // reports a missing file, MuJoCo's errors, unknown joints now
   } catch (const std::exception& e) {
@@ -116,10 +125,14 @@ PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const
 }
 
 PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
-  if (!node.IsMap() || !node["type"]) rd.fail(node, "plant", "expected a map with a 'type' (two_link_arm, pendulum, joint_chain, mujoco)");
+  if (!node.IsMap() || !node["type"])
+    rd.fail(node, "plant", "expected a map with a 'type' (two_link_arm, pendulum, joint_chain, mujoco)");
   enum class Type { arm, pendulum, chain, mujoco };
   const Type type = rd.choice<Type>(node["type"], "plant.type",
-                                    {{"two_link_arm", Type::arm}, {"pendulum", Type::pendulum}, {"joint_chain", Type::chain}, {"mujoco", Type::mujoco}});
+                                    {{"two_link_arm", Type::arm},
+                                     {"pendulum", Type::pendulum},
+                                     {"joint_chain", Type::chain},
+                                     {"mujoco", Type::mujoco}});
   if (type == Type::mujoco) return parse_mujoco_plant(rd, node, dir);
   double q_spread = 0.0, v_spread = 0.0;
   struct ChangeSpec {
@@ -140,11 +153,13 @@ PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::s
       if (!v.IsSequence()) rd.fail(v, "plant.changes", "expected a list of {time, parameter, value}");
       for (const auto& c : v) {
         ChangeSpec cs{0.0, "", 0.0, c};
-        for_each_key(rd, c, "plant.changes", {"time", "parameter", "value"}, [&](const std::string& k, const YAML::Node& x) {
-          if (k == "time") cs.t = rd.number(x, "plant.changes.time");
-          if (k == "parameter") cs.name = rd.scalar<std::string>(x, "plant.changes.parameter", "a parameter name");
-          if (k == "value") cs.value = rd.number(x, "plant.changes.value");
-        });
+        for_each_key(rd, c, "plant.changes", {"time", "parameter", "value"},
+                     [&](const std::string& k, const YAML::Node& x) {
+                       if (k == "time") cs.t = rd.number(x, "plant.changes.time");
+                       if (k == "parameter")
+                         cs.name = rd.scalar<std::string>(x, "plant.changes.parameter", "a parameter name");
+                       if (k == "value") cs.value = rd.number(x, "plant.changes.value");
+                     });
         changes.push_back(cs);
       }
       return true;
@@ -156,8 +171,8 @@ PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::s
   if (type == Type::arm) {
     plants::TwoLinkArmParameters a;
     for_each_key(rd, node, "plant",
-                 {"type", "initial_spread", "changes", "m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "friction", "armature", "gravity",
-                  "payload", "q0", "qdot0", "substep"},
+                 {"type", "initial_spread", "changes", "m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "friction",
+                  "armature", "gravity", "payload", "q0", "qdot0", "substep"},
                  [&](const std::string& k, const YAML::Node& v) {
                    if (common(k, v)) return;
                    const std::string key = "plant." + k;
@@ -169,20 +184,36 @@ PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::s
                      if (k == "qdot0") a.qdot1 = x[0], a.qdot2 = x[1];
                      return;
                    }
-                   double* target = k == "m1" ? &a.m1 : k == "m2" ? &a.m2 : k == "l1" ? &a.l1 : k == "l2" ? &a.l2 : k == "lc1" ? &a.lc1
-                                  : k == "lc2" ? &a.lc2 : k == "I1" ? &a.I1 : k == "I2" ? &a.I2 : k == "gravity" ? &a.gravity
-                                  : k == "payload" ? &a.payload : &a.substep;
+                   double* target = k == "m1"        ? &a.m1
+                                    : k == "m2"      ? &a.m2
+                                    : k == "l1"      ? &a.l1
+                                    : k == "l2"      ? &a.l2
+                                    : k == "lc1"     ? &a.lc1
+                                    : k == "lc2"     ? &a.lc2
+                                    : k == "I1"      ? &a.I1
+                                    : k == "I2"      ? &a.I2
+                                    : k == "gravity" ? &a.gravity
+                                    : k == "payload" ? &a.payload
+                                                     : &a.substep;
                    *target = rd.number(v, key);
                  });
     spec.joints = 2;
     base = [a] { return std::make_unique<plants::TwoLinkArm>(a); };
   } else if (type == Type::pendulum) {
     plants::PendulumParameters a;
-    for_each_key(rd, node, "plant", {"type", "initial_spread", "changes", "mass", "length", "damping", "armature", "gravity", "q0", "qdot0", "substep"},
+    for_each_key(rd, node, "plant",
+                 {"type", "initial_spread", "changes", "mass", "length", "damping", "armature", "gravity", "q0",
+                  "qdot0", "substep"},
                  [&](const std::string& k, const YAML::Node& v) {
                    if (common(k, v)) return;
-                   double* target = k == "mass" ? &a.mass : k == "length" ? &a.length : k == "damping" ? &a.damping : k == "armature" ? &a.armature
-                                  : k == "gravity" ? &a.gravity : k == "q0" ? &a.q0 : k == "qdot0" ? &a.qdot0 : &a.substep;
+                   double* target = k == "mass"       ? &a.mass
+                                    : k == "length"   ? &a.length
+                                    : k == "damping"  ? &a.damping
+                                    : k == "armature" ? &a.armature
+                                    : k == "gravity"  ? &a.gravity
+                                    : k == "q0"       ? &a.q0
+                                    : k == "qdot0"    ? &a.qdot0
+                                                      : &a.substep;
                    *target = rd.number(v, "plant." + k);
                  });
     spec.joints = 1;
@@ -192,15 +223,23 @@ PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::s
     const int n = rd.integer(node["joints"], "plant.joints");
     if (n < 1) rd.fail(node["joints"], "plant.joints", "must be >= 1");
     plants::JointChainParameters a = plants::JointChainParameters::uniform(n);
-    for_each_key(rd, node, "plant", {"type", "initial_spread", "changes", "joints", "inertia", "viscous", "coulomb", "load", "coupling", "q0", "qdot0", "substep"},
+    for_each_key(rd, node, "plant",
+                 {"type", "initial_spread", "changes", "joints", "inertia", "viscous", "coulomb", "load", "coupling",
+                  "q0", "qdot0", "substep"},
                  [&](const std::string& k, const YAML::Node& v) {
                    if (common(k, v) || k == "joints") return;
                    const std::string key = "plant." + k;
-                   if (k == "coupling") a.coupling = rd.number(v, key);
-                   else if (k == "substep") a.substep = rd.number(v, key);
+                   if (k == "coupling")
+                     a.coupling = rd.number(v, key);
+                   else if (k == "substep")
+                     a.substep = rd.number(v, key);
                    else {
-                     Eigen::VectorXd& target = k == "inertia" ? a.inertia : k == "viscous" ? a.viscous : k == "coulomb" ? a.coulomb
-                                             : k == "load" ? a.load : k == "q0" ? a.q0 : a.qdot0;
+                     Eigen::VectorXd& target = k == "inertia"   ? a.inertia
+                                               : k == "viscous" ? a.viscous
+                                               : k == "coulomb" ? a.coulomb
+                                               : k == "load"    ? a.load
+                                               : k == "q0"      ? a.q0
+                                                                : a.qdot0;
                      target = vec(rd, v, key, n);
                    }
                  });
@@ -231,31 +270,36 @@ PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::s
   return spec;
 }
 
-std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, const YAML::Node& node, int N, const std::string& dir) {
-  if (!node.IsMap() || !node["type"]) rd.fail(node, "reference", "expected a map with a 'type' (sinusoid, minimum_jerk, table)");
+std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, const YAML::Node& node, int N,
+                                                        const std::string& dir) {
+  if (!node.IsMap() || !node["type"])
+    rd.fail(node, "reference", "expected a map with a 'type' (sinusoid, minimum_jerk, table)");
   enum class Type { sine, jerk, table };
-  const Type type = rd.choice<Type>(node["type"], "reference.type", {{"sinusoid", Type::sine}, {"minimum_jerk", Type::jerk}, {"table", Type::table}});
+  const Type type = rd.choice<Type>(node["type"], "reference.type",
+                                    {{"sinusoid", Type::sine}, {"minimum_jerk", Type::jerk}, {"table", Type::table}});
   try {
     if (type == Type::sine) {
       Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude, offset = amplitude;
       double f = 0.25;
-      for_each_key(rd, node, "reference", {"type", "amplitude", "frequency", "phase", "offset"}, [&](const std::string& k, const YAML::Node& v) {
-        if (k == "amplitude") amplitude = vec(rd, v, "reference.amplitude", N);
-        if (k == "phase") phase = vec(rd, v, "reference.phase", N);
-        if (k == "offset") offset = vec(rd, v, "reference.offset", N);
-        if (k == "frequency") f = rd.number(v, "reference.frequency");
-      });
+      for_each_key(rd, node, "reference", {"type", "amplitude", "frequency", "phase", "offset"},
+                   [&](const std::string& k, const YAML::Node& v) {
+                     if (k == "amplitude") amplitude = vec(rd, v, "reference.amplitude", N);
+                     if (k == "phase") phase = vec(rd, v, "reference.phase", N);
+                     if (k == "offset") offset = vec(rd, v, "reference.offset", N);
+                     if (k == "frequency") f = rd.number(v, "reference.frequency");
+                   });
       return std::make_shared<control::SinusoidPlanner>(amplitude, f, phase, offset);
     }
     if (type == Type::jerk) {
       Eigen::VectorXd start = Eigen::VectorXd::Zero(N), goal = start;
       double t0 = 0.0, duration = 1.0;
-      for_each_key(rd, node, "reference", {"type", "start", "goal", "t0", "duration"}, [&](const std::string& k, const YAML::Node& v) {
-        if (k == "start") start = vec(rd, v, "reference.start", N);
-        if (k == "goal") goal = vec(rd, v, "reference.goal", N);
-        if (k == "t0") t0 = rd.number(v, "reference.t0");
-        if (k == "duration") duration = rd.number(v, "reference.duration");
-      });
+      for_each_key(rd, node, "reference", {"type", "start", "goal", "t0", "duration"},
+                   [&](const std::string& k, const YAML::Node& v) {
+                     if (k == "start") start = vec(rd, v, "reference.start", N);
+                     if (k == "goal") goal = vec(rd, v, "reference.goal", N);
+                     if (k == "t0") t0 = rd.number(v, "reference.t0");
+                     if (k == "duration") duration = rd.number(v, "reference.duration");
+                   });
       return std::make_shared<control::MinimumJerkPlanner>(start, goal, t0, duration);
     }
     std::string file;
@@ -263,8 +307,10 @@ std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, co
       file = rd.scalar<std::string>(v, "reference.file", "a file name");
     });
     if (file.empty()) rd.fail(node, "reference.file", "missing: a table reference needs 'file'");
-    const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(dir) / file;
-    return std::make_shared<control::TableTrajectoryPlanner>(control::TableTrajectoryPlanner::from_file(path.string(), N));
+    const std::filesystem::path path =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(dir) / file;
+    return std::make_shared<control::TableTrajectoryPlanner>(
+        control::TableTrajectoryPlanner::from_file(path.string(), N));
   } catch (const std::invalid_argument& e) {
     if (std::string(e.what()).find(rd.where()) == 0) throw;
     rd.fail(node, "reference", e.what());
@@ -273,7 +319,8 @@ std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, co
   }
 }
 
-cerebellum::CircuitParameters parse_circuit(const YamlReader& rd, const YAML::Node& node, int N, const std::string& key) {
+cerebellum::CircuitParameters parse_circuit(const YamlReader& rd, const YAML::Node& node, int N,
+                                            const std::string& key) {
   if (!node.IsNull() && !node.IsMap()) rd.fail(node, key, "expected a map of circuit keys");
   // A shallow copy that links the file's key and value nodes, so messages keep their line numbers.
   YAML::Node copy(YAML::NodeType::Map);
@@ -286,7 +333,8 @@ cerebellum::CircuitParameters parse_circuit(const YamlReader& rd, const YAML::No
     }
     copy[k] = value;
   }
-  return cerebellum::circuit_parameters_from_yaml(copy, rd.where() + " (controller." + key.substr(key.rfind('.') + 1) + ")");
+  return cerebellum::circuit_parameters_from_yaml(copy,
+                                                  rd.where() + " (controller." + key.substr(key.rfind('.') + 1) + ")");
 }
 
 control::ControllerParameters parse_controller(const YamlReader& rd, const YAML::Node& node, int N, double dt) {
@@ -296,33 +344,42 @@ control::ControllerParameters parse_controller(const YamlReader& rd, const YAML:
   c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, "controller.inverse");
   c.forward_circuit = c.inverse_circuit;
   bool have_pid = false;
-  for_each_key(rd, node, "controller",
-               {"architecture", "pid", "learn_start", "correct_start", "learn_stop", "torque_limit", "inverse", "forward"},
-               [&](const std::string& k, const YAML::Node& v) {
-                 const std::string key = "controller." + k;
-                 if (k == "architecture") {
-                   c.architecture = rd.choice<control::Architecture>(
-                       v, key, {{"I", control::Architecture::feedback_only}, {"II", control::Architecture::inverse},
-                                {"III", control::Architecture::forward}, {"IV", control::Architecture::tandem}});
-                 } else if (k == "pid") {
-                   have_pid = true;
-                   for_each_key(rd, v, key, {"kp", "ki", "kd", "window", "limit"}, [&](const std::string& pk, const YAML::Node& pv) {
-                     const std::string pkey = key + "." + pk;
-                     if (pk == "window") c.pid.window = rd.integer(pv, pkey);
-                     else (pk == "kp" ? c.pid.kp : pk == "ki" ? c.pid.ki : pk == "kd" ? c.pid.kd : c.pid.limit) = vec(rd, pv, pkey, N);
-                   });
-                 } else if (k == "learn_start") {
-                   c.learn_start = rd.number(v, key);
-                 } else if (k == "correct_start") {
-                   c.correct_start = rd.number(v, key);
-                 } else if (k == "learn_stop") {
-                   c.learn_stop = rd.number(v, key);
-                 } else if (k == "torque_limit") {
-                   c.torque_limit = vec(rd, v, key, N);
-                 } else {
-                   (k == "inverse" ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, key);
-                 }
-               });
+  for_each_key(
+      rd, node, "controller",
+      {"architecture", "pid", "learn_start", "correct_start", "learn_stop", "torque_limit", "inverse", "forward"},
+      [&](const std::string& k, const YAML::Node& v) {
+        const std::string key = "controller." + k;
+        if (k == "architecture") {
+          c.architecture = rd.choice<control::Architecture>(v, key,
+                                                            {{"I", control::Architecture::feedback_only},
+                                                             {"II", control::Architecture::inverse},
+                                                             {"III", control::Architecture::forward},
+                                                             {"IV", control::Architecture::tandem}});
+        } else if (k == "pid") {
+          have_pid = true;
+          for_each_key(rd, v, key, {"kp", "ki", "kd", "window", "limit"},
+                       [&](const std::string& pk, const YAML::Node& pv) {
+                         const std::string pkey = key + "." + pk;
+                         if (pk == "window")
+                           c.pid.window = rd.integer(pv, pkey);
+                         else
+                           (pk == "kp"   ? c.pid.kp
+                            : pk == "ki" ? c.pid.ki
+                            : pk == "kd" ? c.pid.kd
+                                         : c.pid.limit) = vec(rd, pv, pkey, N);
+                       });
+        } else if (k == "learn_start") {
+          c.learn_start = rd.number(v, key);
+        } else if (k == "correct_start") {
+          c.correct_start = rd.number(v, key);
+        } else if (k == "learn_stop") {
+          c.learn_stop = rd.number(v, key);
+        } else if (k == "torque_limit") {
+          c.torque_limit = vec(rd, v, key, N);
+        } else {
+          (k == "inverse" ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, key);
+        }
+      });
   if (!have_pid) rd.fail(node, "controller.pid", "missing: the PID gains kp, ki, kd are required");
   try {
     c.validate();
@@ -334,60 +391,65 @@ control::ControllerParameters parse_controller(const YamlReader& rd, const YAML:
 
 plants::SensorParameters parse_sensors(const YamlReader& rd, const YAML::Node& node) {
   plants::SensorParameters s;
-  for_each_key(rd, node, "sensors", {"noise", "position", "velocity", "delay"}, [&](const std::string& k, const YAML::Node& v) {
-    const std::string key = "sensors." + k;
-    if (k == "noise") {
-      s.noise = rd.choice<plants::NoiseKind>(v, key, {{"none", plants::NoiseKind::none}, {"uniform", plants::NoiseKind::uniform},
-                                                      {"gaussian", plants::NoiseKind::gaussian}});
-    } else if (k == "delay") {
-      s.delay = rd.integer(v, key);
-      if (s.delay < 0) rd.fail(v, key, "must be >= 0");
-    } else {
-      const double a = rd.number(v, key);
-      if (a < 0.0) rd.fail(v, key, "must be >= 0");
-      (k == "position" ? s.position_noise : s.velocity_noise) = a;
-    }
-  });
+  for_each_key(rd, node, "sensors", {"noise", "position", "velocity", "delay"},
+               [&](const std::string& k, const YAML::Node& v) {
+                 const std::string key = "sensors." + k;
+                 if (k == "noise") {
+                   s.noise = rd.choice<plants::NoiseKind>(v, key,
+                                                          {{"none", plants::NoiseKind::none},
+                                                           {"uniform", plants::NoiseKind::uniform},
+                                                           {"gaussian", plants::NoiseKind::gaussian}});
+                 } else if (k == "delay") {
+                   s.delay = rd.integer(v, key);
+                   if (s.delay < 0) rd.fail(v, key, "must be >= 0");
+                 } else {
+                   const double a = rd.number(v, key);
+                   if (a < 0.0) rd.fail(v, key, "must be >= 0");
+                   (k == "position" ? s.position_noise : s.velocity_noise) = a;
+                 }
+               });
   return s;
 }
 
 std::function<plants::TorqueDisturbance()> parse_disturbance(const YamlReader& rd, const YAML::Node& node, int N) {
   plants::TorqueDisturbance d(N);
   try {
-    for_each_key(rd, node, "disturbance", {"steps", "sinusoids", "random"}, [&](const std::string& k, const YAML::Node& v) {
-      const std::string key = "disturbance." + k;
-      if (k == "random") {
-        Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N);
-        double hold = 0.5;
-        for_each_key(rd, v, key, {"amplitude", "hold"}, [&](const std::string& rk, const YAML::Node& rv) {
-          if (rk == "amplitude") amplitude = vec(rd, rv, key + ".amplitude", N);
-          if (rk == "hold") hold = rd.number(rv, key + ".hold");
+    for_each_key(
+        rd, node, "disturbance", {"steps", "sinusoids", "random"}, [&](const std::string& k, const YAML::Node& v) {
+          const std::string key = "disturbance." + k;
+          if (k == "random") {
+            Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N);
+            double hold = 0.5;
+            for_each_key(rd, v, key, {"amplitude", "hold"}, [&](const std::string& rk, const YAML::Node& rv) {
+              if (rk == "amplitude") amplitude = vec(rd, rv, key + ".amplitude", N);
+              if (rk == "hold") hold = rd.number(rv, key + ".hold");
+            });
+            d.set_random(amplitude, hold);
+            return;
+          }
+          if (!v.IsSequence()) rd.fail(v, key, "expected a list");
+          for (const auto& item : v) {
+            if (k == "steps") {
+              double t = 0.0;
+              Eigen::VectorXd torque = Eigen::VectorXd::Zero(N);
+              for_each_key(rd, item, key, {"time", "torque"}, [&](const std::string& sk, const YAML::Node& sv) {
+                if (sk == "time") t = rd.number(sv, key + ".time");
+                if (sk == "torque") torque = vec(rd, sv, key + ".torque", N);
+              });
+              d.add_step(t, torque);
+            } else {
+              Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude;
+              double f = 1.0;
+              for_each_key(rd, item, key, {"amplitude", "frequency", "phase"},
+                           [&](const std::string& sk, const YAML::Node& sv) {
+                             if (sk == "amplitude") amplitude = vec(rd, sv, key + ".amplitude", N);
+                             if (sk == "phase") phase = vec(rd, sv, key + ".phase", N);
+                             if (sk == "frequency") f = rd.number(sv, key + ".frequency");
+                           });
+              d.add_sinusoid(amplitude, f, phase);
+            }
+          }
         });
-        d.set_random(amplitude, hold);
-        return;
-      }
-      if (!v.IsSequence()) rd.fail(v, key, "expected a list");
-      for (const auto& item : v) {
-        if (k == "steps") {
-          double t = 0.0;
-          Eigen::VectorXd torque = Eigen::VectorXd::Zero(N);
-          for_each_key(rd, item, key, {"time", "torque"}, [&](const std::string& sk, const YAML::Node& sv) {
-            if (sk == "time") t = rd.number(sv, key + ".time");
-            if (sk == "torque") torque = vec(rd, sv, key + ".torque", N);
-          });
-          d.add_step(t, torque);
-        } else {
-          Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude;
-          double f = 1.0;
-          for_each_key(rd, item, key, {"amplitude", "frequency", "phase"}, [&](const std::string& sk, const YAML::Node& sv) {
-            if (sk == "amplitude") amplitude = vec(rd, sv, key + ".amplitude", N);
-            if (sk == "phase") phase = vec(rd, sv, key + ".phase", N);
-            if (sk == "frequency") f = rd.number(sv, key + ".frequency");
-          });
-          d.add_sinusoid(amplitude, f, phase);
-        }
-      }
-    });
   } catch (const std::invalid_argument& e) {
     if (std::string(e.what()).find(rd.where()) == 0) throw;
     rd.fail(node, "disturbance", e.what());
@@ -415,15 +477,16 @@ ExperimentConfig load_experiment(const std::string& path) {
   x.joints = plant.joints;
   bool period_given = false;
   for_each_key(rd, root, "",
-               {"name", "duration", "dt", "period", "repetitions", "seed", "plant", "reference", "controller", "sensors", "disturbance",
-                "divergence_limit"},
+               {"name", "duration", "dt", "period", "repetitions", "seed", "plant", "reference", "controller",
+                "sensors", "disturbance", "divergence_limit"},
                [&](const std::string& k, const YAML::Node& v) {
                  if (k == "name") x.name = rd.scalar<std::string>(v, k, "a name");
                  if (k == "duration") x.duration = rd.number(v, k);
                  if (k == "dt") x.dt = rd.number(v, k);
                  if (k == "period") x.period = rd.number(v, k), period_given = true;
                  if (k == "repetitions") x.repetitions = rd.integer(v, k);
-                 if (k == "seed") x.seed = static_cast<std::uint64_t>(rd.scalar<long long>(v, k, "a non-negative integer"));
+                 if (k == "seed")
+                   x.seed = static_cast<std::uint64_t>(rd.scalar<long long>(v, k, "a non-negative integer"));
                  if (k == "divergence_limit") x.divergence_limit = rd.number(v, k);
                });
   if (!(x.duration > 0.0)) rd.fail(root["duration"], "duration", "must be > 0");
@@ -434,8 +497,10 @@ ExperimentConfig load_experiment(const std::string& path) {
   if (!(x.period > 0.0)) rd.fail(root["period"], "period", "must be > 0");
   x.controller = parse_controller(rd, root["controller"], x.joints, x.dt);
   x.sensors = root["sensors"] ? parse_sensors(rd, root["sensors"]) : plants::SensorParameters{};
-  x.make_disturbance = root["disturbance"] ? parse_disturbance(rd, root["disturbance"], x.joints)
-                                           : std::function<plants::TorqueDisturbance()>([n = x.joints] { return plants::TorqueDisturbance(n); });
+  x.make_disturbance =
+      root["disturbance"]
+          ? parse_disturbance(rd, root["disturbance"], x.joints)
+          : std::function<plants::TorqueDisturbance()>([n = x.joints] { return plants::TorqueDisturbance(n); });
   return x;
 }
 

@@ -56,19 +56,24 @@ void merge_into(YAML::Node base, const YAML::Node& over, const char* skip = null
 /// The document of `path` with its `extends:` files (one name or a list, merged in order, then the
 /// file's own keys over them; paths relative to the extending file) resolved recursively. `chain`
 /// collects the files read, for messages; a file that extends itself through others is an error.
-YAML::Node resolve_extends(const std::string& path, std::vector<std::string> ancestors, std::vector<std::string>& chain) {
+YAML::Node resolve_extends(const std::string& path, std::vector<std::string> ancestors,
+                           std::vector<std::string>& chain) {
   const std::string canonical = std::filesystem::weakly_canonical(path).string();
   if (std::find(ancestors.begin(), ancestors.end(), canonical) != ancestors.end()) {
-    throw std::invalid_argument(fmt::format("{}: 'extends' forms a cycle ({} -> {})", path, fmt::join(ancestors, " -> "), canonical));
+    throw std::invalid_argument(
+        fmt::format("{}: 'extends' forms a cycle ({} -> {})", path, fmt::join(ancestors, " -> "), canonical));
   }
   ancestors.push_back(canonical);
   if (std::find(chain.begin(), chain.end(), path) == chain.end()) chain.push_back(path);
   YAML::Node doc = parse_text(read_text(path), path);
   // File names inside an extended file are relative to that file: make them absolute before merging.
   for (const auto& [section, key] : {std::pair{"plant", "model"}, std::pair{"reference", "file"}}) {
-    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar()) continue;
+    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar())
+      continue;
     const std::filesystem::path file = doc[section][key].as<std::string>();
-    if (file.is_relative()) doc[section][key] = std::filesystem::absolute(std::filesystem::path(path).parent_path() / file).lexically_normal().string();
+    if (file.is_relative())
+      doc[section][key] =
+          std::filesystem::absolute(std::filesystem::path(path).parent_path() / file).lexically_normal().string();
   }
   const YAML::Node base_name = doc.IsMap() ? doc["extends"] : YAML::Node();
   if (!base_name) return doc;
@@ -83,8 +88,10 @@ YAML::Node resolve_extends(const std::string& path, std::vector<std::string> anc
   bool first = true;
   for (const YAML::Node& name : names) {
     const std::string file = rd.scalar<std::string>(name, "extends", "a file name or a list of file names");
-    const auto base_path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(path).parent_path() / file;
-    if (!std::filesystem::exists(base_path)) rd.fail(name, "extends", fmt::format("file not found: {}", base_path.string()));
+    const auto base_path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
+                                                                     : std::filesystem::path(path).parent_path() / file;
+    if (!std::filesystem::exists(base_path))
+      rd.fail(name, "extends", fmt::format("file not found: {}", base_path.string()));
     const YAML::Node next = resolve_extends(base_path.lexically_normal().string(), ancestors, chain);
     if (first) {
       base = next;

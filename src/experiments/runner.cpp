@@ -28,47 +28,55 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-void header(std::string& out, int N, const control::CerebellarController& c, const std::vector<std::string>& plant_signals) {
+void header(std::string& out, int N, const control::CerebellarController& c,
+            const std::vector<std::string>& plant_signals) {
   out += "time";
   for (int n = 1; n <= N; ++n) {
-    for (const char* s : {"q", "qdot", "q_r", "qdot_r", "eps", "e_fb", "tau_fb", "dtau_c", "dqdot_c", "tau_tot"}) out += fmt::format(",{}_{}", s, n);
+    for (const char* s : {"q", "qdot", "q_r", "qdot_r", "eps", "e_fb", "tau_fb", "dtau_c", "dqdot_c", "tau_tot"})
+      out += fmt::format(",{}_{}", s, n);
   }
   for (const auto& [prefix, circuit] : {std::pair{"inv", c.inverse_circuit()}, std::pair{"fwd", c.forward_circuit()}}) {
     if (!circuit) continue;
     for (int n = 1; n <= N; ++n) {
       for (int ch = 1; ch <= 2; ++ch) {
-        for (const char* w : {"w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn"}) out += fmt::format(",{}_{}_{}_{}", prefix, w, n, ch);
+        for (const char* w : {"w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn"})
+          out += fmt::format(",{}_{}_{}_{}", prefix, w, n, ch);
       }
-      for (const char* s : {"dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "rfs"}) out += fmt::format(",{}_{}_{}", prefix, s, n);
+      for (const char* s : {"dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "rfs"})
+        out += fmt::format(",{}_{}_{}", prefix, s, n);
     }
   }
   for (const std::string& name : plant_signals) out += "," + name;
   out += '\n';
 }
 
-void row(std::string& out, double t, const plants::Plant& plant, const control::CerebellarController& c, const Eigen::VectorXd& plant_signals) {
+void row(std::string& out, double t, const plants::Plant& plant, const control::CerebellarController& c,
+         const Eigen::VectorXd& plant_signals) {
   const control::ControllerSignals& s = c.signals();
   out += fmt::format("{:.4f}", t);
   for (int n = 0; n < plant.joints(); ++n) {
-    out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}", plant.q()[n], plant.qdot()[n], s.q_r[n],
-                       s.qdot_r[n], s.epsilon[n], s.e_fb[n], s.tau_fb[n], s.dtau_c[n], s.dqdot_c[n], s.tau_tot[n]);
+    out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}", plant.q()[n],
+                       plant.qdot()[n], s.q_r[n], s.qdot_r[n], s.epsilon[n], s.e_fb[n], s.tau_fb[n], s.dtau_c[n],
+                       s.dqdot_c[n], s.tau_tot[n]);
   }
   for (const cerebellum::Circuit* circuit : {c.inverse_circuit(), c.forward_circuit()}) {
     if (!circuit) continue;
     const cerebellum::CircuitState& cs = circuit->state();
     for (int n = 0; n < plant.joints(); ++n) {
       for (int ch = 0; ch < 2; ++ch) {
-        out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g}", cs.w_pfpc(n, ch), cs.w_pcdcn(n, ch), cs.w_mfdcn(n, ch), cs.w_iodcn(n, ch));
+        out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g}", cs.w_pfpc(n, ch), cs.w_pcdcn(n, ch), cs.w_mfdcn(n, ch),
+                           cs.w_iodcn(n, ch));
       }
-      out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{}", cs.dcn_pc[n], cs.dcn_mf[n], cs.dcn_io[n], cs.x_dcn[n], cs.receptive_fields[n]);
+      out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{}", cs.dcn_pc[n], cs.dcn_mf[n], cs.dcn_io[n], cs.x_dcn[n],
+                         cs.receptive_fields[n]);
     }
   }
   for (const double v : plant_signals) out += fmt::format(",{:.7g}", v);
   out += '\n';
 }
 
-RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint64_t seed, int periods, const std::string& out_dir,
-                                const RunOptions& o) {
+RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint64_t seed, int periods,
+                                const std::string& out_dir, const RunOptions& o) {
   RepetitionResult r;
   r.index = index;
   r.seed = seed;
@@ -108,7 +116,8 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     const int p = std::min(periods - 1, static_cast<int>(std::floor(t / x.period + 1e-9)));
     // The true position error (the plant's state, not the sensed one: noise and delay excluded).
     for (int n = 0; n < N; ++n) {
-      r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(controller.signals().q_r[n] - plant->q()[n]);
+      r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] +=
+          std::abs(controller.signals().q_r[n] - plant->q()[n]);
     }
     ++counts[static_cast<std::size_t>(p)];
     if (write_csv) {
@@ -132,12 +141,14 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
       m = counts[static_cast<std::size_t>(p)] > 0 ? m / counts[static_cast<std::size_t>(p)] : std::nan("");
     }
   }
-  for (const auto& [circuit, fields] : {std::pair{controller.inverse_circuit(), &r.fields_inverse}, std::pair{controller.forward_circuit(), &r.fields_forward}}) {
+  for (const auto& [circuit, fields] : {std::pair{controller.inverse_circuit(), &r.fields_inverse},
+                                        std::pair{controller.forward_circuit(), &r.fields_forward}}) {
     if (!circuit) continue;
     for (int n = 0; n < N; ++n) fields->push_back(circuit->state().receptive_fields[n]);
   }
   plant->signals(plant_signals);
-  for (std::size_t i = 0; i < signal_names.size(); ++i) r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
+  for (std::size_t i = 0; i < signal_names.size(); ++i)
+    r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
   r.completed = !stopped && !r.diverged;
   // Interrupted repetitions leave no file; diverged ones keep theirs (up to the divergence) for diagnosis.
   if (write_csv && !stopped) io::write_file_atomically(fmt::format("{}/run_{}.csv", out_dir, index), csv);
@@ -151,7 +162,8 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   std::filesystem::create_directories(out_dir);
   const int reps = o.repetitions > 0 ? o.repetitions : x.repetitions;
   const std::uint64_t seed = o.seed.value_or(x.seed);
-  const int jobs = std::max(1, std::min(reps, o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  const int jobs = std::max(
+      1, std::min(reps, o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
   const int periods = std::max(1, static_cast<int>(std::ceil(x.duration / x.period - 1e-9)));
   ExperimentResult result;
   result.jobs = jobs;
@@ -162,7 +174,8 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   const auto t0 = Clock::now();
   const auto worker = [&] {
     for (int i = next++; i < reps; i = next++) {
-      result.repetitions[static_cast<std::size_t>(i)] = run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
+      result.repetitions[static_cast<std::size_t>(i)] =
+          run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
       const int d = ++done;
       if (o.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -191,7 +204,8 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   j["periods"] = r.periods;
   const int N = x.joints;
   const std::size_t P = r.periods.size();
-  nlohmann::json mae = nlohmann::json::array(), mean = nlohmann::json::array(), sd = nlohmann::json::array(), ci = nlohmann::json::array();
+  nlohmann::json mae = nlohmann::json::array(), mean = nlohmann::json::array(), sd = nlohmann::json::array(),
+                 ci = nlohmann::json::array();
   for (int n = 0; n < N; ++n) {
     nlohmann::json per = nlohmann::json::array(), m = per, s = per, c = per;
     for (std::size_t p = 0; p < P; ++p) {
@@ -215,7 +229,8 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   j["mae_std"] = sd;
   j["mae_ci95"] = ci;
   nlohmann::json fields = nlohmann::json::object();
-  for (const auto& [name, member] : {std::pair{"inverse", &RepetitionResult::fields_inverse}, std::pair{"forward", &RepetitionResult::fields_forward}}) {
+  for (const auto& [name, member] : {std::pair{"inverse", &RepetitionResult::fields_inverse},
+                                     std::pair{"forward", &RepetitionResult::fields_forward}}) {
     nlohmann::json per = nlohmann::json::array();
     for (const auto& rep : r.repetitions) {
       if (!(rep.*member).empty()) per.push_back(rep.*member);
@@ -249,8 +264,10 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   cfg["dt"] = x.dt;
   cfg["period"] = x.period;
   cfg["joints"] = N;
-  if (control::uses_inverse(x.controller.architecture)) cfg["inverse_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.inverse_circuit));
-  if (control::uses_forward(x.controller.architecture)) cfg["forward_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.forward_circuit));
+  if (control::uses_inverse(x.controller.architecture))
+    cfg["inverse_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.inverse_circuit));
+  if (control::uses_forward(x.controller.architecture))
+    cfg["forward_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.forward_circuit));
   j["config"] = cfg;
   return j.dump(1) + "\n";
 }

@@ -18,7 +18,8 @@ void write_file_atomically(const std::string& path, std::string_view content) {
   std::string tmp = path + ".tmp.XXXXXX";
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) {
-    throw std::runtime_error(fmt::format("cannot create a temporary file next to '{}': {}", path, std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("cannot create a temporary file next to '{}': {}", path, std::strerror(errno)));
   }
   const auto fail = [&](const char* what) {
     const int err = errno;

@@ -21,7 +21,6 @@ struct FormatError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-
 inline std::uint64_t fnv1a(const char* data, std::size_t size) {
   std::uint64_t h = 1469598103934665603ULL;
   for (std::size_t i = 0; i < size; ++i) {
@@ -125,6 +124,5 @@ class BinaryReader {
   std::size_t pos_ = 0;
   const char* where_ = "";
 };
-
 
 }  // namespace mcnn::io::detail

@@ -16,7 +16,8 @@ int parse_index(std::string_view part, std::string_view whole, const std::string
   if (part.empty() || ec != std::errc() || ptr != end) {
     throw std::invalid_argument(fmt::format("column selection '{}': '{}' is not a column number", text, whole));
   }
-  if (v < 1) throw std::invalid_argument(fmt::format("column selection '{}': columns are numbered from 1 (got {})", text, v));
+  if (v < 1)
+    throw std::invalid_argument(fmt::format("column selection '{}': columns are numbered from 1 (got {})", text, v));
   return v;
 }
 }  // namespace
@@ -36,11 +37,12 @@ std::vector<int> parse_column_selection(const std::string& text, int n_columns) 
     } else {
       lo = parse_index(part.substr(0, dash), part, text);
       hi = parse_index(part.substr(dash + 1), part, text);
-      if (hi < lo) throw std::invalid_argument(fmt::format("column selection '{}': range '{}' is reversed", text, part));
+      if (hi < lo)
+        throw std::invalid_argument(fmt::format("column selection '{}': range '{}' is reversed", text, part));
     }
     if (n_columns > 0 && hi > n_columns) {
-      throw std::invalid_argument(
-          fmt::format("column selection '{}': column {} does not exist (the file has {} columns)", text, hi, n_columns));
+      throw std::invalid_argument(fmt::format(
+          "column selection '{}': column {} does not exist (the file has {} columns)", text, hi, n_columns));
     }
     for (int c = lo; c <= hi; ++c) out.push_back(c - 1);
     if (comma == std::string_view::npos) break;

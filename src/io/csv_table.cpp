@@ -54,7 +54,8 @@ CsvTable read_csv_table(const std::string& path) {
     if (t.names.empty()) {
       std::set<std::string> seen;
       for (std::size_t c = 0; c < fields.size(); ++c) {
-        if (fields[c].empty()) throw std::runtime_error(fmt::format("{}:{}: column {}: empty column name", path, line_no, c + 1));
+        if (fields[c].empty())
+          throw std::runtime_error(fmt::format("{}:{}: column {}: empty column name", path, line_no, c + 1));
         if (!seen.insert(fields[c]).second) {
           throw std::runtime_error(fmt::format("{}:{}: duplicate column name '{}'", path, line_no, fields[c]));
         }
@@ -63,14 +64,16 @@ CsvTable read_csv_table(const std::string& path) {
       continue;
     }
     if (fields.size() != t.names.size()) {
-      throw std::runtime_error(fmt::format("{}:{}: expected {} fields, got {}", path, line_no, t.names.size(), fields.size()));
+      throw std::runtime_error(
+          fmt::format("{}:{}: expected {} fields, got {}", path, line_no, t.names.size(), fields.size()));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const std::string& f = fields[c];
       char* end = nullptr;
       const double v = std::strtod(f.c_str(), &end);
       if (f.empty() || end != f.c_str() + f.size()) {
-        throw std::runtime_error(fmt::format("{}:{}: column {} ('{}'): '{}' is not a number", path, line_no, c + 1, t.names[c], f));
+        throw std::runtime_error(
+            fmt::format("{}:{}: column {} ('{}'): '{}' is not a number", path, line_no, c + 1, t.names[c], f));
       }
       if (!std::isfinite(v)) {
         throw std::runtime_error(
@@ -84,7 +87,8 @@ CsvTable read_csv_table(const std::string& path) {
   const auto cols = t.names.size();
   t.data.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t c = 0; c < cols; ++c) t.data(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = values[r * cols + c];
+    for (std::size_t c = 0; c < cols; ++c)
+      t.data(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = values[r * cols + c];
   }
   return t;
 }

@@ -62,8 +62,8 @@ NumericTable read_numeric_table(const std::string& path) {
     const auto fields = split_fields(line);
     if (rows == 0) cols = fields.size();
     if (fields.size() != cols) {
-      throw std::runtime_error(fmt::format("{}:{}: row has {} columns, expected {} (as in the first data row)", path, line_no,
-                                           fields.size(), cols));
+      throw std::runtime_error(fmt::format("{}:{}: row has {} columns, expected {} (as in the first data row)", path,
+                                           line_no, fields.size(), cols));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const std::string& f = fields[c];

@@ -17,12 +17,18 @@ namespace mcnn::learning {
 
 const char* describe(LwprStatus s) noexcept {
   switch (s) {
-    case LwprStatus::ok: return "ok";
-    case LwprStatus::capacity_grown: return "ok (receptive-field store grew beyond its preallocated capacity)";
-    case LwprStatus::wrong_input_size: return "input vector has the wrong number of entries";
-    case LwprStatus::wrong_output_size: return "output vector has the wrong number of entries";
-    case LwprStatus::non_finite_input: return "input vector contains NaN or Inf";
-    case LwprStatus::non_finite_output: return "output vector contains NaN or Inf";
+    case LwprStatus::ok:
+      return "ok";
+    case LwprStatus::capacity_grown:
+      return "ok (receptive-field store grew beyond its preallocated capacity)";
+    case LwprStatus::wrong_input_size:
+      return "input vector has the wrong number of entries";
+    case LwprStatus::wrong_output_size:
+      return "output vector has the wrong number of entries";
+    case LwprStatus::non_finite_input:
+      return "input vector contains NaN or Inf";
+    case LwprStatus::non_finite_output:
+      return "output vector contains NaN or Inf";
   }
   return "unknown status";
 }
@@ -48,8 +54,8 @@ LwprState::LwprState(LwprParameters p) : params(std::move(p)) {
   for (auto& of : outputs) allocate_slots(of, params.capacity);
   ws.xn = Eigen::VectorXd::Zero(n);
   ws.yn = Eigen::VectorXd::Zero(params.n_out);
-  for (Eigen::VectorXd* v : {&ws.z, &ws.dx, &ws.xu, &ws.s, &ws.e_cv, &ws.ytarget, &ws.Ps, &ws.Pse, &ws.inv_SSs2, &ws.Dz, &ws.Mz,
-                             &ws.sum_dwdx, &ws.sum_ydwdx}) {
+  for (Eigen::VectorXd* v : {&ws.z, &ws.dx, &ws.xu, &ws.s, &ws.e_cv, &ws.ytarget, &ws.Ps, &ws.Pse, &ws.inv_SSs2, &ws.Dz,
+                             &ws.Mz, &ws.sum_dwdx, &ws.sum_ydwdx}) {
     *v = Eigen::VectorXd::Zero(n);
   }
   ws.xres = Eigen::MatrixXd::Zero(n, n);
@@ -597,7 +603,6 @@ void update_field(LwprState& st, OutputFields& of, int k, const double* xn, doub
     lam[r] = p.tau_lambda * lam[r] + p.final_lambda * (1.0 - p.tau_lambda);
   }
   refresh_slope<N>(f, n);
-
 }
 
 /// Re-initialises every field among `fields` whose statistics became non-finite (only reachable with
@@ -626,7 +631,8 @@ bool ensure_room(LwprState& st, OutputFields& of) {
 void remove_field(LwprState& st, OutputFields& of, int k) {
   const int last = of.count - 1;
   const auto copy_row = [&](std::vector<double>& v, int width) {
-    std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(last) * width, width, v.begin() + static_cast<std::ptrdiff_t>(k) * width);
+    std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(last) * width, width,
+                v.begin() + static_cast<std::ptrdiff_t>(k) * width);
   };
   if (k != last) {
     copy_row(of.blocks, st.layout.stride);
@@ -707,16 +713,26 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
 template <class F>
 decltype(auto) with_dimension(int n, F&& f) {
   switch (n) {
-    case 1: return f(std::integral_constant<int, 1>{});
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
-    case 5: return f(std::integral_constant<int, 5>{});
-    case 6: return f(std::integral_constant<int, 6>{});
-    case 7: return f(std::integral_constant<int, 7>{});
-    case 8: return f(std::integral_constant<int, 8>{});
-    case 12: return f(std::integral_constant<int, 12>{});
-    default: return f(std::integral_constant<int, 0>{});
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
+    case 5:
+      return f(std::integral_constant<int, 5>{});
+    case 6:
+      return f(std::integral_constant<int, 6>{});
+    case 7:
+      return f(std::integral_constant<int, 7>{});
+    case 8:
+      return f(std::integral_constant<int, 8>{});
+    case 12:
+      return f(std::integral_constant<int, 12>{});
+    default:
+      return f(std::integral_constant<int, 0>{});
   }
 }
 
@@ -737,7 +753,8 @@ int fields_within(const LwprState& st, const OutputFields& of, const double* xn,
 
 /// Calls f(k, field, kernel value) for every trustworthy field k of `of` with w > cutoff, in index order.
 template <class F>
-void for_each_trusted_field(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim, F&& f) {
+void for_each_trusted_field(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim,
+                            F&& f) {
   const int n_near = fields_within<0>(st, of, xn, q_lim);
   for (int a = 0; a < n_near; ++a) {
     const int k = st.ws.active[static_cast<std::size_t>(a)];
@@ -820,16 +837,19 @@ std::int64_t Lwpr::capacity_growths() const noexcept { return state_->capacity_g
 std::int64_t Lwpr::field_resets() const noexcept { return state_->field_resets; }
 
 int Lwpr::num_receptive_fields(int out) const {
-  if (out < 0 || out >= n_out()) throw std::out_of_range(fmt::format("output index {} out of range [0, {})", out, n_out()));
+  if (out < 0 || out >= n_out())
+    throw std::out_of_range(fmt::format("output index {} out of range [0, {})", out, n_out()));
   return state_->outputs[static_cast<std::size_t>(out)].count;
 }
 
 std::int64_t Lwpr::num_pruned(int out) const {
-  if (out < 0 || out >= n_out()) throw std::out_of_range(fmt::format("output index {} out of range [0, {})", out, n_out()));
+  if (out < 0 || out >= n_out())
+    throw std::out_of_range(fmt::format("output index {} out of range [0, {})", out, n_out()));
   return state_->outputs[static_cast<std::size_t>(out)].n_pruned;
 }
 
-LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
+LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x,
+                        const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
   LwprState& st = *state_;
   if (x.size() != st.params.n_in) return LwprStatus::wrong_input_size;
   if (y.size() != st.params.n_out) return LwprStatus::wrong_output_size;

@@ -66,9 +66,10 @@ LwprBenchmarkResult train_and_test(const LwprParameters& params, const Eigen::Ma
     const double var = (yt.array() - mean).square().mean();
     r.test_nmse = r.test_mse / var;
     r.receptive_fields = model.num_receptive_fields(0);
-    r.update_us = std::min(r.update_us, std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(X.cols()));
-    r.predict_us =
-        std::min(r.predict_us, std::chrono::duration<double, std::micro>(t2 - t1).count() / static_cast<double>(Xt.cols()));
+    r.update_us = std::min(r.update_us,
+                           std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(X.cols()));
+    r.predict_us = std::min(
+        r.predict_us, std::chrono::duration<double, std::micro>(t2 - t1).count() / static_cast<double>(Xt.cols()));
     if (out && rep + 1 >= repetitions) *out = std::move(model);
   }
   return r;

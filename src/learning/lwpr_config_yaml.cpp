@@ -8,7 +8,6 @@
 
 namespace mcnn::learning {
 
-
 void apply_lwpr_yaml(const YAML::Node& node, LwprParameters& p, const std::string& where,
                      const std::set<std::string>& allowed_extra) {
   const io::YamlReader rd(where);

@@ -10,8 +10,8 @@ namespace mcnn::learning {
 
 LwprParameters LwprParameters::defaults(int n_in, int n_out) {
   if (n_in < 1 || n_out < 1) {
-    throw std::invalid_argument(fmt::format("LwprParameters: n_in and n_out must be >= 1 (got n_in={}, n_out={})",
-                                            n_in, n_out));
+    throw std::invalid_argument(
+        fmt::format("LwprParameters: n_in and n_out must be >= 1 (got n_in={}, n_out={})", n_in, n_out));
   }
   LwprParameters p;
   p.n_in = n_in;
@@ -36,7 +36,8 @@ void LwprParameters::set_init_D_diagonal(const Eigen::VectorXd& d) {
   }
   for (Eigen::Index j = 0; j < d.size(); ++j) {
     if (!(d[j] > 0.0) || !std::isfinite(d[j])) {
-      throw std::invalid_argument(fmt::format("init_D: diagonal entry {} must be finite and > 0 (got {})", j + 1, d[j]));
+      throw std::invalid_argument(
+          fmt::format("init_D: diagonal entry {} must be finite and > 0 (got {})", j + 1, d[j]));
     }
   }
   init_D = d.asDiagonal();
@@ -80,8 +81,9 @@ void LwprParameters::validate() const {
     const Eigen::MatrixXd off = init_D - Eigen::MatrixXd(init_D.diagonal().asDiagonal());
     require(off.cwiseAbs().maxCoeff() == 0.0, "init_D: must be diagonal when diag_only is true");
   }
-  require(init_alpha.rows() == n_in && init_alpha.cols() == n_in,
-          fmt::format("init_alpha: expected a {}x{} matrix, got {}x{}", n_in, n_in, init_alpha.rows(), init_alpha.cols()));
+  require(
+      init_alpha.rows() == n_in && init_alpha.cols() == n_in,
+      fmt::format("init_alpha: expected a {}x{} matrix, got {}x{}", n_in, n_in, init_alpha.rows(), init_alpha.cols()));
   require(init_alpha.allFinite() && init_alpha.minCoeff() > 0.0, "init_alpha: entries must be finite and > 0");
   require(finite(meta_rate) && meta_rate >= 0.0, fmt::format("meta_rate must be finite and >= 0 (got {})", meta_rate));
   require(finite(penalty) && penalty >= 0.0, fmt::format("penalty must be finite and >= 0 (got {})", penalty));

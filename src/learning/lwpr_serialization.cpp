@@ -25,8 +25,8 @@ namespace {
 
 using io::detail::BinaryReader;
 using io::detail::BinaryWriter;
-using io::detail::FormatError;
 using io::detail::fnv1a;
+using io::detail::FormatError;
 using io::detail::put_le;
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
@@ -89,7 +89,8 @@ void describe_field(A& a, LwprState& st, OutputFields& of, int k) {
   bool trustworthy = f.trustworthy();
   a.scalar("n_reg", n_reg);
   if constexpr (A::reading) {
-    if (n_reg < 1 || n_reg > n) throw FormatError(fmt::format("receptive field {}: n_reg={} not in [1, {}]", k, n_reg, n));
+    if (n_reg < 1 || n_reg > n)
+      throw FormatError(fmt::format("receptive field {}: n_reg={} not in [1, {}]", k, n_reg, n));
     set_n_reg(f, n_reg);
   }
   a.scalar("trustworthy", trustworthy);
@@ -108,11 +109,25 @@ void describe_field(A& a, LwprState& st, OutputFields& of, int k) {
     const char* name;
     int offset, size;
   } segments[] = {
-      {"mean_x", L.mean_x, n},  {"var_x", L.var_x, n},         {"slope", L.slope, n},        {"U", L.U, n * n},
-      {"P", L.P, n * n},        {"SXresYres", L.SXresYres, n * n}, {"SSXres", L.SSXres, n * n}, {"beta", L.beta, n},
-      {"SSs2", L.SSs2, n},      {"SSYres", L.SSYres, n},       {"sum_w", L.sum_w, n},        {"sum_e_cv2", L.sum_e_cv2, n},
-      {"n_data", L.n_data, n},  {"lambda", L.lambda, n},       {"H", L.H, n},                {"r", L.r, n},
-      {"alpha", L.alpha, nm},   {"b", L.b, nm},                {"h", L.h, nm},
+      {"mean_x", L.mean_x, n},
+      {"var_x", L.var_x, n},
+      {"slope", L.slope, n},
+      {"U", L.U, n * n},
+      {"P", L.P, n * n},
+      {"SXresYres", L.SXresYres, n * n},
+      {"SSXres", L.SSXres, n * n},
+      {"beta", L.beta, n},
+      {"SSs2", L.SSs2, n},
+      {"SSYres", L.SSYres, n},
+      {"sum_w", L.sum_w, n},
+      {"sum_e_cv2", L.sum_e_cv2, n},
+      {"n_data", L.n_data, n},
+      {"lambda", L.lambda, n},
+      {"H", L.H, n},
+      {"r", L.r, n},
+      {"alpha", L.alpha, nm},
+      {"b", L.b, nm},
+      {"h", L.h, nm},
   };
   for (const auto& seg : segments) a.array(seg.name, f.base + seg.offset, seg.size);
 }
@@ -126,7 +141,8 @@ void describe_state(A& a, LwprState& st) {
   int n_out = st.params.n_out;
   a.count("outputs", n_out);
   if constexpr (A::reading) {
-    if (n_out != st.params.n_out) throw FormatError(fmt::format("state.outputs: {} entries for n_out={}", n_out, st.params.n_out));
+    if (n_out != st.params.n_out)
+      throw FormatError(fmt::format("state.outputs: {} entries for n_out={}", n_out, st.params.n_out));
   }
   for (int i = 0; i < n_out; ++i) {
     OutputFields& of = st.outputs[static_cast<std::size_t>(i)];
@@ -134,7 +150,8 @@ void describe_state(A& a, LwprState& st) {
     a.scalar("n_pruned", of.n_pruned);
     a.count("receptive_fields", of.count);
     if constexpr (A::reading) {
-      if (of.count < 0 || of.count > 10000000) throw FormatError(fmt::format("output {}: implausible field count {}", i, of.count));
+      if (of.count < 0 || of.count > 10000000)
+        throw FormatError(fmt::format("output {}: implausible field count {}", i, of.count));
       st.allocate_slots(of, of.count);
     }
     for (int k = 0; k < of.count; ++k) {
@@ -305,8 +322,9 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
       header.scalar("payload size", payload);
       const std::size_t start = sizeof(kMagic) + header.position();
       if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8) {
-        throw FormatError(fmt::format("file size {} does not match the recorded payload size {} (truncated or extended file)",
-                                      bytes.size(), payload));
+        throw FormatError(
+            fmt::format("file size {} does not match the recorded payload size {} (truncated or extended file)",
+                        bytes.size(), payload));
       }
       BinaryReader trailer(bytes.data() + start + static_cast<std::size_t>(payload), 8);
       std::int64_t checksum = 0;
@@ -326,9 +344,11 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
       throw FormatError(fmt::format("neither an mcnn binary model nor valid JSON: {}", e.what()));
     }
     if (!root.is_object() || root.value("format", std::string()) != kJsonFormat) {
-      throw FormatError(fmt::format("JSON document is not an mcnn LWPR model (key 'format' must be \"{}\")", kJsonFormat));
+      throw FormatError(
+          fmt::format("JSON document is not an mcnn LWPR model (key 'format' must be \"{}\")", kJsonFormat));
     }
-    if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<int>() != kJsonVersion) {
+    if (!root.contains("version") || !root["version"].is_number_integer() ||
+        root["version"].get<int>() != kJsonVersion) {
       throw FormatError(fmt::format("JSON format version {} is not supported (this build reads version {})",
                                     root.contains("version") ? root["version"].dump() : "missing", kJsonVersion));
     }
@@ -385,8 +405,9 @@ Lwpr Lwpr::load(const std::string& path) { return lwpr_from_state(parse_model(pa
 void Lwpr::load_into(const std::string& path) {
   auto st = parse_model(path, io::read_file(path));
   if (st->params.n_in != n_in() || st->params.n_out != n_out()) {
-    throw std::runtime_error(fmt::format("cannot load LWPR model '{}': it has {} inputs and {} outputs, this model {} and {}",
-                                         path, st->params.n_in, st->params.n_out, n_in(), n_out()));
+    throw std::runtime_error(
+        fmt::format("cannot load LWPR model '{}': it has {} inputs and {} outputs, this model {} and {}", path,
+                    st->params.n_in, st->params.n_out, n_in(), n_out()));
   }
   state_ = std::move(st);
 }

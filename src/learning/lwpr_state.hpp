@@ -22,9 +22,9 @@ struct FieldLayout {
   int n = 0, nm = 0;
   int n_reg = 0, trustworthy = 1, beta0 = 2, sum_e2 = 3, SSp = 4;  // scalars (n_reg, trustworthy stored as doubles)
   int mean_x, slope, var_x, lambda, sum_w, beta, n_data, SSs2, SSYres, sum_e_cv2, H, r;  // n each
-  int U, P, SXresYres, SSXres;                                                        // n × n each
-  int alpha, b, h;                                                                    // nm each
-  int stride;                                                                         // block size
+  int U, P, SXresYres, SSXres;                                                           // n × n each
+  int alpha, b, h;                                                                       // nm each
+  int stride;                                                                            // block size
 
   FieldLayout() = default;
   FieldLayout(int n_in, int n_metric) : n(n_in), nm(n_metric) {
@@ -84,13 +84,13 @@ inline void set_trustworthy(const Field& f, bool t) { f.base[f.L->trustworthy] =
 
 /// The receptive fields of one output dimension.
 struct OutputFields {
-  int count = 0;                   ///< fields in use
+  int count = 0;  ///< fields in use
   std::int64_t n_pruned = 0;
-  int slots = 0;                   ///< allocated fields
-  std::vector<double> blocks;      ///< slots × stride: per-field statistics
-  std::vector<double> center;      ///< n_in × slots, dimension-major (see center_at)
-  std::vector<double> metric;      ///< slots × n_metric: M (diag: M_jj; full: rows of the upper triangle)
-  std::vector<double> metric_diag; ///< n_in × slots, dimension-major: D_jj = M_jj² (diagonal metric only)
+  int slots = 0;                    ///< allocated fields
+  std::vector<double> blocks;       ///< slots × stride: per-field statistics
+  std::vector<double> center;       ///< n_in × slots, dimension-major (see center_at)
+  std::vector<double> metric;       ///< slots × n_metric: M (diag: M_jj; full: rows of the upper triangle)
+  std::vector<double> metric_diag;  ///< n_in × slots, dimension-major: D_jj = M_jj² (diagonal metric only)
 
   // Centres and diagonal metrics are stored dimension by dimension, so that the distance scan over
   // all fields runs over contiguous memory (and vectorises) for each input dimension.
@@ -102,24 +102,24 @@ struct OutputFields {
 
 /// Scratch buffers, allocated once.
 struct LwprWorkspace {
-  Eigen::VectorXd xn, yn;        // normalised sample
-  Eigen::VectorXd z, dx, xu;     // n
-  Eigen::MatrixXd xres;          // n × n, column r = residual input before projection r
+  Eigen::VectorXd xn, yn;                               // normalised sample
+  Eigen::VectorXd z, dx, xu;                            // n
+  Eigen::MatrixXd xres;                                 // n × n, column r = residual input before projection r
   Eigen::VectorXd s, e_cv, ytarget, Ps, Pse, inv_SSs2;  // n
-  Eigen::VectorXd dJdM, ddJdMdM, dwdM; // n_metric
-  Eigen::MatrixXd D;             // n × n (full metric)
-  Eigen::VectorXd Dz, Mz, sum_dwdx, sum_ydwdx;  // n
-  std::vector<char> deriv_ok;    // n
-  std::vector<double> q;         // one per field slot: squared distances of the current sample
-  std::vector<int> active;       // one per field slot: indices of the activated fields
+  Eigen::VectorXd dJdM, ddJdMdM, dwdM;                  // n_metric
+  Eigen::MatrixXd D;                                    // n × n (full metric)
+  Eigen::VectorXd Dz, Mz, sum_dwdx, sum_ydwdx;          // n
+  std::vector<char> deriv_ok;                           // n
+  std::vector<double> q;                                // one per field slot: squared distances of the current sample
+  std::vector<int> active;                              // one per field slot: indices of the activated fields
 };
 
 /// Everything a model holds.
 struct LwprState {
   LwprParameters params;
-  int n_metric = 0;                  ///< n_in (diagonal) or n_in (n_in + 1) / 2 (full)
+  int n_metric = 0;  ///< n_in (diagonal) or n_in (n_in + 1) / 2 (full)
   FieldLayout layout;
-  Eigen::MatrixXd init_M;            ///< Cholesky factor of init_D (upper triangular)
+  Eigen::MatrixXd init_M;  ///< Cholesky factor of init_D (upper triangular)
   std::vector<OutputFields> outputs;
   std::int64_t n_data = 0;
   std::int64_t capacity_growths = 0;

@@ -19,22 +19,24 @@ JointChainParameters JointChainParameters::uniform(int joints) {
   return p;
 }
 
-JointChain::JointChain(const JointChainParameters& p) : RigidBodyPlant(static_cast<int>(p.inertia.size()), p.substep, p.q0, p.qdot0), p_(p) {
+JointChain::JointChain(const JointChainParameters& p)
+    : RigidBodyPlant(static_cast<int>(p.inertia.size()), p.substep, p.q0, p.qdot0), p_(p) {
   const auto n = p.inertia.size();
   if (p.viscous.size() != n || p.coulomb.size() != n || p.load.size() != n) {
     throw std::invalid_argument(fmt::format("joint chain: inertia, viscous, coulomb and load need {} entries each", n));
   }
-  if (!(p.inertia.minCoeff() > 0.0) || p.viscous.minCoeff() < 0.0 || p.coulomb.minCoeff() < 0.0 || p.load.minCoeff() < 0.0 ||
-      !std::isfinite(p.coupling)) {
+  if (!(p.inertia.minCoeff() > 0.0) || p.viscous.minCoeff() < 0.0 || p.coulomb.minCoeff() < 0.0 ||
+      p.load.minCoeff() < 0.0 || !std::isfinite(p.coupling)) {
     throw std::invalid_argument("joint chain: inertia must be > 0; friction and load >= 0; coupling finite");
   }
 }
 
-void JointChain::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                              Eigen::VectorXd& qddot) const noexcept {
+void JointChain::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                              const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::VectorXd& qddot) const noexcept {
   const Eigen::Index N = q.size();
   for (Eigen::Index n = 0; n < N; ++n) {
-    double f = tau[n] - p_.viscous[n] * qdot[n] - p_.coulomb[n] * std::tanh(qdot[n] / 0.01) - p_.load[n] * std::sin(q[n]);
+    double f =
+        tau[n] - p_.viscous[n] * qdot[n] - p_.coulomb[n] * std::tanh(qdot[n] / 0.01) - p_.load[n] * std::sin(q[n]);
     if (n > 0) f += p_.coupling * (q[n - 1] - q[n]);
     if (n + 1 < N) f += p_.coupling * (q[n + 1] - q[n]);
     qddot[n] = f / p_.inertia[n];

@@ -12,7 +12,8 @@
 namespace mcnn::plants {
 
 MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
-  if (!std::filesystem::exists(p.model_path)) throw std::runtime_error(fmt::format("MuJoCo model '{}': file not found", p.model_path));
+  if (!std::filesystem::exists(p.model_path))
+    throw std::runtime_error(fmt::format("MuJoCo model '{}': file not found", p.model_path));
   char error[1000] = "";
   {
     // Repetitions make their plants in parallel; MuJoCo's XML compiler is not documented as
@@ -53,13 +54,15 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     qpos_adr_.push_back(model_->jnt_qposadr[id]);
     dof_adr_.push_back(model_->jnt_dofadr[id]);
   }
-  if (p.effort_limit.size() != 0 && (p.effort_limit.size() != static_cast<Eigen::Index>(p.joints.size()) || !(p.effort_limit.minCoeff() > 0.0))) {
+  if (p.effort_limit.size() != 0 &&
+      (p.effort_limit.size() != static_cast<Eigen::Index>(p.joints.size()) || !(p.effort_limit.minCoeff() > 0.0))) {
     fail(fmt::format("effort_limit needs {} entries > 0, or none", p.joints.size()));
   }
   for (const auto& h : p.held) {
     const int id = joint(h.joint);
     if (!(h.effort > 0.0)) fail(fmt::format("held joint '{}': effort must be > 0 (got {})", h.joint, h.effort));
-    held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start, h.initial, h.effort, h.release});
+    held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start, h.initial,
+                     h.effort, h.release});
   }
   if (!(p.initial_spread >= 0.0)) fail(fmt::format("initial_spread must be >= 0 (got {})", p.initial_spread));
   if (!(p.held_spread >= 0.0)) fail(fmt::format("held_spread must be >= 0 (got {})", p.held_spread));
@@ -68,7 +71,8 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     drop_body_ = mj_name2id(model_, mjOBJ_BODY, d.body.c_str());
     if (drop_body_ < 0) fail(fmt::format("dropped body: no body named '{}'", d.body));
     const int jnt = model_->body_jntadr[drop_body_];
-    if (jnt < 0 || model_->jnt_type[jnt] != mjJNT_FREE) fail(fmt::format("dropped body '{}' has no free joint", d.body));
+    if (jnt < 0 || model_->jnt_type[jnt] != mjJNT_FREE)
+      fail(fmt::format("dropped body '{}' has no free joint", d.body));
     drop_qpos_ = model_->jnt_qposadr[jnt];
     drop_dof_ = model_->jnt_dofadr[jnt];
     drop_site_ = mj_name2id(model_, mjOBJ_SITE, d.site.c_str());
@@ -153,7 +157,9 @@ void MujocoPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dura
       const bool started = data_->time >= h.start;
       const double target = (started ? h.position : h.initial) + h.offset;
       data_->qfrc_applied[h.dof] =
-          std::isnan(target) ? 0.0 : std::clamp(h.kp * (target - data_->qpos[h.qpos]) - h.kd * data_->qvel[h.dof], -h.effort, h.effort);
+          std::isnan(target)
+              ? 0.0
+              : std::clamp(h.kp * (target - data_->qpos[h.qpos]) - h.kd * data_->qvel[h.dof], -h.effort, h.effort);
     }
     mj_step(model_, data_);
   }
@@ -175,7 +181,8 @@ std::vector<std::string> MujocoPlant::signal_names() const {
     for (const char* axis : {"x", "y", "z"}) names.push_back(fmt::format("{}_{}", b, axis));
   }
   if (p_.dropped) {
-    for (const char* axis : {"x", "y", "z"}) names.push_back(fmt::format("{}_in_{}_{}", p_.dropped->body, p_.dropped->site, axis));
+    for (const char* axis : {"x", "y", "z"})
+      names.push_back(fmt::format("{}_in_{}_{}", p_.dropped->body, p_.dropped->site, axis));
     names.push_back(p_.dropped->body + "_drops");
   }
   return names;

@@ -17,8 +17,8 @@ double Pendulum::energy() const noexcept {
   return 0.5 * I * qdot()[0] * qdot()[0] + p_.mass * p_.gravity * p_.length * (1.0 - std::cos(q()[0]));
 }
 
-void Pendulum::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                            Eigen::VectorXd& qddot) const noexcept {
+void Pendulum::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                            const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::VectorXd& qddot) const noexcept {
   const double I = p_.mass * p_.length * p_.length + p_.armature;
   qddot[0] = (tau[0] - p_.damping * qdot[0] - p_.mass * p_.gravity * p_.length * std::sin(q[0])) / I;
 }

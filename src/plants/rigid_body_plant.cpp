@@ -16,8 +16,8 @@ RigidBodyPlant::RigidBodyPlant(int joints, double substep, Eigen::VectorXd q0, E
     throw std::invalid_argument(fmt::format("plant: integration substep must be finite and > 0 (got {})", substep_));
   }
   if (q0_.size() != joints_ || qdot0_.size() != joints_) {
-    throw std::invalid_argument(fmt::format("plant: initial state needs {} positions and velocities (got {} and {})", joints_,
-                                            q0_.size(), qdot0_.size()));
+    throw std::invalid_argument(fmt::format("plant: initial state needs {} positions and velocities (got {} and {})",
+                                            joints_, q0_.size(), qdot0_.size()));
   }
   q_ = q0_;
   qdot_ = qdot0_;
@@ -35,9 +35,11 @@ void RigidBodyPlant::set_initial_spread(double q_spread, double qdot_spread) {
 void RigidBodyPlant::schedule_change(double t, const std::string& name, double value) {
   double* target = parameter(name);
   if (!target) {
-    throw std::invalid_argument(fmt::format("plant: no parameter '{}' (known: {})", name, fmt::join(parameter_names(), ", ")));
+    throw std::invalid_argument(
+        fmt::format("plant: no parameter '{}' (known: {})", name, fmt::join(parameter_names(), ", ")));
   }
-  if (!std::isfinite(t) || !std::isfinite(value)) throw std::invalid_argument("plant: change time and value must be finite");
+  if (!std::isfinite(t) || !std::isfinite(value))
+    throw std::invalid_argument("plant: change time and value must be finite");
   changes_.push_back({t, target, value, *target});
   std::stable_sort(changes_.begin(), changes_.end(), [](const Change& a, const Change& b) { return a.t < b.t; });
 }

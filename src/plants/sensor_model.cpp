@@ -10,8 +10,8 @@ namespace mcnn::plants {
 SensorModel::SensorModel(int joints, SensorParameters p) : p_(p) {
   if (joints < 1) throw std::invalid_argument("sensor model: needs at least one joint");
   if (p.position_noise < 0.0 || p.velocity_noise < 0.0 || p.delay < 0) {
-    throw std::invalid_argument(fmt::format("sensor model: noise amplitudes and delay must be >= 0 (got {}, {}, {})", p.position_noise,
-                                            p.velocity_noise, p.delay));
+    throw std::invalid_argument(fmt::format("sensor model: noise amplitudes and delay must be >= 0 (got {}, {}, {})",
+                                            p.position_noise, p.velocity_noise, p.delay));
   }
   q_line_ = Eigen::MatrixXd::Zero(joints, p.delay + 1);
   v_line_ = Eigen::MatrixXd::Zero(joints, p.delay + 1);
@@ -31,14 +31,18 @@ void SensorModel::reset(std::uint64_t seed) {
 double SensorModel::draw(double amplitude) noexcept {
   if (amplitude == 0.0) return 0.0;
   switch (p_.noise) {
-    case NoiseKind::uniform: return amplitude * uniform_(rng_);
-    case NoiseKind::gaussian: return amplitude * normal_(rng_);
-    case NoiseKind::none: return 0.0;
+    case NoiseKind::uniform:
+      return amplitude * uniform_(rng_);
+    case NoiseKind::gaussian:
+      return amplitude * normal_(rng_);
+    case NoiseKind::none:
+      return 0.0;
   }
   return 0.0;
 }
 
-void SensorModel::sense(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot) noexcept {
+void SensorModel::sense(const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& qdot) noexcept {
   const int slots = p_.delay + 1;
   head_ = (head_ + 1) % slots;
   q_line_.col(head_) = q;

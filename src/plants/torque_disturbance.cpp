@@ -16,7 +16,8 @@ TorqueDisturbance::TorqueDisturbance(int joints) {
 
 void TorqueDisturbance::check(const Eigen::VectorXd& v, const char* what) const {
   if (v.size() != out_.size() || !v.allFinite()) {
-    throw std::invalid_argument(fmt::format("torque disturbance: {} needs {} finite entries (got {})", what, out_.size(), v.size()));
+    throw std::invalid_argument(
+        fmt::format("torque disturbance: {} needs {} finite entries (got {})", what, out_.size(), v.size()));
   }
 }
 
@@ -29,13 +30,15 @@ void TorqueDisturbance::add_step(double t0, Eigen::VectorXd value) {
 void TorqueDisturbance::add_sinusoid(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase) {
   check(amplitude, "sinusoid amplitude");
   check(phase, "sinusoid phase");
-  if (!(frequency > 0.0) || !std::isfinite(frequency)) throw std::invalid_argument("torque disturbance: frequency must be > 0");
+  if (!(frequency > 0.0) || !std::isfinite(frequency))
+    throw std::invalid_argument("torque disturbance: frequency must be > 0");
   sines_.push_back({std::move(amplitude), frequency, std::move(phase)});
 }
 
 void TorqueDisturbance::set_random(Eigen::VectorXd amplitude, double hold) {
   check(amplitude, "random amplitude");
-  if (!(hold > 0.0) || !std::isfinite(hold)) throw std::invalid_argument("torque disturbance: random hold time must be > 0");
+  if (!(hold > 0.0) || !std::isfinite(hold))
+    throw std::invalid_argument("torque disturbance: random hold time must be > 0");
   if (amplitude.minCoeff() < 0.0) throw std::invalid_argument("torque disturbance: random amplitude must be >= 0");
   random_amplitude_ = std::move(amplitude);
   hold_ = hold;
@@ -55,7 +58,8 @@ const Eigen::VectorXd& TorqueDisturbance::at(double t) noexcept {
   }
   const double two_pi = 2.0 * std::numbers::pi;
   for (const Sine& s : sines_) {
-    for (Eigen::Index n = 0; n < out_.size(); ++n) out_[n] += s.amplitude[n] * std::sin(two_pi * s.frequency * t + s.phase[n]);
+    for (Eigen::Index n = 0; n < out_.size(); ++n)
+      out_[n] += s.amplitude[n] * std::sin(two_pi * s.frequency * t + s.phase[n]);
   }
   if (hold_ > 0.0) {
     while (t >= next_draw_) {

@@ -9,7 +9,8 @@ TwoLinkArm::TwoLinkArm(const TwoLinkArmParameters& p)
     : RigidBodyPlant(2, p.substep, Eigen::Vector2d(p.q1, p.q2), Eigen::Vector2d(p.qdot1, p.qdot2)), p_(p) {
   if (!(p.m1 > 0 && p.m2 > 0 && p.l1 > 0 && p.l2 > 0) || p.I1 < 0 || p.I2 < 0 || p.friction1 < 0 || p.friction2 < 0 ||
       p.armature1 < 0 || p.armature2 < 0 || p.payload < 0 || p.lc1 < 0 || p.lc2 < 0) {
-    throw std::invalid_argument("two-link arm: masses and lengths must be > 0; inertias, friction, armature, payload >= 0");
+    throw std::invalid_argument(
+        "two-link arm: masses and lengths must be > 0; inertias, friction, armature, payload >= 0");
   }
   parameters_changed();
 }
@@ -20,8 +21,8 @@ void TwoLinkArm::parameters_changed() noexcept {
   I2e_ = p_.I2 + p_.m2 * (p_.lc2 - lc2e_) * (p_.lc2 - lc2e_) + p_.payload * (p_.l2 - lc2e_) * (p_.l2 - lc2e_);
 }
 
-void TwoLinkArm::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                              Eigen::VectorXd& qddot) const noexcept {
+void TwoLinkArm::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                              const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::VectorXd& qddot) const noexcept {
   const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
   const double m1 = p_.m1, lc1 = p_.lc1, l1 = p_.l1, m2 = m2e_, lc2 = lc2e_, I2 = I2e_;
   const double M11 = p_.I1 + m1 * lc1 * lc1 + I2 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + p_.armature1;

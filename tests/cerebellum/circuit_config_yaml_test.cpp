@@ -20,13 +20,14 @@ std::string error_of(const std::string& yaml) {
 const std::string kHead = "joints: 3\nchannels: 2\ninputs: 6\n";
 
 TEST(CircuitConfigYaml, ReadsAllKeys) {
-  const CircuitParameters p = parse(kHead +
-                                    "granular: lwpr\nlwpr: {init_D: 5, w_gen: 0.3}\ndcn: plain_sum\npc_on: false\nmf_on: true\n"
-                                    "io_on: false\nlearn_granular: false\nlearn_synapses: true\nclip: [-1, 1]\n"
-                                    "output_gain: [0.45, 0.65, 0.65]\nrange_signal: [[-1, 1], [-2, 2], [-3, 3]]\n"
-                                    "range_io: [[[-0.1, 0.1], [-0.2, 0.2]], [[-0.3, 0.3], [-0.4, 0.4]], [[-0.5, 0.5], [-0.6, 0.6]]]\n"
-                                    "preset: table_c1_forward\n"
-                                    "plasticity:\n  pf_pc: {alpha: [[1, 2], [3, 4], [5, 6]]}\n  io_dcn: {mtp: 0.5}\n");
+  const CircuitParameters p =
+      parse(kHead +
+            "granular: lwpr\nlwpr: {init_D: 5, w_gen: 0.3}\ndcn: plain_sum\npc_on: false\nmf_on: true\n"
+            "io_on: false\nlearn_granular: false\nlearn_synapses: true\nclip: [-1, 1]\n"
+            "output_gain: [0.45, 0.65, 0.65]\nrange_signal: [[-1, 1], [-2, 2], [-3, 3]]\n"
+            "range_io: [[[-0.1, 0.1], [-0.2, 0.2]], [[-0.3, 0.3], [-0.4, 0.4]], [[-0.5, 0.5], [-0.6, 0.6]]]\n"
+            "preset: table_c1_forward\n"
+            "plasticity:\n  pf_pc: {alpha: [[1, 2], [3, 4], [5, 6]]}\n  io_dcn: {mtp: 0.5}\n");
   EXPECT_EQ(p.joints, 3);
   EXPECT_EQ(p.inputs, 6);
   EXPECT_EQ(p.lwpr.init_D(0, 0), 5.0);
@@ -41,26 +42,35 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
   EXPECT_EQ(p.joint[1].output_gain, 0.65);
   EXPECT_EQ(p.joint[2].range_signal.hi, 3.0);
   EXPECT_EQ(p.at(2, 1).range_io.lo, -0.6);
-  EXPECT_EQ(p.at(1, 0).pf_pc.alpha, 3.0);                  // override
-  EXPECT_EQ(p.at(0, 0).pf_pc.ltp, 1e-2);                   // from the preset
-  EXPECT_EQ(p.at(2, 1).io_dcn.mtp, 0.5);                   // override, every microcircuit
-  EXPECT_EQ(p.at(2, 1).io_dcn.alpha, 1000.0);              // from the preset
+  EXPECT_EQ(p.at(1, 0).pf_pc.alpha, 3.0);      // override
+  EXPECT_EQ(p.at(0, 0).pf_pc.ltp, 1e-2);       // from the preset
+  EXPECT_EQ(p.at(2, 1).io_dcn.mtp, 0.5);       // override, every microcircuit
+  EXPECT_EQ(p.at(2, 1).io_dcn.alpha, 1000.0);  // from the preset
 }
 
 TEST(CircuitConfigYaml, ErrorsNameTheKey) {
-  EXPECT_EQ(error_of("joints: 3\nchannels: 2\n"), "c.yaml:1: key 'inputs': missing required key (got joints: 3\nchannels: 2)");
+  EXPECT_EQ(error_of("joints: 3\nchannels: 2\n"),
+            "c.yaml:1: key 'inputs': missing required key (got joints: 3\nchannels: 2)");
   EXPECT_EQ(error_of(kHead + "gain: 2\n"), "c.yaml:4: key 'gain': unknown key (got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");
   EXPECT_EQ(error_of(kHead + "range_io: [[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]]\n"),
-            "c.yaml:4: key 'range_io': expected [lo, hi] or 3 joints, each a list of 2 ranges (got 2 entries) (got [[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]])");
-  EXPECT_EQ(error_of(kHead + "range_signal: [0.5, 0.5]\n"), "c.yaml:4: key 'range_signal': lo must be smaller than hi (got [0.5, 0.5])");
-  EXPECT_EQ(error_of(kHead + "plasticity:\n  pf_pc: {alpha: -3}\n"), "c.yaml:5: key 'plasticity.pf_pc.alpha': must be >= 0 (got -3)");
-  EXPECT_EQ(error_of(kHead + "plasticity:\n  pf_pc: {beta: 1}\n"), "c.yaml:5: key 'plasticity.pf_pc.beta': unknown key (got beta)");
+            "c.yaml:4: key 'range_io': expected [lo, hi] or 3 joints, each a list of 2 ranges (got 2 entries) (got "
+            "[[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]])");
+  EXPECT_EQ(error_of(kHead + "range_signal: [0.5, 0.5]\n"),
+            "c.yaml:4: key 'range_signal': lo must be smaller than hi (got [0.5, 0.5])");
+  EXPECT_EQ(error_of(kHead + "plasticity:\n  pf_pc: {alpha: -3}\n"),
+            "c.yaml:5: key 'plasticity.pf_pc.alpha': must be >= 0 (got -3)");
+  EXPECT_EQ(error_of(kHead + "plasticity:\n  pf_pc: {beta: 1}\n"),
+            "c.yaml:5: key 'plasticity.pf_pc.beta': unknown key (got beta)");
   EXPECT_EQ(error_of(kHead + "plasticity:\n  io_dcn: {mtp: [[1, 2], [3, 4]]}\n"),
-            "c.yaml:5: key 'plasticity.io_dcn.mtp': expected a number or a list of 3 joints, each a list of 2 channels (got [[1, 2], [3, 4]])");
-  EXPECT_EQ(error_of(kHead + "output_gain: [1, 2]\n"), "c.yaml:4: key 'output_gain': expected a number or a list of 3 numbers (got [1, 2])");
+            "c.yaml:5: key 'plasticity.io_dcn.mtp': expected a number or a list of 3 joints, each a list of 2 channels "
+            "(got [[1, 2], [3, 4]])");
+  EXPECT_EQ(error_of(kHead + "output_gain: [1, 2]\n"),
+            "c.yaml:4: key 'output_gain': expected a number or a list of 3 numbers (got [1, 2])");
   EXPECT_EQ(error_of(kHead + "dcn: max\n"), "c.yaml:4: key 'dcn': expected nested_tanh or plain_sum (got max)");
-  EXPECT_EQ(error_of("joints: 2\nchannels: 2\ninputs: 4\npreset: table_c1_inverse\n").rfind("c.yaml:4: key 'preset': plasticity preset table_c1_inverse is defined for 3 joints", 0), 0u);
+  EXPECT_EQ(error_of("joints: 2\nchannels: 2\ninputs: 4\npreset: table_c1_inverse\n")
+                .rfind("c.yaml:4: key 'preset': plasticity preset table_c1_inverse is defined for 3 joints", 0),
+            0u);
   EXPECT_EQ(error_of(kHead + "lwpr: {w_gen: 2}\n"), "c.yaml (lwpr): LWPR parameter w_gen must be in (0, 1) (got 2)");
 }
 

@@ -35,7 +35,8 @@ TEST(Circuit, EverySignalMatchesAnIndependentImplementationOfTheSpec) {
   ASSERT_EQ(ours.data.rows(), 50);
   for (Eigen::Index r = 0; r < 50; ++r) {
     for (Eigen::Index c = 0; c < ours.data.cols(); ++c) {
-      ASSERT_NEAR(ours.data(r, c), expected.data(r, c), 1e-12) << "tick " << r + 1 << ", " << ours.names[static_cast<std::size_t>(c)];
+      ASSERT_NEAR(ours.data(r, c), expected.data(r, c), 1e-12)
+          << "tick " << r + 1 << ", " << ours.names[static_cast<std::size_t>(c)];
     }
   }
 }
@@ -70,7 +71,8 @@ TEST(Circuit, ConstantPositiveErrorDrivesTheOutputUpWhileTheIoDcnWeightGrows) {
 TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
   // io = 0, x_pf = 0 → x_pc = 0 → p = 0: ΔPF–PC = +LTP, ΔPC–DCN = −LTD, ΔMF–DCN = +LTP, ΔIO–DCN = −MTD.
   Circuit c(one_joint_external());
-  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.3), pf = Eigen::VectorXd::Zero(1), y(1);
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.3),
+                  pf = Eigen::VectorXd::Zero(1), y(1);
   const Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
   for (int t = 0; t < 100; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
   for (int ch = 0; ch < 2; ++ch) {
@@ -90,7 +92,8 @@ TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
   p.dcn = DcnKind::plain_sum;
   p.joint[0].output_gain = 4.0;
   Circuit c(p);
-  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.5), pf = Eigen::VectorXd::Constant(1, 2.0), y(1);
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.5),
+                  pf = Eigen::VectorXd::Constant(1, 2.0), y(1);
   Eigen::MatrixXd e(1, 2);
   e << 0.1, -0.3;
   for (int t = 0; t < 20; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
@@ -115,8 +118,8 @@ TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
   // Channel 1: io = 0.1/0.4 = 0.25 > 0.0226, PF–PC depresses by ≈ 2.5e−4 per tick → held at the lower bound.
   EXPECT_DOUBLE_EQ(clipped.state().w_pfpc(0, 0), -0.001);
   // And every weight of every synapse stays inside the interval.
-  for (const Eigen::MatrixXd* w : {&clipped.state().w_pfpc, &clipped.state().w_pcdcn, &clipped.state().w_mfdcn,
-                                   &clipped.state().w_iodcn}) {
+  for (const Eigen::MatrixXd* w :
+       {&clipped.state().w_pfpc, &clipped.state().w_pcdcn, &clipped.state().w_mfdcn, &clipped.state().w_iodcn}) {
     EXPECT_GE(w->minCoeff(), -0.001);
     EXPECT_LE(w->maxCoeff(), 0.002);
   }

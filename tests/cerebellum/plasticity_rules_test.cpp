@@ -43,14 +43,15 @@ TEST(Nsym, AsymmetricRangeMapsBothSidesOfItsMidpoint) {
 }
 
 TEST(DcnActivation, IsTwoOverOnePlusExpMinusTwoZMinusOne) {
-  for (double z : {-3.0, -0.5, 0.0, 0.2, 1.7}) EXPECT_NEAR(dcn_activation(z), 2.0 / (1.0 + std::exp(-2.0 * z)) - 1.0, 1e-15);
+  for (double z : {-3.0, -0.5, 0.0, 0.2, 1.7})
+    EXPECT_NEAR(dcn_activation(z), 2.0 / (1.0 + std::exp(-2.0 * z)) - 1.0, 1e-15);
 }
 
 TEST(PfPcRule, HandValuesAndZeroCrossing) {
   const PfPcRule r{1e-3, 1e-3, 170};
-  EXPECT_DOUBLE_EQ(r.delta(0.0), 1e-3);                                    // LTP / 1 − 0
-  EXPECT_NEAR(r.delta(0.5), 1e-3 / std::pow(1.5, 170) - 5e-4, 1e-18);      // ≈ −5e−4
-  EXPECT_NEAR(r.delta(-0.01), 1e-3 / std::pow(1.01, 170) - 1e-5, 1e-18);   // |io|: sign of io irrelevant
+  EXPECT_DOUBLE_EQ(r.delta(0.0), 1e-3);                                   // LTP / 1 − 0
+  EXPECT_NEAR(r.delta(0.5), 1e-3 / std::pow(1.5, 170) - 5e-4, 1e-18);     // ≈ −5e−4
+  EXPECT_NEAR(r.delta(-0.01), 1e-3 / std::pow(1.01, 170) - 1e-5, 1e-18);  // |io|: sign of io irrelevant
   EXPECT_DOUBLE_EQ(r.delta(-0.01), r.delta(0.01));
   const double crossing = root([&](double a) { return r.delta(a); }, 0.0, 1.0);
   EXPECT_NEAR(crossing, 0.0226, 5e-5);
@@ -60,9 +61,9 @@ TEST(PfPcRule, HandValuesAndZeroCrossing) {
 
 TEST(PcDcnRule, HandValues) {
   const PcDcnRule r{1e-4, 1e-4, 2};
-  EXPECT_DOUBLE_EQ(r.delta(0.0, 0.7), -1e-4);                              // idle Purkinje cell: −LTD
-  EXPECT_NEAR(r.delta(1.0, 1.0), 1e-4 * (1.0 - 0.25), 1e-20);              // |p|² (1 − 1/(1+|d|)²)
-  EXPECT_NEAR(r.delta(0.5, 0.0), -5e-5, 1e-20);                            // no DCN activity: no LTP
+  EXPECT_DOUBLE_EQ(r.delta(0.0, 0.7), -1e-4);                  // idle Purkinje cell: −LTD
+  EXPECT_NEAR(r.delta(1.0, 1.0), 1e-4 * (1.0 - 0.25), 1e-20);  // |p|² (1 − 1/(1+|d|)²)
+  EXPECT_NEAR(r.delta(0.5, 0.0), -5e-5, 1e-20);                // no DCN activity: no LTP
   EXPECT_NEAR(r.delta(-0.5, -1.0), 1e-4 * 0.25 * 0.75 - 1e-4 * 0.5, 1e-20);
 }
 

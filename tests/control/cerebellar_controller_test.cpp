@@ -19,7 +19,8 @@ ControllerParameters two_joint(Architecture a) {
 }
 
 std::shared_ptr<const Planner> sine() {
-  return std::make_shared<SinusoidPlanner>(Eigen::Vector2d(0.4, 0.5), 0.25, Eigen::Vector2d::Zero(), Eigen::Vector2d(-1.0, 0.5));
+  return std::make_shared<SinusoidPlanner>(Eigen::Vector2d(0.4, 0.5), 0.25, Eigen::Vector2d::Zero(),
+                                           Eigen::Vector2d(-1.0, 0.5));
 }
 
 /// Drives the controller with a fake measurement that lags the reference; returns the last τ.

@@ -10,7 +10,8 @@ namespace {
 
 TEST(SinusoidPlanner, ValuesAndDerivativeOfTheThesisReference) {
   // SPEC §8: f = 0.25 Hz, A = [0.1727, 0.1363, 0.0345], φ = [π/2, π/2, 0].
-  const SinusoidPlanner p(Eigen::Vector3d(0.1727, 0.1363, 0.0345), 0.25, Eigen::Vector3d(0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 0.0),
+  const SinusoidPlanner p(Eigen::Vector3d(0.1727, 0.1363, 0.0345), 0.25,
+                          Eigen::Vector3d(0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 0.0),
                           Eigen::Vector3d::Zero());
   Eigen::VectorXd q(3), v(3);
   p.sample(0.0, q, v);
@@ -22,7 +23,8 @@ TEST(SinusoidPlanner, ValuesAndDerivativeOfTheThesisReference) {
   EXPECT_NEAR(q[1], 0.0, 1e-15);
   EXPECT_NEAR(v[1], -2 * std::numbers::pi * 0.25 * 0.1363, 1e-15);
   EXPECT_EQ(p.period(), 4.0);
-  EXPECT_THROW((void)SinusoidPlanner(Eigen::Vector2d(1, 1), 0.0, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()), std::invalid_argument);
+  EXPECT_THROW((void)SinusoidPlanner(Eigen::Vector2d(1, 1), 0.0, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()),
+               std::invalid_argument);
 }
 
 TEST(MinimumJerkPlanner, StartsAndEndsAtRestAndIsHalfwayAtMidTime) {

@@ -26,11 +26,13 @@ std::string temp(const std::string& name) {
 /// Replaces every occurrence of `from` in `text` by `to`; `from` must occur.
 void replace_all(std::string& text, const std::string& from, const std::string& to) {
   ASSERT_NE(text.find(from), std::string::npos) << from;
-  for (std::size_t pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size())) text.replace(pos, from.size(), to);
+  for (std::size_t pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size()))
+    text.replace(pos, from.size(), to);
 }
 
 /// The arm2_IV example with literal replacements applied, shortened to `seconds`.
-std::string variant(const std::string& name, double seconds, const std::vector<std::pair<std::string, std::string>>& replace = {}) {
+std::string variant(const std::string& name, double seconds,
+                    const std::vector<std::pair<std::string, std::string>>& replace = {}) {
   std::string text = io::read_file(kExamples + "arm2_IV.yaml");
   replace_all(text, "duration: 100", "duration: " + std::to_string(seconds));
   for (const auto& [from, to] : replace) replace_all(text, from, to);
@@ -87,7 +89,7 @@ TEST(ExperimentConfig, ShippedIcubFilesLoadWithTheirVariantsAndPresets) {
       EXPECT_EQ(x.sensors.noise == plants::NoiseKind::uniform, std::string(c) == "B");
       EXPECT_EQ(x.controller.learn_start, 20.0);
       EXPECT_EQ(x.controller.correct_start, 28.0);
-      EXPECT_EQ(x.controller.inverse_circuit.at(1, 0).range_io.hi, 0.075);   // quarter ranges, yaw position
+      EXPECT_EQ(x.controller.inverse_circuit.at(1, 0).range_io.hi, 0.075);  // quarter ranges, yaw position
       EXPECT_EQ(x.controller.forward_circuit.joint[2].output_gain, 0.1);
       EXPECT_EQ(x.controller.forward_circuit.lwpr.w_prune, 0.98);
     }
@@ -97,7 +99,8 @@ TEST(ExperimentConfig, ShippedIcubFilesLoadWithTheirVariantsAndPresets) {
     const ExperimentConfig x = load_experiment(kExamples + "icub/appendix_b/exp" + e + ".yaml");
     EXPECT_EQ(x.duration, 180.0);
     EXPECT_EQ(x.controller.learn_start, 40.0);
-    EXPECT_EQ(control::to_string(x.controller.architecture), std::string(e) == "II" || std::string(e) == "IV" ? "II" : "I");
+    EXPECT_EQ(control::to_string(x.controller.architecture),
+              std::string(e) == "II" || std::string(e) == "IV" ? "II" : "I");
   }
   // The thesis-ranges preset over a variant: only the error ranges change.
   const std::string both = temp("thesis_over_variant.yaml");
@@ -114,20 +117,27 @@ TEST(ExperimentConfig, CircuitKeyErrorsNameTheirLineAlsoThroughExtends) {
   // The line of a bad circuit value, counted in the file itself.
   const std::string path = variant("bad_gain.yaml", 12, {{"output_gain: 5 ", "output_gain: slow "}});
   const std::string text = io::read_file(path);
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("output_gain: slow")), '\n');
-  EXPECT_NE(error_of(path).find(fmt::format("(controller.inverse):{}: key 'output_gain': expected a number (got slow)", line)), std::string::npos)
+  const auto line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("output_gain: slow")), '\n');
+  EXPECT_NE(error_of(path).find(
+                fmt::format("(controller.inverse):{}: key 'output_gain': expected a number (got slow)", line)),
+            std::string::npos)
       << error_of(path);
   // In an extending file, values and keys of that file keep their lines.
   (void)variant("good_base.yaml", 12);
-  io::write_file_atomically(temp("ext_bad.yaml"), "extends: good_base.yaml\nname: x\ncontroller:\n  forward: {outptu_gain: 3}\n");
-  EXPECT_NE(error_of(temp("ext_bad.yaml")).find("(controller.forward):4: key 'outptu_gain': unknown key"), std::string::npos)
+  io::write_file_atomically(temp("ext_bad.yaml"),
+                            "extends: good_base.yaml\nname: x\ncontroller:\n  forward: {outptu_gain: 3}\n");
+  EXPECT_NE(error_of(temp("ext_bad.yaml")).find("(controller.forward):4: key 'outptu_gain': unknown key"),
+            std::string::npos)
       << error_of(temp("ext_bad.yaml"));
 }
 
 TEST(ExperimentConfig, ExtendsMergesMapsInOrderAndReportsItsErrors) {
   const std::string base = variant("base.yaml", 12);
   io::write_file_atomically(temp("gain.yaml"), "controller: {inverse: {output_gain: 7}}\nrepetitions: 4\n");
-  io::write_file_atomically(temp("child.yaml"), "extends: [base.yaml, gain.yaml]\nname: child\nrepetitions: 3\ncontroller: {architecture: II}\n");
+  io::write_file_atomically(
+      temp("child.yaml"),
+      "extends: [base.yaml, gain.yaml]\nname: child\nrepetitions: 3\ncontroller: {architecture: II}\n");
   const ExperimentConfig x = load_experiment(temp("child.yaml"));
   EXPECT_EQ(x.name, "child");
   EXPECT_EQ(x.repetitions, 3);                                        // own key over both bases
@@ -139,10 +149,12 @@ TEST(ExperimentConfig, ExtendsMergesMapsInOrderAndReportsItsErrors) {
   // Errors: a missing base names the extending file and line; a cycle is reported; a bad key in the
   // merged document names the files.
   io::write_file_atomically(temp("orphan.yaml"), "name: x\nextends: nowhere.yaml\n");
-  EXPECT_NE(error_of(temp("orphan.yaml")).find("orphan.yaml:2: key 'extends': file not found"), std::string::npos) << error_of(temp("orphan.yaml"));
+  EXPECT_NE(error_of(temp("orphan.yaml")).find("orphan.yaml:2: key 'extends': file not found"), std::string::npos)
+      << error_of(temp("orphan.yaml"));
   io::write_file_atomically(temp("loop_a.yaml"), "extends: loop_b.yaml\n");
   io::write_file_atomically(temp("loop_b.yaml"), "extends: loop_a.yaml\n");
-  EXPECT_NE(error_of(temp("loop_a.yaml")).find("'extends' forms a cycle"), std::string::npos) << error_of(temp("loop_a.yaml"));
+  EXPECT_NE(error_of(temp("loop_a.yaml")).find("'extends' forms a cycle"), std::string::npos)
+      << error_of(temp("loop_a.yaml"));
   io::write_file_atomically(temp("typo.yaml"), "extends: base.yaml\ndurashun: 3\n");
   const std::string typo = error_of(temp("typo.yaml"));
   EXPECT_NE(typo.find("typo.yaml (extending "), std::string::npos) << typo;
@@ -163,9 +175,13 @@ TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_TRUE(has(e, "key 'controller.pid.kp': expected a number or a list of 2 numbers")) << e;
   e = error_of(variant("e6.yaml", 1, {{"output_gain: 5", "output_gain: [5, 5, 5]"}}));
   EXPECT_TRUE(has(e, "key 'output_gain': expected a number or a list of 2 numbers")) << e;
-  e = error_of(variant("e7.yaml", 1, {{"type: two_link_arm", "type: two_link_arm\n  changes: [{time: 1, parameter: mass9, value: 1}]"}}));
+  e = error_of(
+      variant("e7.yaml", 1,
+              {{"type: two_link_arm", "type: two_link_arm\n  changes: [{time: 1, parameter: mass9, value: 1}]"}}));
   EXPECT_TRUE(has(e, "no parameter 'mass9'")) << e;
-  e = error_of(variant("e8.yaml", 1, {{"type: sinusoid", "type: table\n  file: missing.txt"}, {"  amplitude: [0.4, 0.5]\n  frequency: 0.25\n  offset: [-1.0, 0.5]\n", ""}}));
+  e = error_of(variant("e8.yaml", 1,
+                       {{"type: sinusoid", "type: table\n  file: missing.txt"},
+                        {"  amplitude: [0.4, 0.5]\n  frequency: 0.25\n  offset: [-1.0, 0.5]\n", ""}}));
   EXPECT_TRUE(has(e, "key 'reference.file'") && has(e, "missing.txt: cannot open")) << e;
   EXPECT_TRUE(has(error_of(temp("does_not_exist.yaml")), "cannot open"));
 }
@@ -193,11 +209,13 @@ controller:
   std::string bad = yaml;
   bad.replace(bad.find("[swing]"), 7, "[elbow]");
   io::write_file_atomically(temp("mujoco_bad.yaml"), bad);
-  EXPECT_NE(error_of(temp("mujoco_bad.yaml")).find("no joint named 'elbow'"), std::string::npos) << error_of(temp("mujoco_bad.yaml"));
+  EXPECT_NE(error_of(temp("mujoco_bad.yaml")).find("no joint named 'elbow'"), std::string::npos)
+      << error_of(temp("mujoco_bad.yaml"));
 }
 
 TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
-  const ExperimentConfig x = load_experiment(variant("det.yaml", 12, {{"learn_start: 20", "learn_start: 2"}, {"correct_start: 28", "correct_start: 4"}}));
+  const ExperimentConfig x = load_experiment(
+      variant("det.yaml", 12, {{"learn_start: 20", "learn_start: 2"}, {"correct_start: 28", "correct_start: 4"}}));
   RunOptions o;
   o.repetitions = 3;
   o.jobs = 2;
@@ -248,8 +266,11 @@ TEST(Runner, TheMujocoIcubTaskIsBitForBitReproducibleAcrossThreadCounts) {
 
 TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
   // Gains of the wrong sign drive the arm away; the limit |q| ≤ 3 rad stops each repetition.
-  const ExperimentConfig x = load_experiment(variant("div.yaml", 20, {{"kp: [2.9, 2.3]", "kp: [0, 0]"}, {"seed: 1", "seed: 1\ndivergence_limit: 3"},
-                                                                     {"ki: [1.94, 1.9]", "ki: [0, 0]"}, {"q0: [-1.0, 0.5]", "q0: [1.4, 0.5]\n  gravity: 200"}}));
+  const ExperimentConfig x = load_experiment(variant("div.yaml", 20,
+                                                     {{"kp: [2.9, 2.3]", "kp: [0, 0]"},
+                                                      {"seed: 1", "seed: 1\ndivergence_limit: 3"},
+                                                      {"ki: [1.94, 1.9]", "ki: [0, 0]"},
+                                                      {"q0: [-1.0, 0.5]", "q0: [1.4, 0.5]\n  gravity: 200"}}));
   RunOptions o;
   o.repetitions = 2;
   const ExperimentResult r = run_experiment(x, temp("div"), o);

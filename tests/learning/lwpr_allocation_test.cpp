@@ -118,7 +118,8 @@ TEST(CircuitRealTime, TickAllocatesNothingAfterWarmUp) {
 
 TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {
   plants::TwoLinkArm arm(control::arm2_spec_plant());
-  control::CerebellarController c(control::arm2_spec_setting(control::Architecture::tandem), control::arm2_spec_reference());
+  control::CerebellarController c(control::arm2_spec_setting(control::Architecture::tandem),
+                                  control::arm2_spec_reference());
   Eigen::VectorXd tau(2);
   int k = 0;
   for (; k < 1500; ++k) {  // 30 s: learning has started at 20 s, corrections at 28 s
@@ -141,7 +142,8 @@ TEST(ControllerRealTime, TandemSchemeOnTheMujocoIcubTaskWithBallDropsAllocatesNo
   // The shipped Appendix-C task: MuJoCo physics, held joints, the ball dropped again whenever it
   // falls. (MuJoCo allocates its own memory when the model is made and not in mj_step; what this
   // counts is our code around it: controller, plant wrapper, drops.)
-  const experiments::ExperimentConfig x = experiments::load_experiment(MCNN_SOURCE_DIR "/examples/icub/appendix_c/archIV_caseA.yaml");
+  const experiments::ExperimentConfig x =
+      experiments::load_experiment(MCNN_SOURCE_DIR "/examples/icub/appendix_c/archIV_caseA.yaml");
   auto plant = x.make_plant();
   plant->reset(3);
   control::CerebellarController c(x.controller, x.reference);
@@ -162,7 +164,8 @@ TEST(ControllerRealTime, TandemSchemeOnTheMujocoIcubTaskWithBallDropsAllocatesNo
   g_counting = false;
   EXPECT_TRUE(all_ok);
   EXPECT_EQ(g_allocations.load(), 0);
-  EXPECT_GT(dynamic_cast<const plants::MujocoPlant&>(*plant).drops(), drops_before);  // the drop path ran while counting
+  EXPECT_GT(dynamic_cast<const plants::MujocoPlant&>(*plant).drops(),
+            drops_before);  // the drop path ran while counting
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ Lwpr trained_cross(bool diag_only) {
 void expect_jacobian_matches_finite_differences(const Lwpr& m) {
   Eigen::VectorXd y(1), yp(1), ym(1);
   Eigen::MatrixXd J(1, 2);
-  for (const Eigen::Vector2d& x0 : {Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(-0.55, 0.4), Eigen::Vector2d(0.8, 0.75)}) {
+  for (const Eigen::Vector2d& x0 :
+       {Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(-0.55, 0.4), Eigen::Vector2d(0.8, 0.75)}) {
     ASSERT_EQ(m.predict_with_jacobian(x0, y, J), LwprStatus::ok);
     EXPECT_DOUBLE_EQ(y[0], predict1(m, x0));
     for (int j = 0; j < 2; ++j) {
@@ -38,9 +39,13 @@ void expect_jacobian_matches_finite_differences(const Lwpr& m) {
   }
 }
 
-TEST(LwprPrediction, JacobianMatchesCentralDifferencesDiagonalMetric) { expect_jacobian_matches_finite_differences(trained_cross(true)); }
+TEST(LwprPrediction, JacobianMatchesCentralDifferencesDiagonalMetric) {
+  expect_jacobian_matches_finite_differences(trained_cross(true));
+}
 
-TEST(LwprPrediction, JacobianMatchesCentralDifferencesFullMetric) { expect_jacobian_matches_finite_differences(trained_cross(false)); }
+TEST(LwprPrediction, JacobianMatchesCentralDifferencesFullMetric) {
+  expect_jacobian_matches_finite_differences(trained_cross(false));
+}
 
 TEST(LwprPrediction, ConfidenceIsFiniteOnTheDataAndInfiniteFarAway) {
   const Lwpr m = trained_cross(true);

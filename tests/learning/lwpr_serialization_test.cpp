@@ -66,7 +66,8 @@ TEST_P(LwprRoundTrip, ReloadedModelPredictsAndLearnsBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Formats, LwprRoundTrip,
                          ::testing::Values(std::make_tuple(true, false, ".bin"), std::make_tuple(true, false, ".json"),
-                                           std::make_tuple(false, true, ".bin"), std::make_tuple(false, true, ".json")));
+                                           std::make_tuple(false, true, ".bin"),
+                                           std::make_tuple(false, true, ".json")));
 
 /// Expects load_into(path) to throw a message containing `what`, and `m` to be unchanged.
 void expect_rejected(Lwpr& m, const std::string& path, const std::string& what) {
@@ -127,7 +128,8 @@ TEST(LwprSerialization, DamagedFilesGiveClearErrorsAndLeaveTheModelUntouched) {
   const auto pos2 = wrong_type.find("\"n_reg\": ");
   wrong_type.replace(pos2, 9, "\"n_reg\": \"two\", \"x\": ");
   io::write_file_atomically(temp_path("wrong_type.json"), wrong_type);
-  expect_rejected(target, temp_path("wrong_type.json"), "'state.outputs[0].receptive_fields[0].n_reg' must be an integer");
+  expect_rejected(target, temp_path("wrong_type.json"),
+                  "'state.outputs[0].receptive_fields[0].n_reg' must be an integer");
 }
 
 TEST(LwprSerialization, SavingIsAtomic) {

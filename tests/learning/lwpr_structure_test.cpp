@@ -84,7 +84,9 @@ TEST(LwprStructure, ForgettingFactorFollowsItsScheduleToFinalLambda) {
   p.tau_lambda = 0.95;
   Lwpr m(p);
   update1(m, vec({0.0}), 0.0);  // creates the field; it is updated by the following samples
-  const auto expected = [&](int k) { return p.final_lambda + (p.init_lambda - p.final_lambda) * std::pow(p.tau_lambda, k); };
+  const auto expected = [&](int k) {
+    return p.final_lambda + (p.init_lambda - p.final_lambda) * std::pow(p.tau_lambda, k);
+  };
   for (int k = 1; k <= 1000; ++k) {
     update1(m, vec({0.001 * k}), 0.0);
     if (k == 10 || k == 100) {

@@ -71,7 +71,8 @@ TEST(IcubModel, MassesJointAxesAndLimitsAreThePublishedOnes) {
   const int top = mj_name2id(m.get(), mjOBJ_GEOM, "tray_top");  // 0.3 × 0.3 × 0.01 m = 9e−4 m³
   EXPECT_NEAR(8.0 * m->geom_size[3 * top] * m->geom_size[3 * top + 1] * m->geom_size[3 * top + 2], 9e-4, 1e-12);
   // The calibration of SPEC §9: wrist armature 0.22 / 0.067 / 0.21 kg·m² (prosup / yaw / pitch), damping 0.1.
-  for (const auto& [name, armature] : {std::pair{"r_wrist_prosup", 0.22}, std::pair{"r_wrist_yaw", 0.067}, std::pair{"r_wrist_pitch", 0.21}}) {
+  for (const auto& [name, armature] :
+       {std::pair{"r_wrist_prosup", 0.22}, std::pair{"r_wrist_yaw", 0.067}, std::pair{"r_wrist_pitch", 0.21}}) {
     const int dof = m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, name)];
     EXPECT_DOUBLE_EQ(m->dof_armature[dof], armature) << name;
     EXPECT_DOUBLE_EQ(m->dof_damping[dof], 0.1) << name;
@@ -82,15 +83,17 @@ TEST(IcubModel, TrayIsLevelAtTheHoldPoseAndTheWristLoadsAreTheDocumentedOnes) {
   const auto m = load_model();
   ASSERT_TRUE(m);
   mjData* d = mj_makeData(m.get());
-  for (const auto& [name, q] : {std::pair{"r_shoulder_pitch", -0.9}, std::pair{"r_shoulder_roll", 0.1}, std::pair{"r_shoulder_yaw", -0.1},
-                                std::pair{"r_elbow", 1.14}}) {
+  for (const auto& [name, q] : {std::pair{"r_shoulder_pitch", -0.9}, std::pair{"r_shoulder_roll", 0.1},
+                                std::pair{"r_shoulder_yaw", -0.1}, std::pair{"r_elbow", 1.14}}) {
     d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, name)]] = q;
   }
   mj_forward(m.get(), d);
   const int site = mj_name2id(m.get(), mjOBJ_SITE, "tray_surface");
   EXPECT_NEAR(d->site_xmat[9 * site + 8], 1.0, 1e-9);  // tray normal · world z
   // Holding torques (gravity; the arm at rest) on the wrist joints, as documented in the MJCF.
-  const auto hold = [&](const char* joint) { return d->qfrc_bias[m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, joint)]]; };
+  const auto hold = [&](const char* joint) {
+    return d->qfrc_bias[m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, joint)]];
+  };
   EXPECT_NEAR(hold("r_wrist_prosup"), -0.09, 0.01);
   EXPECT_NEAR(hold("r_wrist_yaw"), -0.17, 0.01);
   EXPECT_NEAR(hold("r_wrist_pitch"), 0.0, 0.002);

@@ -141,7 +141,8 @@ TEST(MujocoPlant, ADroppedBodyIsDroppedAtItsTimeAndAgainWhenItFallsWithSeededPla
 TEST(MujocoPlant, InitialSpreadIsSeededAndHeldJointsFollowInitialTargetAndRelease) {
   MujocoPlantParameters p = params();
   p.initial_spread = 0.05;
-  p.held.push_back({"swing", 0.3, 50.0, 5.0, 1.0, 0.0, 2.0, 3.0});  // 0 until 1 s, then 0.3, clamped to 2 N·m, off at 3 s
+  p.held.push_back(
+      {"swing", 0.3, 50.0, 5.0, 1.0, 0.0, 2.0, 3.0});  // 0 until 1 s, then 0.3, clamped to 2 N·m, off at 3 s
   MujocoPlant plant(p);
   plant.reset(11);
   const double start = plant.q()[0];

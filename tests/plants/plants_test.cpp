@@ -46,9 +46,11 @@ TEST(Pendulum, SmallOscillationsHaveThePeriodTwoPiSqrtLOverG) {
 double lagrangian(const TwoLinkArmParameters& a, const Eigen::Vector2d& q, const Eigen::Vector2d& v) {
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]), s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
   const Eigen::Vector2d v1 = a.lc1 * v[0] * Eigen::Vector2d(-s1, c1);
-  const Eigen::Vector2d v2 = a.l1 * v[0] * Eigen::Vector2d(-s1, c1) + a.lc2 * (v[0] + v[1]) * Eigen::Vector2d(-s12, c12);
+  const Eigen::Vector2d v2 =
+      a.l1 * v[0] * Eigen::Vector2d(-s1, c1) + a.lc2 * (v[0] + v[1]) * Eigen::Vector2d(-s12, c12);
   const double T = 0.5 * a.m1 * v1.squaredNorm() + 0.5 * a.I1 * v[0] * v[0] + 0.5 * a.m2 * v2.squaredNorm() +
-                   0.5 * a.I2 * (v[0] + v[1]) * (v[0] + v[1]) + 0.5 * a.armature1 * v[0] * v[0] + 0.5 * a.armature2 * v[1] * v[1];
+                   0.5 * a.I2 * (v[0] + v[1]) * (v[0] + v[1]) + 0.5 * a.armature1 * v[0] * v[0] +
+                   0.5 * a.armature2 * v[1] * v[1];
   const double V = a.gravity * (a.m1 * a.lc1 * s1 + a.m2 * (a.l1 * s1 + a.lc2 * s12));
   return T - V;
 }
@@ -78,14 +80,15 @@ Eigen::Vector2d euler_lagrange_torque(const TwoLinkArmParameters& a, const Eigen
 TEST(TwoLinkArm, ForwardDynamicsSatisfyTheEulerLagrangeEquations) {
   TwoLinkArmParameters a;  // SPEC §10 arm
   const TwoLinkArm arm(a);
-  for (const auto& [q, v, tau] : {std::tuple{Eigen::Vector2d(-1.0, 0.5), Eigen::Vector2d(0.3, -0.7), Eigen::Vector2d(1.0, 0.2)},
-                                  std::tuple{Eigen::Vector2d(0.4, 2.0), Eigen::Vector2d(-2.0, 1.5), Eigen::Vector2d(-0.5, 0.8)},
-                                  std::tuple{Eigen::Vector2d(2.5, -1.2), Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, 0.0)}}) {
+  for (const auto& [q, v, tau] :
+       {std::tuple{Eigen::Vector2d(-1.0, 0.5), Eigen::Vector2d(0.3, -0.7), Eigen::Vector2d(1.0, 0.2)},
+        std::tuple{Eigen::Vector2d(0.4, 2.0), Eigen::Vector2d(-2.0, 1.5), Eigen::Vector2d(-0.5, 0.8)},
+        std::tuple{Eigen::Vector2d(2.5, -1.2), Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, 0.0)}}) {
     Eigen::Vector2d acc;
     arm.forward_dynamics(q, v, tau, acc);
     const Eigen::Vector2d el = euler_lagrange_torque(a, q, v, acc);
-    EXPECT_LT((el - tau).norm(), 1e-6 * (1.0 + tau.norm())) << "q = " << q.transpose() << ", τ = " << tau.transpose()
-                                                             << ", Euler-Lagrange τ = " << el.transpose();
+    EXPECT_LT((el - tau).norm(), 1e-6 * (1.0 + tau.norm()))
+        << "q = " << q.transpose() << ", τ = " << tau.transpose() << ", Euler-Lagrange τ = " << el.transpose();
   }
 }
 
@@ -98,7 +101,8 @@ TEST(TwoLinkArm, EnergyIsConservedWithoutFrictionOrTorque) {
   const auto energy = [&] {
     const Eigen::Vector2d q = arm.q(), v = arm.qdot();
     const double L = lagrangian(a, q, v);
-    const double V = a.gravity * (a.m1 * a.lc1 * std::sin(q[0]) + a.m2 * (a.l1 * std::sin(q[0]) + a.lc2 * std::sin(q[0] + q[1])));
+    const double V =
+        a.gravity * (a.m1 * a.lc1 * std::sin(q[0]) + a.m2 * (a.l1 * std::sin(q[0]) + a.lc2 * std::sin(q[0] + q[1])));
     return L + 2.0 * V;  // T + V = (T − V) + 2V
   };
   const double e0 = energy();

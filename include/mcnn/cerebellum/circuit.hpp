@@ -62,11 +62,15 @@ class Circuit {
 
   /// One tick with the granular layer inside the circuit (see the file comment). `output` gets the
   /// N outputs (output_gain ⊙ x_dcn).
-  [[nodiscard]] CircuitStatus tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
-                                   const Eigen::Ref<const Eigen::MatrixXd>& errors, Eigen::Ref<Eigen::VectorXd> output) noexcept;
+  [[nodiscard]] CircuitStatus tick(const Eigen::Ref<const Eigen::VectorXd>& mf,
+                                   const Eigen::Ref<const Eigen::VectorXd>& teach,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& errors,
+                                   Eigen::Ref<Eigen::VectorXd> output) noexcept;
   /// One tick with the granular prediction x̂_pf given from outside (GranularKind::external).
-  [[nodiscard]] CircuitStatus tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
-                                   const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::Ref<const Eigen::VectorXd>& x_pf,
+  [[nodiscard]] CircuitStatus tick(const Eigen::Ref<const Eigen::VectorXd>& mf,
+                                   const Eigen::Ref<const Eigen::VectorXd>& teach,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& errors,
+                                   const Eigen::Ref<const Eigen::VectorXd>& x_pf,
                                    Eigen::Ref<Eigen::VectorXd> output) noexcept;
 
   /// Run-time learning gate, ANDed with learn_granular / learn_synapses (a controller opens it at its

@@ -46,7 +46,7 @@ struct JointParameters {
 
 /// The known parameter sets of the thesis.
 enum class PlasticityPreset {
-  appendix_b,        ///< Appendix B footnotes: PF–PC 1e−3/1e−3/170, PC–DCN and MF–DCN 1e−4/1e−4/2, IO–DCN 1e−4/1e−5/100
+  appendix_b,  ///< Appendix B footnotes: PF–PC 1e−3/1e−3/170, PC–DCN and MF–DCN 1e−4/1e−4/2, IO–DCN 1e−4/1e−5/100
   table_c1_forward,  ///< Table C.1, forward-model column (N = 3, C = 2: per joint and channel)
   table_c1_inverse,  ///< Table C.1, inverse-model column (N = 3, C = 2)
 };
@@ -62,9 +62,9 @@ struct CircuitParameters {
   learning::LwprParameters lwpr;
 
   DcnKind dcn = DcnKind::nested_tanh;
-  bool pc_on = true;  ///< include the Purkinje (PC–DCN) term in the DCN
-  bool mf_on = true;  ///< include the mossy-fibre (MF–DCN) term
-  bool io_on = true;  ///< include the inferior-olive (IO–DCN) term
+  bool pc_on = true;           ///< include the Purkinje (PC–DCN) term in the DCN
+  bool mf_on = true;           ///< include the mossy-fibre (MF–DCN) term
+  bool io_on = true;           ///< include the inferior-olive (IO–DCN) term
   bool learn_granular = true;  ///< update the granular layer every tick
   bool learn_synapses = true;  ///< apply the four plasticity rules every tick
 

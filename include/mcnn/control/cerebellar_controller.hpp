@@ -49,7 +49,7 @@ struct ControllerParameters {
   /// The inverse and forward circuits (N joints, 2 channels, 2N inputs); only those the architecture uses matter.
   cerebellum::CircuitParameters inverse_circuit;
   cerebellum::CircuitParameters forward_circuit;
-  double learn_start = 0.0;                                    ///< [s]
+  double learn_start = 0.0;                                     ///< [s]
   double learn_stop = std::numeric_limits<double>::infinity();  ///< [s]
   double correct_start = 0.0;                                   ///< [s]
   /// Optional saturation of τ_tot per joint (e.g. effort limits); empty = none.
@@ -95,7 +95,8 @@ class CerebellarController {
 
   /// One control period at time t with the measured q, q̇: writes τ_tot into `tau`. Real-time safe.
   [[nodiscard]] ControllerStatus update(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                        const Eigen::Ref<const Eigen::VectorXd>& qdot, Eigen::Ref<Eigen::VectorXd> tau) noexcept;
+                                        const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                                        Eigen::Ref<Eigen::VectorXd> tau) noexcept;
 
   const ControllerParameters& parameters() const noexcept { return params_; }
   const ControllerSignals& signals() const noexcept { return signals_; }

@@ -15,11 +15,11 @@ namespace mcnn::control {
 
 /// Gains and settings; the defaults are those of the experiments (SPEC §4, W = 10, dt = 0.02 s) for 3 joints.
 struct PidParameters {
-  Eigen::VectorXd kp;  ///< proportional gains (one per joint)
-  Eigen::VectorXd ki;  ///< integral gains
-  Eigen::VectorXd kd;  ///< derivative gains
-  int window = 10;     ///< W ≥ 2 samples in the integral window
-  double dt = 0.02;    ///< control period [s]
+  Eigen::VectorXd kp;     ///< proportional gains (one per joint)
+  Eigen::VectorXd ki;     ///< integral gains
+  Eigen::VectorXd kd;     ///< derivative gains
+  int window = 10;        ///< W ≥ 2 samples in the integral window
+  double dt = 0.02;       ///< control period [s]
   Eigen::VectorXd limit;  ///< output saturation per joint; empty = none
 
   /// SPEC §4: KP = [2.9, 2.3, 2.35], KI = [1.94, 1.9, 1.9], KD = [0.005, 0.0001, 0.0004], W = 10, dt = 0.02.

@@ -11,9 +11,9 @@
 ///     seed: 1
 ///     plant: {type: two_link_arm, initial_spread: {q: 0.02}, changes: [{time: 60, parameter: payload, value: 1}]}
 ///     # or: plant: {type: mujoco, model: arm.xml, joints: [wrist_yaw], effort_limit: [0.65], timestep: 0.001,
-///     #             integrator: rk4, torque_start: 3, held: [{joint: elbow, position: 1.14, kp: 100, kd: 10, start: 2}],
-///     #             logged_bodies: [ball], initial_spread: 0.02, dropped_body: {body: ball, site: tray, first_drop: 5}}
-///     #   (model path relative to the experiment file; every key: README, examples/icub/task.yaml)
+///     #             integrator: rk4, torque_start: 3, held: [{joint: elbow, position: 1.14, kp: 100, kd: 10, start:
+///     2}], #             logged_bodies: [ball], initial_spread: 0.02, dropped_body: {body: ball, site: tray,
+///     first_drop: 5}} #   (model path relative to the experiment file; every key: README, examples/icub/task.yaml)
 ///     extends: [base.yaml, preset.yaml]   # optional: merged in order, then this file's keys over them
 ///     reference: {type: sinusoid, amplitude: [0.4, 0.5], frequency: 0.25, offset: [-1.0, 0.5]}
 ///     controller:
@@ -42,13 +42,13 @@ namespace mcnn::experiments {
 
 struct ExperimentConfig {
   std::string name = "experiment";
-  std::string source;          ///< the file it was read from
-  std::string resolved_yaml;   ///< the file's content (recorded in summary.json)
-  double duration = 100.0;     ///< [s]
-  double dt = 0.02;            ///< control period [s]
-  double period = 4.0;         ///< MAE period [s]
+  std::string source;         ///< the file it was read from
+  std::string resolved_yaml;  ///< the file's content (recorded in summary.json)
+  double duration = 100.0;    ///< [s]
+  double dt = 0.02;           ///< control period [s]
+  double period = 4.0;        ///< MAE period [s]
   int repetitions = 1;
-  std::uint64_t seed = 1;      ///< repetition i uses seed + i
+  std::uint64_t seed = 1;  ///< repetition i uses seed + i
   int joints = 0;
   std::function<std::unique_ptr<plants::Plant>()> make_plant;  ///< a fresh, configured plant
   std::shared_ptr<const control::Planner> reference;

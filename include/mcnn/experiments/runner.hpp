@@ -21,13 +21,14 @@
 namespace mcnn::experiments {
 
 struct RunOptions {
-  int repetitions = 0;                   ///< 0: as in the file
-  std::optional<std::uint64_t> seed;     ///< overrides the file's seed
-  int jobs = 0;                          ///< threads; 0: all cores
-  bool write_csv = true;                 ///< run_<i>.csv per repetition
-  int csv_repetitions = -1;              ///< write the CSV of the first this many repetitions only; −1: all
-  std::function<void(int done, int total)> progress;  ///< called (from worker threads, serialised) after each repetition
-  const std::atomic<bool>* stop = nullptr;            ///< set to true to stop: unfinished repetitions are dropped
+  int repetitions = 0;                ///< 0: as in the file
+  std::optional<std::uint64_t> seed;  ///< overrides the file's seed
+  int jobs = 0;                       ///< threads; 0: all cores
+  bool write_csv = true;              ///< run_<i>.csv per repetition
+  int csv_repetitions = -1;           ///< write the CSV of the first this many repetitions only; −1: all
+  std::function<void(int done, int total)>
+      progress;                             ///< called (from worker threads, serialised) after each repetition
+  const std::atomic<bool>* stop = nullptr;  ///< set to true to stop: unfinished repetitions are dropped
   /// Called after every plant step with (repetition, time after the step, plant), from the worker
   /// thread of that repetition — for rendering or inspection; it runs inside the loop, so keep it cheap.
   std::function<void(int, double, const plants::Plant&)> observer;
@@ -38,10 +39,11 @@ struct RepetitionResult {
   std::uint64_t seed = 0;
   bool completed = false;  ///< ran to the end (not diverged, not interrupted)
   bool diverged = false;
-  std::string message;     ///< why it stopped early
-  std::vector<std::vector<double>> mae;  ///< joint → period → MAE of |ε| [rad]
+  std::string message;                              ///< why it stopped early
+  std::vector<std::vector<double>> mae;             ///< joint → period → MAE of |ε| [rad]
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
-  std::vector<std::pair<std::string, double>> plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)
+  std::vector<std::pair<std::string, double>>
+      plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)
   double wall_s = 0.0;
 };
 
@@ -55,7 +57,8 @@ struct ExperimentResult {
 };
 
 /// Runs `config` and writes into `out_dir` (created if needed). Files are written atomically.
-ExperimentResult run_experiment(const ExperimentConfig& config, const std::string& out_dir, const RunOptions& options = {});
+ExperimentResult run_experiment(const ExperimentConfig& config, const std::string& out_dir,
+                                const RunOptions& options = {});
 
 /// summary.json: periods, mae (joint → period → list over completed repetitions), mae_mean, mae_std,
 /// mae_ci95 (joint → period), receptive_fields, wall_s, realtime_factor, repetitions (per repetition:

@@ -32,15 +32,19 @@ class YamlReader {
   }
   double number(const YAML::Node& node, const std::string& key) const { return scalar<double>(node, key, "a number"); }
   int integer(const YAML::Node& node, const std::string& key) const { return scalar<int>(node, key, "an integer"); }
-  bool boolean(const YAML::Node& node, const std::string& key) const { return scalar<bool>(node, key, "true or false"); }
+  bool boolean(const YAML::Node& node, const std::string& key) const {
+    return scalar<bool>(node, key, "true or false");
+  }
 
   /// One of the named values: `choice(node, key, {{"gaussian", Kernel::gaussian}, {"bisquare", ...}})`;
   /// anything else fails with "expected gaussian or bisquare".
   template <class E>
-  E choice(const YAML::Node& node, const std::string& key, std::initializer_list<std::pair<const char*, E>> options) const {
+  E choice(const YAML::Node& node, const std::string& key,
+           std::initializer_list<std::pair<const char*, E>> options) const {
     std::string expected;
     std::size_t i = 0;
-    for (const auto& o : options) expected += (i++ == 0 ? "" : (i == options.size() ? " or " : ", ")) + std::string(o.first);
+    for (const auto& o : options)
+      expected += (i++ == 0 ? "" : (i == options.size() ? " or " : ", ")) + std::string(o.first);
     const std::string name = scalar<std::string>(node, key, expected.c_str());
     for (const auto& o : options) {
       if (name == o.first) return o.second;

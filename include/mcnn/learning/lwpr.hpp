@@ -50,14 +50,14 @@ struct LwprState;  // all mutable state (receptive fields, statistics, workspace
 
 /// Read-only summary of one receptive field, in the caller's (unnormalised) input units.
 struct ReceptiveFieldSummary {
-  Eigen::VectorXd center;   ///< c ⊙ norm_in
-  Eigen::MatrixXd metric;   ///< distance metric D in input units: D_ij / (norm_in_i · norm_in_j)
-  Eigen::VectorXd slope;    ///< ∂ŷ_k/∂x of the local model, in output units per input unit
-  double offset = 0.0;      ///< β0 · norm_out, the local model's value at its input mean
-  Eigen::VectorXd mean_x;   ///< weighted input mean x̄ ⊙ norm_in
-  int projections = 0;      ///< number of PLS projections R
-  double n_data = 0.0;      ///< forgetting-weighted number of updates of the first projection
-  bool trustworthy = false; ///< used in predictions (more than 2·n_in updates)
+  Eigen::VectorXd center;    ///< c ⊙ norm_in
+  Eigen::MatrixXd metric;    ///< distance metric D in input units: D_ij / (norm_in_i · norm_in_j)
+  Eigen::VectorXd slope;     ///< ∂ŷ_k/∂x of the local model, in output units per input unit
+  double offset = 0.0;       ///< β0 · norm_out, the local model's value at its input mean
+  Eigen::VectorXd mean_x;    ///< weighted input mean x̄ ⊙ norm_in
+  int projections = 0;       ///< number of PLS projections R
+  double n_data = 0.0;       ///< forgetting-weighted number of updates of the first projection
+  bool trustworthy = false;  ///< used in predictions (more than 2·n_in updates)
 };
 
 /// An LWPR model: immutable `LwprParameters` plus preallocated mutable state.

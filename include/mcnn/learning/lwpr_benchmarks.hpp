@@ -27,11 +27,11 @@ LwprParameters six_input_benchmark_parameters();
 
 /// Outcome of one benchmark run.
 struct LwprBenchmarkResult {
-  double test_mse = 0.0;      ///< mean squared error on the clean test set
-  double test_nmse = 0.0;     ///< test_mse / variance of the clean test targets
-  int receptive_fields = 0;   ///< fields at the end of training
-  double update_us = 0.0;     ///< mean wall time of one update over the training stream (µs), fastest repetition
-  double predict_us = 0.0;    ///< mean wall time of one predict over the test set (µs), fastest repetition
+  double test_mse = 0.0;     ///< mean squared error on the clean test set
+  double test_nmse = 0.0;    ///< test_mse / variance of the clean test targets
+  int receptive_fields = 0;  ///< fields at the end of training
+  double update_us = 0.0;    ///< mean wall time of one update over the training stream (µs), fastest repetition
+  double predict_us = 0.0;   ///< mean wall time of one predict over the test set (µs), fastest repetition
 };
 
 /// Cross: 20 rounds of 1000 samples, x ~ U[−1, 1]², noise ~ U[−0.05, 0.05]; test on the clean

@@ -11,7 +11,8 @@ namespace mcnn::learning {
 /// means the call was rejected and the model was left exactly as it was.
 enum class LwprStatus : std::uint8_t {
   ok,                 ///< done, nothing allocated
-  capacity_grown,     ///< done, but an output needed more receptive fields than preallocated: the store grew (heap allocation)
+  capacity_grown,     ///< done, but an output needed more receptive fields than preallocated: the store grew (heap
+                      ///< allocation)
   wrong_input_size,   ///< x does not have n_in entries
   wrong_output_size,  ///< y (or an output buffer) does not have the expected size
   non_finite_input,   ///< x contains NaN or ±Inf

@@ -12,11 +12,11 @@
 namespace mcnn::plants {
 
 struct JointChainParameters {
-  Eigen::VectorXd inertia;   ///< I_n > 0 [kg·m²]
-  Eigen::VectorXd viscous;   ///< b_n ≥ 0
-  Eigen::VectorXd coulomb;   ///< c_n ≥ 0 [N·m]
-  Eigen::VectorXd load;      ///< m_n g r_n ≥ 0 [N·m] (gravity torque amplitude)
-  double coupling = 0.0;     ///< κ [N·m/rad]
+  Eigen::VectorXd inertia;  ///< I_n > 0 [kg·m²]
+  Eigen::VectorXd viscous;  ///< b_n ≥ 0
+  Eigen::VectorXd coulomb;  ///< c_n ≥ 0 [N·m]
+  Eigen::VectorXd load;     ///< m_n g r_n ≥ 0 [N·m] (gravity torque amplitude)
+  double coupling = 0.0;    ///< κ [N·m/rad]
   Eigen::VectorXd q0, qdot0;
   double substep = 0.001;
 

@@ -37,13 +37,13 @@ struct MujocoPlantParameters {
     double kd = 10.0;
     double start = 0.0;
     double initial = std::numeric_limits<double>::quiet_NaN();
-    double effort = std::numeric_limits<double>::infinity();  ///< |τ| limit of the PD [N·m]
+    double effort = std::numeric_limits<double>::infinity();   ///< |τ| limit of the PD [N·m]
     double release = std::numeric_limits<double>::infinity();  ///< PD off from this time [s]
   };
   std::vector<HeldJoint> held;
-  double timestep = 0.0;       ///< physics step [s]; 0 = the model's
-  std::string integrator;      ///< "euler", "rk4", "implicit"; empty = the model's
-  double torque_start = 0.0;   ///< controlled joints receive the commanded torque from this time on (0 before)
+  double timestep = 0.0;      ///< physics step [s]; 0 = the model's
+  std::string integrator;     ///< "euler", "rk4", "implicit"; empty = the model's
+  double torque_start = 0.0;  ///< controlled joints receive the commanded torque from this time on (0 before)
   std::vector<std::string> logged_bodies;  ///< bodies whose world position is logged as ground truth
   /// At reset each controlled joint starts at its model position plus U(−s, s) [rad or m], seeded.
   double initial_spread = 0.0;

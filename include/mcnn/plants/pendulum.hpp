@@ -23,7 +23,9 @@ class Pendulum final : public RigidBodyPlant {
   explicit Pendulum(const PendulumParameters& p);
   /// Mechanical energy now.
   double energy() const noexcept;
-  std::vector<std::string> parameter_names() const override { return {"mass", "length", "damping", "armature", "gravity"}; }
+  std::vector<std::string> parameter_names() const override {
+    return {"mass", "length", "damping", "armature", "gravity"};
+  }
   std::vector<std::string> signal_names() const override { return {"energy"}; }
   void signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept override { values[0] = energy(); }
 

@@ -34,8 +34,8 @@ class RigidBodyPlant : public Plant {
 
  protected:
   /// q̈ for the state (q, q̇) under torque τ. Must not allocate.
-  virtual void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                            Eigen::VectorXd& qddot) const noexcept = 0;
+  virtual void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                            const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::VectorXd& qddot) const noexcept = 0;
   /// The address of a parameter by name, or nullptr (used once, when scheduling).
   virtual double* parameter(const std::string& name) = 0;
   /// Called after a scheduled change (e.g. to recompute derived quantities).

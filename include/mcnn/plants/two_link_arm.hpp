@@ -14,23 +14,24 @@
 namespace mcnn::plants {
 
 struct TwoLinkArmParameters {
-  double m1 = 1.0, m2 = 0.8;        ///< link masses [kg] (SPEC §10)
-  double l1 = 0.3, l2 = 0.25;       ///< link lengths [m]
-  double lc1 = 0.15, lc2 = 0.125;   ///< centre-of-mass distances [m] (uniform rods: l/2)
-  double I1 = 0.0075, I2 = 1.0 / 240.0;  ///< inertias about the centres of mass [kg·m²] (uniform rods: m l²/12)
+  double m1 = 1.0, m2 = 0.8;                  ///< link masses [kg] (SPEC §10)
+  double l1 = 0.3, l2 = 0.25;                 ///< link lengths [m]
+  double lc1 = 0.15, lc2 = 0.125;             ///< centre-of-mass distances [m] (uniform rods: l/2)
+  double I1 = 0.0075, I2 = 1.0 / 240.0;       ///< inertias about the centres of mass [kg·m²] (uniform rods: m l²/12)
   double friction1 = 0.05, friction2 = 0.05;  ///< viscous friction b [N·m·s/rad]
   double armature1 = 0.05, armature2 = 0.05;  ///< motor armature [kg·m²]
-  double gravity = 9.81;            ///< 0 switches gravity off
-  double payload = 0.0;             ///< point mass at the tip of link 2 [kg]
+  double gravity = 9.81;                      ///< 0 switches gravity off
+  double payload = 0.0;                       ///< point mass at the tip of link 2 [kg]
   double q1 = -1.0, q2 = 0.5, qdot1 = 0.0, qdot2 = 0.0;  ///< initial state
-  double substep = 0.001;           ///< RK4 step [s]
+  double substep = 0.001;                                ///< RK4 step [s]
 };
 
 class TwoLinkArm final : public RigidBodyPlant {
  public:
   explicit TwoLinkArm(const TwoLinkArmParameters& p);
   /// q̈ for any state and torque (the plant's forward dynamics; for tests and model-based users).
-  void forward_dynamics(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot, const Eigen::Vector2d& tau, Eigen::Vector2d& qddot) const;
+  void forward_dynamics(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot, const Eigen::Vector2d& tau,
+                        Eigen::Vector2d& qddot) const;
   std::vector<std::string> parameter_names() const override;
   std::vector<std::string> signal_names() const override { return {"payload", "energy"}; }
   void signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept override;
