@@ -49,6 +49,9 @@ add_library(mcnn
   src/learning/lwpr_benchmarks.cpp
   src/cerebellum/circuit_parameters.cpp
   src/cerebellum/circuit.cpp
+  src/cerebellum/circuit_state.cpp
+  src/cerebellum/lwpr_granular_layer.cpp
+  src/cerebellum/granular_layer_registry.cpp
   src/cerebellum/circuit_config_yaml.cpp
   src/cerebellum/circuit_serialization.cpp
   src/cerebellum/replay.cpp
@@ -75,7 +78,7 @@ target_include_directories(mcnn PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json fmt::fmt
+target_link_libraries(mcnn PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json
                       $<BUILD_INTERFACE:mcnn_warnings>)
 set_target_properties(mcnn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_compile_definitions(mcnn PRIVATE MCNN_VERSION="${PROJECT_VERSION}")

@@ -74,8 +74,8 @@ Result run(int N, int ticks) {
           sorted[sorted.size() / 2],
           sorted[static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1))],
           mean,
-          net.circuit(0).state().receptive_fields.maxCoeff(),
-          net.circuit(1).state().receptive_fields.maxCoeff()};
+          net.circuit(0).state().units.maxCoeff(),
+          net.circuit(1).state().units.maxCoeff()};
 }
 
 }  // namespace

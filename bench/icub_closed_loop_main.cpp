@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       best_p99 = std::min(best_p99, tick_s[static_cast<std::size_t>(0.99 * (ticks - 1))]);
       best_plant = std::min(best_plant, plant_s);
       const cerebellum::Circuit* circuit = c.forward_circuit() ? c.forward_circuit() : c.inverse_circuit();
-      fields = circuit ? circuit->state().receptive_fields[0] : 0;
+      fields = circuit ? circuit->state().units[0] : 0;
     }
     fmt::print("{:<5} {:>16.0f}x {:>20.2f} {:>20.2f} {:>20.1f} {:>16}\n", a, x.duration / best_total,
                1e6 * best_ctrl / ticks, 1e6 * best_p99, 1e6 * best_plant / ticks, fields);

@@ -1,6 +1,8 @@
 #include "mcnn/cerebellum/circuit.hpp"
 
 #include "mcnn/cerebellum/deep_cerebellar_nuclei.hpp"
+#include "mcnn/cerebellum/granular_layer_registry.hpp"
+#include "mcnn/cerebellum/lwpr_granular_layer.hpp"
 #include "mcnn/cerebellum/microcircuit.hpp"
 
 #include <algorithm>
@@ -34,47 +36,21 @@ const char* describe(CircuitStatus s) noexcept {
   return "unknown status";
 }
 
-void CircuitState::resize(int joints, int channels) {
-  for (Eigen::MatrixXd* m : {&w_pfpc, &w_pcdcn, &w_mfdcn, &w_iodcn, &io, &x_pc, &p, &d, &x_pcdcn, &x_mfdcn, &x_iodcn}) {
-    *m = Eigen::MatrixXd::Zero(joints, channels);
-  }
-  for (Eigen::VectorXd* v : {&x_pf, &dcn_pc, &dcn_mf, &dcn_io, &x_dcn, &output}) *v = Eigen::VectorXd::Zero(joints);
-  receptive_fields = Eigen::VectorXi::Zero(joints);
-  ticks = 0;
-}
-
-learning::LwprStatus LwprGranularLayer::step(const Eigen::Ref<const Eigen::VectorXd>& mf,
-                                             const Eigen::Ref<const Eigen::VectorXd>& teach, bool learn,
-                                             Eigen::Ref<Eigen::VectorXd> x_pf) noexcept {
-  learning::LwprStatus s = learning::LwprStatus::ok;
-  if (learn) {
-    s = model_.update(mf, teach);
-    if (!learning::succeeded(s)) return s;
-  }
-  const learning::LwprStatus p = model_.predict(mf, x_pf);
-  return learning::succeeded(p) ? s : p;
-}
-
-void LwprGranularLayer::load_bytes(const std::string& bytes, const std::string& where) {
-  learning::Lwpr loaded = learning::Lwpr::from_binary(bytes, where);
-  if (loaded.n_in() != model_.n_in() || loaded.n_out() != model_.n_out()) {
-    throw std::runtime_error(where + ": granular LWPR has other dimensions than this circuit's");
-  }
-  model_ = std::move(loaded);
-}
-
 Circuit::Circuit(CircuitParameters params) : params_(std::move(params)) {
   params_.validate();
   state_.resize(params_.joints, params_.channels);
-  if (params_.granular == GranularKind::lwpr) layer_ = std::make_unique<LwprGranularLayer>(params_.lwpr);
+  layer_ = make_granular_layer(params_);
   x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
 }
 
 Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer) : params_(std::move(params)) {
   if (!layer) throw std::invalid_argument("circuit: the granular layer must not be null");
-  params_.granular = GranularKind::lwpr;
-  params_.lwpr =
-      learning::LwprParameters::defaults(params_.inputs, params_.joints);  // not used; keeps validate() meaningful
+  params_.granular = std::string(layer->type());  // the configuration names the layer that runs
+  if (params_.granular == kLwprGranular) {
+    const auto* lwpr = dynamic_cast<const LwprGranularLayer*>(layer.get());
+    if (!lwpr) throw std::invalid_argument("circuit: a layer of type 'lwpr' must be an LwprGranularLayer");
+    params_.lwpr = lwpr->model().parameters();
+  }
   params_.validate();
   state_.resize(params_.joints, params_.channels);
   layer_ = std::move(layer);
@@ -138,22 +114,25 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
   if (x_pf_external) {
     S.x_pf = *x_pf_external;
   } else {
-    const learning::LwprStatus g = layer_->step(mf, teach, P.learn_granular && learning_enabled_, S.x_pf);
-    if (!learning::succeeded(g)) return CircuitStatus::granular_rejected;
-    if (g == learning::LwprStatus::capacity_grown) status = CircuitStatus::granular_capacity_grown;
+    const GranularStatus g = layer_->step(mf, teach, P.learn_granular && learning_enabled_, S.x_pf);
+    if (!succeeded(g)) return CircuitStatus::granular_rejected;
+    if (g == GranularStatus::grew) status = CircuitStatus::granular_capacity_grown;
   }
 
   const WeightBounds bound{P.clip_weights, P.weight_min, P.weight_max};
 
-  // (2) Unit learning machines: the C microcircuits of each joint in order, then its DCN (SPEC §5.3).
+  // (2) Unit learning machines: the C microcircuits of each joint in order, then its DCN (docs/model.md §3).
   for (int n = 0; n < N; ++n) {
     const JointParameters& jp = P.joint[static_cast<std::size_t>(n)];
     const double x_dcn_previous = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
-      const MicrocircuitSignals m = microcircuit_step(
-          P.at(n, c), jp.range_signal, bound, P.learn_synapses && learning_enabled_, errors(n, c), S.x_pf[n], teach[n],
-          x_dcn_previous, {S.w_pfpc(n, c), S.w_pcdcn(n, c), S.w_mfdcn(n, c), S.w_iodcn(n, c)});
+      MicrocircuitWeights w;
+      for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
+      const MicrocircuitSignals m =
+          microcircuit_step(P.at(n, c), jp.range_signal, bound, P.learn_synapses && learning_enabled_, errors(n, c),
+                            S.x_pf[n], teach[n], x_dcn_previous, w);
+      for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;
       S.p(n, c) = m.p;
@@ -171,7 +150,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     S.dcn_io[n] = P.io_on ? sum_io : 0.0;
     S.x_dcn[n] = dcn_output(P.dcn, S.dcn_pc[n], S.dcn_mf[n], S.dcn_io[n]);
     S.output[n] = jp.output_gain * S.x_dcn[n];
-    S.receptive_fields[n] = layer_ ? layer_->receptive_fields(n) : 0;
+    S.units[n] = layer_ ? layer_->units(n) : 0;
   }
   output = S.output;
   ++S.ticks;

@@ -1,198 +1,222 @@
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 
-#include "mcnn/io/yaml_reader.hpp"
-#include "mcnn/learning/lwpr_config_yaml.hpp"
+#include "mcnn/cerebellum/granular_layer_registry.hpp"
+#include "mcnn/io/field_yaml.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
-#include <functional>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 
 namespace mcnn::cerebellum {
 
 namespace {
 
-struct Parser {
-  io::YamlReader rd;
-  int N, C;
+using io::YamlReader;
 
-  SignalRange range(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 2) rd.fail(node, key, "expected a range [lo, hi]");
-    const SignalRange r{rd.number(node[0], key), rd.number(node[1], key)};
-    if (!(r.lo < r.hi)) rd.fail(node, key, "lo must be smaller than hi");
-    return r;
+/// A YAML value as JSON: numbers, booleans and strings by their look, lists and maps recursively.
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : node) j[kv.first.as<std::string>()] = yaml_to_json(kv.second);
+    return j;
   }
-  bool is_range(const YAML::Node& node) const { return node.IsSequence() && node.size() == 2 && node[0].IsScalar(); }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& item : node) j.push_back(yaml_to_json(item));
+    return j;
+  }
+  if (!node.IsScalar()) return nullptr;
+  long long i = 0;
+  double d = 0.0;
+  bool b = false;
+  if (YAML::convert<long long>::decode(node, i)) return i;
+  if (YAML::convert<double>::decode(node, d)) return d;
+  if (YAML::convert<bool>::decode(node, b)) return b;
+  return node.as<std::string>();
+}
 
-  /// A number for every (n, c), or a joint → channel nested list of numbers; `set(n, c, value)`.
-  void per_channel(const YAML::Node& node, const std::string& key, bool non_negative,
-                   const std::function<void(int, int, double)>& set) const {
-    const auto value = [&](const YAML::Node& v) {
-      const double x = rd.number(v, key);
-      if (non_negative && !(x >= 0.0)) rd.fail(v, key, "must be >= 0");
-      return x;
-    };
-    if (node.IsScalar()) {
-      const double x = value(node);
+struct Reader {
+  const YamlReader& rd;
+  CircuitParameters& p;
+
+  /// A value of type T for every joint: one value, or a list of N.
+  template <class T, class Set>
+  void per_joint(const YAML::Node& node, const std::string& key, const io::Bounds& bounds, Set&& set) const {
+    const int N = p.joints;
+    if (io::is_single_value<T>(node)) {
+      const T v = io::read_value<T>(rd, node, key, bounds);
+      for (int n = 0; n < N; ++n) set(n, v);
+      return;
+    }
+    if (!node.IsSequence() || static_cast<int>(node.size()) != N) {
+      rd.fail(node, key, fmt::format("expected one value or a list of {} (one per joint)", N));
+    }
+    for (int n = 0; n < N; ++n) set(n, io::read_value<T>(rd, node[static_cast<std::size_t>(n)], key, bounds));
+  }
+
+  /// A value of type T for every microcircuit: one value, or N lists of C.
+  template <class T, class Set>
+  void per_channel(const YAML::Node& node, const std::string& key, const io::Bounds& bounds, Set&& set) const {
+    const int N = p.joints, C = p.channels;
+    if (io::is_single_value<T>(node)) {
+      const T v = io::read_value<T>(rd, node, key, bounds);
       for (int n = 0; n < N; ++n) {
-        for (int c = 0; c < C; ++c) set(n, c, x);
+        for (int c = 0; c < C; ++c) set(n, c, v);
       }
       return;
     }
     if (!node.IsSequence() || static_cast<int>(node.size()) != N) {
-      rd.fail(node, key, fmt::format("expected a number or a list of {} joints, each a list of {} channels", N, C));
+      rd.fail(node, key, fmt::format("expected one value or {} joints, each a list of {} channels", N, C));
     }
     for (int n = 0; n < N; ++n) {
       const YAML::Node row = node[static_cast<std::size_t>(n)];
-      if (!row.IsSequence() || static_cast<int>(row.size()) != C) {
+      if (!row.IsSequence() || static_cast<int>(row.size()) != C || io::is_single_value<T>(row)) {
         rd.fail(row, key, fmt::format("joint {}: expected a list of {} channel values", n + 1, C));
       }
-      for (int c = 0; c < C; ++c) set(n, c, value(row[static_cast<std::size_t>(c)]));
+      for (int c = 0; c < C; ++c) set(n, c, io::read_value<T>(rd, row[static_cast<std::size_t>(c)], key, bounds));
     }
   }
 
-  void rule(const YAML::Node& node, const std::string& key, const std::set<std::string>& names,
-            const std::function<void(const std::string&, int, int, double)>& set) const {
-    if (!node.IsMap()) rd.fail(node, key, "expected a map of " + fmt::format("{}", fmt::join(names, ", ")));
-    for (const auto& kv : node) {
-      const std::string name = kv.first.as<std::string>();
-      const std::string full = key + "." + name;
-      if (names.count(name) == 0) rd.fail(kv.first, full, "unknown key");
-      per_channel(kv.second, full, true, [&](int n, int c, double v) { set(name, n, c, v); });
+  /// `plasticity: {RULE: {PARAM: value or N × C, ...}, ...}` for the rules of PlasticityRules.
+  void plasticity(const YAML::Node& node, const std::string& key) const {
+    std::string names;
+    PlasticityRules::for_each(
+        [&]<class R>(std::type_identity<R>, std::size_t i) { names += (i == 0 ? "" : ", ") + std::string(R::name); });
+    if (!node.IsMap()) rd.fail(node, key, "expected a map with " + names);
+    for (const auto& rk : node) {
+      const std::string rule = rk.first.as<std::string>();
+      bool found = false;
+      PlasticityRules::for_each([&]<class R>(std::type_identity<R>, std::size_t) {
+        if (found || rule != R::name) return;
+        found = true;
+        const std::string rule_key = key + "." + rule;
+        if (!rk.second.IsMap())
+          rd.fail(rk.second, rule_key, "expected a map of " + fmt::format("{}", fmt::join(io::field_names<R>(), ", ")));
+        for (const auto& pk : rk.second) {
+          const std::string param = pk.first.as<std::string>();
+          bool known = false;
+          io::for_each_field(R::fields(), [&](const auto& f) {
+            if (known || f.name != param) return;
+            known = true;
+            per_channel<double>(pk.second, rule_key + "." + param, f.bounds,
+                                [&](int n, int c, double v) { f.of(p.at(n, c).template rule<R>()) = v; });
+          });
+          if (!known) {
+            rd.fail(pk.first, rule_key + "." + param,
+                    "unknown key (expected " + fmt::format("{}", fmt::join(io::field_names<R>(), ", ")) + ")");
+          }
+        }
+      });
+      if (!found) rd.fail(rk.first, key + "." + rule, "unknown key (expected " + names + ")");
     }
+  }
+
+  /// `granular: NAME` or `granular: {type: NAME, settings...}`.
+  void granular(const YAML::Node& node, const std::string& key) const {
+    std::string type;
+    if (node.IsScalar()) {
+      type = rd.scalar<std::string>(node, key, "a layer name");
+    } else if (node.IsMap() && node["type"]) {
+      type = rd.scalar<std::string>(node["type"], key + ".type", "a layer name");
+    } else {
+      rd.fail(node, key, "expected a layer name or a map with 'type' and the layer's settings");
+    }
+    if (type != kExternalGranular && !granular_layer_registered(type)) {
+      std::string known = kExternalGranular;
+      for (const std::string& name : granular_layer_names()) known += ", " + name;
+      rd.fail(node.IsMap() ? node["type"] : node, key + (node.IsMap() ? ".type" : ""),
+              "no granular layer of this name (known: " + known + ")");
+    }
+    p.granular = type;
+    p.granular_settings = "{}";
+    if (!node.IsMap()) return;
+    if (type == kLwprGranular) {
+      io::read_fields(rd, node, key + ".", p.lwpr, {"type"}, {"n_in", "n_out"});
+      return;
+    }
+    nlohmann::json settings = yaml_to_json(node);
+    settings.erase("type");
+    if (type == kExternalGranular && !settings.empty()) rd.fail(node, key, "an external layer has no settings");
+    p.granular_settings = settings.dump();
   }
 };
 
 }  // namespace
 
-CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std::string& where) {
-  const io::YamlReader rd(where);
-  if (!root.IsMap()) rd.fail(root, "(top level)", "expected a map");
-  for (const char* required : {"joints", "channels", "inputs"}) {
-    if (!root[required]) rd.fail(root, required, "missing required key");
+CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std::string& where,
+                                               const std::string& key_prefix) {
+  const YamlReader rd(where);
+  const std::string& pre = key_prefix;
+  if (!root.IsMap()) rd.fail(root, pre.empty() ? "(top level)" : pre.substr(0, pre.size() - 1), "expected a map");
+  int dims[3] = {0, 0, 0};
+  const char* dim_names[3] = {"joints", "channels", "inputs"};
+  for (int i = 0; i < 3; ++i) {
+    if (!root[dim_names[i]]) rd.fail(root, pre + dim_names[i], "missing required key");
+    dims[i] = io::read_value<int>(rd, root[dim_names[i]], pre + dim_names[i], io::Bounds{1.0, 100000.0});
   }
-  const int N = rd.integer(root["joints"], "joints");
-  const int C = rd.integer(root["channels"], "channels");
-  const int D = rd.integer(root["inputs"], "inputs");
-  if (N < 1) rd.fail(root["joints"], "joints", "must be >= 1");
-  if (C < 1) rd.fail(root["channels"], "channels", "must be >= 1");
-  if (D < 1) rd.fail(root["inputs"], "inputs", "must be >= 1");
-  CircuitParameters p = CircuitParameters::make(N, C, D);
-  const Parser ps{rd, N, C};
+  CircuitParameters p = CircuitParameters::make(dims[0], dims[1], dims[2]);
+  const Reader r{rd, p};
 
   // The preset first: explicit plasticity values override it.
   if (const YAML::Node v = root["preset"]) {
-    const auto preset = rd.choice<PlasticityPreset>(v, "preset",
-                                                    {{"appendix_b", PlasticityPreset::appendix_b},
-                                                     {"table_c1_forward", PlasticityPreset::table_c1_forward},
-                                                     {"table_c1_inverse", PlasticityPreset::table_c1_inverse}});
+    const auto preset = io::read_value<PlasticityPreset>(rd, v, pre + "preset");
     try {
       p.apply_preset(preset);
     } catch (const std::invalid_argument& e) {
-      rd.fail(v, "preset", e.what());
+      rd.fail(v, pre + "preset", e.what());
     }
   }
+
+  // Keys of the scalar table (the dimensions were read above), then the structured ones.
+  std::set<std::string> structured = {"preset", "granular", "lwpr", "clip", "range_io", "plasticity"};
+  for (const std::string_view name : io::field_names<JointParameters>()) structured.insert(std::string(name));
+  YAML::Node scalars(YAML::NodeType::Map);
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (structured.count(key) == 0) scalars.force_insert(kv.first, kv.second);
+  }
+  io::read_fields(rd, scalars, pre, p, structured);
 
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
-    if (key == "joints" || key == "channels" || key == "inputs" || key == "preset") {
-      continue;
-    } else if (key == "granular") {
-      p.granular =
-          rd.choice<GranularKind>(v, key, {{"lwpr", GranularKind::lwpr}, {"external", GranularKind::external}});
+    const std::string full = pre + key;
+    if (key == "granular") {
+      r.granular(v, full);
     } else if (key == "lwpr") {
-      learning::apply_lwpr_yaml(v, p.lwpr, where + " (lwpr)");
-    } else if (key == "dcn") {
-      p.dcn = rd.choice<DcnKind>(v, key, {{"nested_tanh", DcnKind::nested_tanh}, {"plain_sum", DcnKind::plain_sum}});
-    } else if (key == "pc_on") {
-      p.pc_on = rd.boolean(v, key);
-    } else if (key == "mf_on") {
-      p.mf_on = rd.boolean(v, key);
-    } else if (key == "io_on") {
-      p.io_on = rd.boolean(v, key);
-    } else if (key == "learn_granular") {
-      p.learn_granular = rd.boolean(v, key);
-    } else if (key == "learn_synapses") {
-      p.learn_synapses = rd.boolean(v, key);
+      if (!v.IsNull()) io::read_fields(rd, v, full + ".", p.lwpr, {}, {"n_in", "n_out"});
     } else if (key == "clip") {
-      const SignalRange r = ps.range(v, key);
+      const SignalRange c = io::read_value<SignalRange>(rd, v, full);
       p.clip_weights = true;
-      p.weight_min = r.lo;
-      p.weight_max = r.hi;
-    } else if (key == "output_gain") {
-      const Eigen::VectorXd g = rd.vector(v, key, N);
-      for (int n = 0; n < N; ++n) {
-        if (!(g[n] > 0.0)) rd.fail(v, key, fmt::format("joint {}: must be > 0", n + 1));
-        p.joint[static_cast<std::size_t>(n)].output_gain = g[n];
-      }
-    } else if (key == "range_signal") {
-      if (ps.is_range(v)) {
-        const SignalRange r = ps.range(v, key);
-        for (auto& j : p.joint) j.range_signal = r;
-      } else {
-        if (!v.IsSequence() || static_cast<int>(v.size()) != N) {
-          rd.fail(v, key, fmt::format("expected [lo, hi] or a list of {} ranges, one per joint", N));
-        }
-        for (int n = 0; n < N; ++n)
-          p.joint[static_cast<std::size_t>(n)].range_signal = ps.range(v[static_cast<std::size_t>(n)], key);
-      }
+      p.weight_min = c.lo;
+      p.weight_max = c.hi;
     } else if (key == "range_io") {
-      if (ps.is_range(v)) {
-        const SignalRange r = ps.range(v, key);
-        for (auto& ch : p.channel) ch.range_io = r;
-      } else {
-        if (!v.IsSequence() || static_cast<int>(v.size()) != N) {
-          rd.fail(v, key,
-                  fmt::format("expected [lo, hi] or {} joints, each a list of {} ranges (got {} entries)", N, C,
-                              v.IsSequence() ? v.size() : 1));
-        }
-        for (int n = 0; n < N; ++n) {
-          const YAML::Node row = v[static_cast<std::size_t>(n)];
-          if (!row.IsSequence() || static_cast<int>(row.size()) != C || !row[0].IsSequence()) {
-            rd.fail(row, key, fmt::format("joint {}: expected a list of {} ranges [lo, hi]", n + 1, C));
-          }
-          for (int c = 0; c < C; ++c) p.at(n, c).range_io = ps.range(row[static_cast<std::size_t>(c)], key);
-        }
-      }
+      r.per_channel<SignalRange>(v, full, {}, [&](int n, int c, const SignalRange& x) { p.at(n, c).range_io = x; });
     } else if (key == "plasticity") {
-      if (!v.IsMap()) rd.fail(v, key, "expected a map with pf_pc, pc_dcn, mf_dcn, io_dcn");
-      for (const auto& rk : v) {
-        const std::string rule = rk.first.as<std::string>();
-        const std::string full = "plasticity." + rule;
-        if (rule == "pf_pc") {
-          ps.rule(rk.second, full, {"ltp", "ltd", "alpha"}, [&](const std::string& f, int n, int c, double x) {
-            PfPcRule& r = p.at(n, c).pf_pc;
-            (f == "ltp" ? r.ltp : f == "ltd" ? r.ltd : r.alpha) = x;
-          });
-        } else if (rule == "pc_dcn") {
-          ps.rule(rk.second, full, {"ltp", "ltd", "alpha"}, [&](const std::string& f, int n, int c, double x) {
-            PcDcnRule& r = p.at(n, c).pc_dcn;
-            (f == "ltp" ? r.ltp : f == "ltd" ? r.ltd : r.alpha) = x;
-          });
-        } else if (rule == "mf_dcn") {
-          ps.rule(rk.second, full, {"ltp", "ltd", "alpha"}, [&](const std::string& f, int n, int c, double x) {
-            MfDcnRule& r = p.at(n, c).mf_dcn;
-            (f == "ltp" ? r.ltp : f == "ltd" ? r.ltd : r.alpha) = x;
-          });
-        } else if (rule == "io_dcn") {
-          ps.rule(rk.second, full, {"mtp", "mtd", "alpha"}, [&](const std::string& f, int n, int c, double x) {
-            IoDcnRule& r = p.at(n, c).io_dcn;
-            (f == "mtp" ? r.mtp : f == "mtd" ? r.mtd : r.alpha) = x;
-          });
-        } else {
-          rd.fail(rk.first, full, "unknown key (expected pf_pc, pc_dcn, mf_dcn or io_dcn)");
-        }
-      }
+      r.plasticity(v, full);
     } else {
-      rd.fail(kv.first, key, "unknown key");
+      io::for_each_field(JointParameters::fields(), [&](const auto& f) {
+        using T = typename std::decay_t<decltype(f)>::value_type;
+        if (f.name != key) return;
+        r.per_joint<T>(v, full, f.bounds, [&](int n, const T& x) { f.of(p.joint[static_cast<std::size_t>(n)]) = x; });
+      });
+    }
+  }
+  if (p.granular != kLwprGranular && p.granular != kExternalGranular) {
+    try {
+      (void)make_granular_layer(p);  // the layer's own checks of its settings, reported at the key
+    } catch (const std::invalid_argument& e) {
+      rd.fail(root["granular"], pre + "granular", e.what());
     }
   }
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("{}: {}", where, e.what()));
+    throw std::invalid_argument(
+        fmt::format("{}: {}{}", where, pre.empty() ? "" : "in " + pre.substr(0, pre.size() - 1) + ": ", e.what()));
   }
   return p;
 }

@@ -18,7 +18,7 @@ CircuitParameters CircuitParameters::make(int joints, int channels, int inputs) 
   p.channels = channels;
   p.inputs = inputs;
   p.lwpr = learning::LwprParameters::defaults(inputs, joints);
-  p.lwpr.set_init_D_spherical(0.5);  // SPEC §5.1: the authors' granular layer
+  p.lwpr.set_init_D_spherical(0.5);  // docs/model.md §2: the authors' granular layer
   p.lwpr.set_init_alpha(100.0);
   p.lwpr.w_gen = 0.4;
   p.lwpr.w_prune = 0.95;
@@ -53,10 +53,10 @@ const std::array<TableRow, 3> kTableC1Inverse = {{
 void CircuitParameters::apply_preset(PlasticityPreset preset) {
   if (preset == PlasticityPreset::appendix_b) {
     for (ChannelParameters& ch : channel) {
-      ch.pf_pc = PfPcRule{1e-3, 1e-3, 170};
-      ch.pc_dcn = PcDcnRule{1e-4, 1e-4, 2};
-      ch.mf_dcn = MfDcnRule{1e-4, 1e-4, 2};
-      ch.io_dcn = IoDcnRule{1e-4, 1e-5, 100};
+      ch.rule<PfPcRule>() = PfPcRule{1e-3, 1e-3, 170};
+      ch.rule<PcDcnRule>() = PcDcnRule{1e-4, 1e-4, 2};
+      ch.rule<MfDcnRule>() = MfDcnRule{1e-4, 1e-4, 2};
+      ch.rule<IoDcnRule>() = IoDcnRule{1e-4, 1e-5, 100};
     }
     return;
   }
@@ -71,10 +71,10 @@ void CircuitParameters::apply_preset(PlasticityPreset preset) {
     for (int c = 0; c < 2; ++c) {
       const auto cc = static_cast<std::size_t>(c);
       ChannelParameters& ch = at(n, c);
-      ch.pf_pc = PfPcRule{row.pfpc_ltp[cc], row.pfpc_ltd[cc], row.pfpc_alpha[cc]};
-      ch.pc_dcn = PcDcnRule{1e-4, 1e-4, 2};
-      ch.mf_dcn = MfDcnRule{1e-4, 1e-4, 2};
-      ch.io_dcn = IoDcnRule{row.iodcn_mtp[cc], row.iodcn_mtd[cc], row.iodcn_alpha[cc]};
+      ch.rule<PfPcRule>() = PfPcRule{row.pfpc_ltp[cc], row.pfpc_ltd[cc], row.pfpc_alpha[cc]};
+      ch.rule<PcDcnRule>() = PcDcnRule{1e-4, 1e-4, 2};
+      ch.rule<MfDcnRule>() = MfDcnRule{1e-4, 1e-4, 2};
+      ch.rule<IoDcnRule>() = IoDcnRule{row.iodcn_mtp[cc], row.iodcn_mtd[cc], row.iodcn_alpha[cc]};
     }
   }
 }
@@ -83,48 +83,39 @@ namespace {
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("circuit parameter " + message);
 }
-bool ok_rate(double v) { return std::isfinite(v) && v >= 0.0; }
 void check_range(const SignalRange& r, const std::string& name) {
-  require(std::isfinite(r.lo) && std::isfinite(r.hi),
-          fmt::format("{}: bounds must be finite (got [{}, {}])", name, r.lo, r.hi));
-  require(r.lo < r.hi, fmt::format("{}: lo must be < hi (got [{}, {}])", name, r.lo, r.hi));
+  if (const char* problem = io::NumberList<SignalRange>::problem(r)) {
+    require(false, fmt::format("{}: {} (got [{}, {}])", name, problem, r.lo, r.hi));
+  }
 }
 }  // namespace
 
 void CircuitParameters::validate() const {
-  require(joints >= 1, fmt::format("joints must be >= 1 (got {})", joints));
-  require(channels >= 1, fmt::format("channels must be >= 1 (got {})", channels));
-  require(inputs >= 1, fmt::format("inputs must be >= 1 (got {})", inputs));
+  io::check_bounds(*this, "circuit parameter ");
   require(static_cast<int>(joint.size()) == joints,
           fmt::format("joint: {} entries for {} joints", joint.size(), joints));
   require(static_cast<int>(channel.size()) == joints * channels,
           fmt::format("channel: {} entries for {} joints x {} channels", channel.size(), joints, channels));
   for (int n = 0; n < joints; ++n) {
     const JointParameters& j = joint[static_cast<std::size_t>(n)];
-    check_range(j.range_signal, fmt::format("range_signal[joint {}]", n + 1));
-    require(std::isfinite(j.output_gain) && j.output_gain > 0.0,
-            fmt::format("output_gain[joint {}] must be finite and > 0 (got {})", n + 1, j.output_gain));
+    const std::string joint_where = fmt::format("[joint {}]", n + 1);
+    check_range(j.range_signal, "range_signal" + joint_where);
+    io::check_bounds(j, "circuit parameter ", joint_where);
     for (int c = 0; c < channels; ++c) {
       const ChannelParameters& ch = at(n, c);
       const std::string where = fmt::format("[joint {}][channel {}]", n + 1, c + 1);
       check_range(ch.range_io, "range_io" + where);
-      const auto rule = [&](const char* name, const char* a_name, const char* b_name, double a, double b,
-                            double alpha) {
-        require(ok_rate(a) && ok_rate(b) && ok_rate(alpha),
-                fmt::format("plasticity.{}{}: {}, {}, alpha must be finite and >= 0 (got {}, {}, {})", name, where,
-                            a_name, b_name, a, b, alpha));
-      };
-      rule("pf_pc", "ltp", "ltd", ch.pf_pc.ltp, ch.pf_pc.ltd, ch.pf_pc.alpha);
-      rule("pc_dcn", "ltp", "ltd", ch.pc_dcn.ltp, ch.pc_dcn.ltd, ch.pc_dcn.alpha);
-      rule("mf_dcn", "ltp", "ltd", ch.mf_dcn.ltp, ch.mf_dcn.ltd, ch.mf_dcn.alpha);
-      rule("io_dcn", "mtp", "mtd", ch.io_dcn.mtp, ch.io_dcn.mtd, ch.io_dcn.alpha);
+      PlasticityRules::for_each([&]<class R>(std::type_identity<R>, std::size_t) {
+        io::check_bounds(ch.rule<R>(), fmt::format("circuit parameter plasticity.{}.", R::name), where);
+      });
     }
   }
   if (clip_weights) {
     require(!std::isnan(weight_min) && !std::isnan(weight_max) && weight_min < weight_max,
             fmt::format("clip: weight_min must be < weight_max (got [{}, {}])", weight_min, weight_max));
   }
-  if (granular == GranularKind::lwpr) {
+  require(!granular.empty(), "granular: must name a layer (lwpr, external or a registered one)");
+  if (granular == kLwprGranular) {
     require(lwpr.n_in == inputs && lwpr.n_out == joints,
             fmt::format("lwpr: must have n_in = inputs = {} and n_out = joints = {} (got {} and {})", inputs, joints,
                         lwpr.n_in, lwpr.n_out));
@@ -132,18 +123,7 @@ void CircuitParameters::validate() const {
   }
 }
 
-std::string to_string(GranularKind k) { return k == GranularKind::lwpr ? "lwpr" : "external"; }
-std::string to_string(DcnKind k) { return k == DcnKind::nested_tanh ? "nested_tanh" : "plain_sum"; }
-std::string to_string(PlasticityPreset p) {
-  switch (p) {
-    case PlasticityPreset::appendix_b:
-      return "appendix_b";
-    case PlasticityPreset::table_c1_forward:
-      return "table_c1_forward";
-    case PlasticityPreset::table_c1_inverse:
-      return "table_c1_inverse";
-  }
-  return "?";
-}
+std::string to_string(DcnKind k) { return std::string(io::enum_name(k)); }
+std::string to_string(PlasticityPreset p) { return std::string(io::enum_name(p)); }
 
 }  // namespace mcnn::cerebellum

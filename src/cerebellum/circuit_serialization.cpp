@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <type_traits>
+#include <vector>
 #include <cstring>
 #include <stdexcept>
 
@@ -17,39 +19,33 @@ namespace {
 
 nlohmann::json range_json(const SignalRange& r) { return nlohmann::json::array({r.lo, r.hi}); }
 
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-nlohmann::json lwpr_json(const learning::LwprParameters& l) {
-  nlohmann::json j;
-  j["n_in"] = l.n_in;
-  j["n_out"] = l.n_out;
-  j["norm_in"] = std::vector<double>(l.norm_in.data(), l.norm_in.data() + l.norm_in.size());
-  j["norm_out"] = std::vector<double>(l.norm_out.data(), l.norm_out.data() + l.norm_out.size());
-  j["kernel"] = learning::to_string(l.kernel);
-  j["diag_only"] = l.diag_only;
-  j["update_D"] = l.update_D;
-  j["meta"] = l.meta;
-  j["meta_rate"] = l.meta_rate;
-  j["penalty"] = l.penalty;
-  j["init_D"] = matrix_json(l.init_D);
-  j["init_alpha"] = matrix_json(l.init_alpha);
-  j["w_gen"] = l.w_gen;
-  j["w_prune"] = l.w_prune;
-  j["init_lambda"] = l.init_lambda;
-  j["final_lambda"] = l.final_lambda;
-  j["tau_lambda"] = l.tau_lambda;
-  j["init_S2"] = l.init_S2;
-  j["add_threshold"] = l.add_threshold;
-  j["untrusted_offsets"] = l.untrusted_offsets;
-  j["capacity"] = l.capacity;
+/// The JSON object of a struct with a field table: numbers, booleans, enums by name, vectors as
+/// lists, matrices as lists of rows, ranges as [lo, hi].
+template <class Owner>
+nlohmann::json fields_json(const Owner& o) {
+  nlohmann::json j = nlohmann::json::object();
+  io::for_each_field(Owner::fields(), [&](const auto& f) {
+    using T = typename std::decay_t<decltype(f)>::value_type;
+    const T& v = f.of(o);
+    const std::string key(f.name);
+    if constexpr (std::is_enum_v<T>) {
+      j[key] = std::string(io::enum_name(v));
+    } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+      j[key] = std::vector<double>(v.data(), v.data() + v.size());
+    } else if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (Eigen::Index r = 0; r < v.rows(); ++r) {
+        nlohmann::json row = nlohmann::json::array();
+        for (Eigen::Index c = 0; c < v.cols(); ++c) row.push_back(v(r, c));
+        rows.push_back(row);
+      }
+      j[key] = rows;
+    } else if constexpr (std::is_same_v<T, SignalRange>) {
+      j[key] = range_json(v);
+    } else {
+      j[key] = v;
+    }
+  });
   return j;
 }
 
@@ -79,34 +75,25 @@ std::string difference(const nlohmann::json& a, const nlohmann::json& b, const s
 }  // namespace
 
 std::string circuit_parameters_json(const CircuitParameters& p) {
-  nlohmann::json j;
-  j["joints"] = p.joints;
-  j["channels"] = p.channels;
-  j["inputs"] = p.inputs;
-  j["granular"] = to_string(p.granular);
-  if (p.granular == GranularKind::lwpr) j["lwpr"] = lwpr_json(p.lwpr);
-  j["dcn"] = to_string(p.dcn);
-  j["pc_on"] = p.pc_on;
-  j["mf_on"] = p.mf_on;
-  j["io_on"] = p.io_on;
-  j["learn_granular"] = p.learn_granular;
-  j["learn_synapses"] = p.learn_synapses;
+  nlohmann::json j = fields_json(p);
+  j["granular"] = p.granular;
+  if (p.granular == kLwprGranular) {
+    j["lwpr"] = fields_json(p.lwpr);
+  } else if (p.granular != kExternalGranular) {
+    j["granular_settings"] = nlohmann::json::parse(p.granular_settings);
+  }
   j["clip_weights"] = p.clip_weights;
   if (p.clip_weights) j["clip"] = nlohmann::json::array({p.weight_min, p.weight_max});
   nlohmann::json joints = nlohmann::json::array();
   for (int n = 0; n < p.joints; ++n) {
-    const JointParameters& jp = p.joint[static_cast<std::size_t>(n)];
-    nlohmann::json jj;
-    jj["range_signal"] = range_json(jp.range_signal);
-    jj["output_gain"] = jp.output_gain;
+    nlohmann::json jj = fields_json(p.joint[static_cast<std::size_t>(n)]);
     nlohmann::json channels = nlohmann::json::array();
     for (int c = 0; c < p.channels; ++c) {
       const ChannelParameters& ch = p.at(n, c);
-      channels.push_back({{"range_io", range_json(ch.range_io)},
-                          {"pf_pc", {{"ltp", ch.pf_pc.ltp}, {"ltd", ch.pf_pc.ltd}, {"alpha", ch.pf_pc.alpha}}},
-                          {"pc_dcn", {{"ltp", ch.pc_dcn.ltp}, {"ltd", ch.pc_dcn.ltd}, {"alpha", ch.pc_dcn.alpha}}},
-                          {"mf_dcn", {{"ltp", ch.mf_dcn.ltp}, {"ltd", ch.mf_dcn.ltd}, {"alpha", ch.mf_dcn.alpha}}},
-                          {"io_dcn", {{"mtp", ch.io_dcn.mtp}, {"mtd", ch.io_dcn.mtd}, {"alpha", ch.io_dcn.alpha}}}});
+      nlohmann::json cj = {{"range_io", range_json(ch.range_io)}};
+      PlasticityRules::for_each(
+          [&]<class R>(std::type_identity<R>, std::size_t) { cj[std::string(R::name)] = fields_json(ch.rule<R>()); });
+      channels.push_back(cj);
     }
     jj["channels"] = channels;
     joints.push_back(jj);
@@ -125,13 +112,22 @@ namespace {
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'I', 'R', 'C'};
 constexpr std::int32_t kVersion = 1;
 
-// The order in which the state is written: weights first, then the last tick's signals.
-std::array<Eigen::MatrixXd*, 11> state_matrices(CircuitState& s) {
-  return {&s.w_pfpc, &s.w_pcdcn, &s.w_mfdcn, &s.w_iodcn, &s.io,     &s.x_pc,
-          &s.p,      &s.d,       &s.x_pcdcn, &s.x_mfdcn, &s.x_iodcn};
-}
-std::array<Eigen::VectorXd*, 6> state_vectors(CircuitState& s) {
-  return {&s.x_pf, &s.dcn_pc, &s.dcn_mf, &s.dcn_io, &s.x_dcn, &s.output};
+/// The state in the order of the file: the weights (PlasticityRules' order), then the signals of
+/// CircuitState::signal_fields() in their order (the units as one int32 per joint).
+template <class A>
+void describe_state(A& a, CircuitState& s, int N, int C) {
+  for (Eigen::MatrixXd& w : s.weights) a.matrix("state matrix", w, N, C);
+  io::for_each_field(CircuitState::signal_fields(), [&](const auto& f) {
+    auto& v = s.*f.member;
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
+      a.matrix("state matrix", v, N, C);
+    } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+      a.vector("state vector", v, N);
+    } else {
+      for (int n = 0; n < N; ++n) a.scalar("receptive_fields", v[n]);
+    }
+  });
 }
 }  // namespace
 
@@ -147,9 +143,7 @@ std::string Circuit::state_bytes() const {
   body.scalar("ticks", ticks);
   const int N = params_.joints, C = params_.channels;
   CircuitState s = state_;
-  for (Eigen::MatrixXd* w : state_matrices(s)) body.matrix("state matrix", *w, N, C);
-  for (Eigen::VectorXd* v : state_vectors(s)) body.vector("state vector", *v, N);
-  for (int n = 0; n < N; ++n) body.scalar("receptive_fields", s.receptive_fields[n]);
+  describe_state(body, s, N, C);
   std::string granular = layer_ ? layer_->save_bytes() : std::string();
   body.scalar("granular", granular);
   std::string file(kMagic, sizeof(kMagic));
@@ -191,9 +185,7 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     CircuitState s = state_;
     body.scalar("ticks", s.ticks);
     const int N = params_.joints, C = params_.channels;
-    for (Eigen::MatrixXd* w : state_matrices(s)) body.matrix("state matrix", *w, N, C);
-    for (Eigen::VectorXd* v : state_vectors(s)) body.vector("state vector", *v, N);
-    for (int n = 0; n < N; ++n) body.scalar("receptive_fields", s.receptive_fields[n]);
+    describe_state(body, s, N, C);
     std::string granular;
     body.scalar("granular", granular);
     if (body.position() != static_cast<std::size_t>(payload)) fail("trailing bytes");

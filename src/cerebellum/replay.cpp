@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <type_traits>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
@@ -15,7 +17,7 @@ namespace mcnn::cerebellum {
 long replay_stream(const CircuitParameters& params, const std::string& input_csv, const std::string& output_csv) {
   const io::CsvTable in = io::read_csv_table(input_csv);
   const int N = params.joints, C = params.channels, D = params.inputs;
-  const bool external = params.granular == GranularKind::external;
+  const bool external = params.granular == kExternalGranular;
   std::vector<int> mf_col, teach_col, err_col, pf_col;
   for (int i = 1; i <= D; ++i) mf_col.push_back(in.column(fmt::format("mf{}", i)));
   for (int n = 1; n <= N; ++n) teach_col.push_back(in.column(fmt::format("teach{}", n)));
@@ -28,27 +30,20 @@ long replay_stream(const CircuitParameters& params, const std::string& input_csv
 
   Circuit circuit(params);
   const CircuitState& s = circuit.state();
-  const std::array<std::pair<const char*, const Eigen::MatrixXd*>, 11> matrices = {{
-      {"io", &s.io},
-      {"x_pc", &s.x_pc},
-      {"p", &s.p},
-      {"d", &s.d},
-      {"w_pfpc", &s.w_pfpc},
-      {"w_pcdcn", &s.w_pcdcn},
-      {"w_mfdcn", &s.w_mfdcn},
-      {"w_iodcn", &s.w_iodcn},
-      {"x_pcdcn", &s.x_pcdcn},
-      {"x_mfdcn", &s.x_mfdcn},
-      {"x_iodcn", &s.x_iodcn},
-  }};
+  // Columns: the outputs, then per microcircuit the weights and the per-channel signals, then per joint
+  // the per-joint signals marked for the replay (names from PlasticityRules and CircuitState's table).
+  const std::vector<SignalColumn> per_channel = channel_columns(s, in_replay, true);
+  const std::vector<SignalColumn> per_joint = joint_columns(s, in_replay);
   std::string out;
   for (int n = 1; n <= N; ++n) out += fmt::format("{}dcn{}", n > 1 ? "," : "", n);
   for (int n = 1; n <= N; ++n) {
     for (int c = 1; c <= C; ++c) {
-      for (const auto& [name, m] : matrices) out += fmt::format(",{}_{}_{}", name, n, c);
+      for (const SignalColumn& col : per_channel) out += fmt::format(",{}_{}_{}", col.name, n, c);
     }
   }
-  for (int n = 1; n <= N; ++n) out += fmt::format(",x_pf_{0},x_dcn_{0},rfs_{0}", n);
+  for (int n = 1; n <= N; ++n) {
+    for (const SignalColumn& col : per_joint) out += fmt::format(",{}_{}", col.name, n);
+  }
   out += '\n';
 
   Eigen::VectorXd mf(D), teach(N), pf(N), y(N);
@@ -71,10 +66,15 @@ long replay_stream(const CircuitParameters& params, const std::string& input_csv
     for (int n = 0; n < N; ++n) out += fmt::format("{}{:.17g}", n ? "," : "", y[n]);
     for (int n = 0; n < N; ++n) {
       for (int c = 0; c < C; ++c) {
-        for (const auto& [name, m] : matrices) out += fmt::format(",{:.17g}", (*m)(n, c));
+        for (const SignalColumn& col : per_channel) out += fmt::format(",{:.17g}", (*col.matrix)(n, c));
       }
     }
-    for (int n = 0; n < N; ++n) out += fmt::format(",{:.17g},{:.17g},{}", s.x_pf[n], s.x_dcn[n], s.receptive_fields[n]);
+    for (int n = 0; n < N; ++n) {
+      for (const SignalColumn& col : per_joint) {
+        if (col.real) out += fmt::format(",{:.17g}", (*col.real)[n]);
+        if (col.integer) out += fmt::format(",{}", (*col.integer)[n]);
+      }
+    }
     out += '\n';
   }
   io::write_file_atomically(output_csv, out);

@@ -333,8 +333,7 @@ cerebellum::CircuitParameters parse_circuit(const YamlReader& rd, const YAML::No
     }
     copy[k] = value;
   }
-  return cerebellum::circuit_parameters_from_yaml(copy,
-                                                  rd.where() + " (controller." + key.substr(key.rfind('.') + 1) + ")");
+  return cerebellum::circuit_parameters_from_yaml(copy, rd.where(), key + ".");
 }
 
 control::ControllerParameters parse_controller(const YamlReader& rd, const YAML::Node& node, int N, double dt) {

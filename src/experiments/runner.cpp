@@ -28,22 +28,39 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-void header(std::string& out, int N, const control::CerebellarController& c,
+/// The columns of one circuit in the CSV: "inv" or "fwd", its weights per microcircuit and its
+/// per-joint signals marked for experiments (names from the circuit state's table).
+struct CircuitColumns {
+  const char* prefix;
+  const cerebellum::CircuitState* state;
+  std::vector<cerebellum::SignalColumn> channel, joint;
+};
+
+std::vector<CircuitColumns> circuit_columns(const control::CerebellarController& c) {
+  std::vector<CircuitColumns> out;
+  for (const auto& [prefix, circuit] : {std::pair{"inv", c.inverse_circuit()}, std::pair{"fwd", c.forward_circuit()}}) {
+    if (!circuit) continue;
+    const cerebellum::CircuitState& s = circuit->state();
+    out.push_back({prefix, &s, cerebellum::channel_columns(s, cerebellum::in_experiment, true),
+                   cerebellum::joint_columns(s, cerebellum::in_experiment)});
+  }
+  return out;
+}
+
+void header(std::string& out, int N, const std::vector<CircuitColumns>& circuits,
             const std::vector<std::string>& plant_signals) {
   out += "time";
   for (int n = 1; n <= N; ++n) {
     for (const char* s : {"q", "qdot", "q_r", "qdot_r", "eps", "e_fb", "tau_fb", "dtau_c", "dqdot_c", "tau_tot"})
       out += fmt::format(",{}_{}", s, n);
   }
-  for (const auto& [prefix, circuit] : {std::pair{"inv", c.inverse_circuit()}, std::pair{"fwd", c.forward_circuit()}}) {
-    if (!circuit) continue;
+  for (const CircuitColumns& c : circuits) {
     for (int n = 1; n <= N; ++n) {
-      for (int ch = 1; ch <= 2; ++ch) {
-        for (const char* w : {"w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn"})
-          out += fmt::format(",{}_{}_{}_{}", prefix, w, n, ch);
+      const int C = static_cast<int>(c.state->io.cols());
+      for (int ch = 1; ch <= C; ++ch) {
+        for (const auto& col : c.channel) out += fmt::format(",{}_{}_{}_{}", c.prefix, col.name, n, ch);
       }
-      for (const char* s : {"dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "rfs"})
-        out += fmt::format(",{}_{}_{}", prefix, s, n);
+      for (const auto& col : c.joint) out += fmt::format(",{}_{}_{}", c.prefix, col.name, n);
     }
   }
   for (const std::string& name : plant_signals) out += "," + name;
@@ -51,7 +68,7 @@ void header(std::string& out, int N, const control::CerebellarController& c,
 }
 
 void row(std::string& out, double t, const plants::Plant& plant, const control::CerebellarController& c,
-         const Eigen::VectorXd& plant_signals) {
+         const std::vector<CircuitColumns>& circuits, const Eigen::VectorXd& plant_signals) {
   const control::ControllerSignals& s = c.signals();
   out += fmt::format("{:.4f}", t);
   for (int n = 0; n < plant.joints(); ++n) {
@@ -59,16 +76,16 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
                        plant.qdot()[n], s.q_r[n], s.qdot_r[n], s.epsilon[n], s.e_fb[n], s.tau_fb[n], s.dtau_c[n],
                        s.dqdot_c[n], s.tau_tot[n]);
   }
-  for (const cerebellum::Circuit* circuit : {c.inverse_circuit(), c.forward_circuit()}) {
-    if (!circuit) continue;
-    const cerebellum::CircuitState& cs = circuit->state();
+  for (const CircuitColumns& cc : circuits) {
+    const int C = static_cast<int>(cc.state->io.cols());
     for (int n = 0; n < plant.joints(); ++n) {
-      for (int ch = 0; ch < 2; ++ch) {
-        out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g}", cs.w_pfpc(n, ch), cs.w_pcdcn(n, ch), cs.w_mfdcn(n, ch),
-                           cs.w_iodcn(n, ch));
+      for (int ch = 0; ch < C; ++ch) {
+        for (const auto& col : cc.channel) out += fmt::format(",{:.7g}", (*col.matrix)(n, ch));
       }
-      out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{}", cs.dcn_pc[n], cs.dcn_mf[n], cs.dcn_io[n], cs.x_dcn[n],
-                         cs.receptive_fields[n]);
+      for (const auto& col : cc.joint) {
+        if (col.real) out += fmt::format(",{:.7g}", (*col.real)[n]);
+        if (col.integer) out += fmt::format(",{}", (*col.integer)[n]);
+      }
     }
   }
   for (const double v : plant_signals) out += fmt::format(",{:.7g}", v);
@@ -95,7 +112,8 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   std::string csv;
   const std::vector<std::string> signal_names = plant->signal_names();
   Eigen::VectorXd plant_signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(signal_names.size()));
-  if (write_csv) header(csv, N, controller, signal_names);
+  const std::vector<CircuitColumns> columns = circuit_columns(controller);
+  if (write_csv) header(csv, N, columns, signal_names);
   Eigen::VectorXd tau(N), command(N);
   const long ticks = std::lround(x.duration / x.dt);
   bool stopped = false;
@@ -122,7 +140,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     ++counts[static_cast<std::size_t>(p)];
     if (write_csv) {
       plant->signals(plant_signals);
-      row(csv, t, *plant, controller, plant_signals);
+      row(csv, t, *plant, controller, columns, plant_signals);
     }
     command = tau + disturbance.at(t);
     plant->step(command, x.dt);
@@ -144,7 +162,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   for (const auto& [circuit, fields] : {std::pair{controller.inverse_circuit(), &r.fields_inverse},
                                         std::pair{controller.forward_circuit(), &r.fields_forward}}) {
     if (!circuit) continue;
-    for (int n = 0; n < N; ++n) fields->push_back(circuit->state().receptive_fields[n]);
+    for (int n = 0; n < N; ++n) fields->push_back(circuit->state().units[n]);
   }
   plant->signals(plant_signals);
   for (std::size_t i = 0; i < signal_names.size(); ++i)

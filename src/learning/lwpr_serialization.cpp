@@ -5,6 +5,7 @@
 #include "io/binary_archive.hpp"
 #include "lwpr_state.hpp"
 #include "mcnn/io/atomic_file.hpp"
+#include "mcnn/io/field_archive.hpp"
 #include "mcnn/learning/lwpr.hpp"
 
 #include <fmt/format.h>
@@ -42,40 +43,7 @@ constexpr const char* kJsonFormat = "mcnn-lwpr";
 template <class A>
 void describe_parameters(A& a, LwprParameters& p) {
   a.push("parameters");
-  a.scalar("n_in", p.n_in);
-  a.scalar("n_out", p.n_out);
-  if constexpr (A::reading) {
-    if (p.n_in < 1 || p.n_in > 100000 || p.n_out < 1 || p.n_out > 100000) {
-      throw FormatError(fmt::format("parameters: implausible dimensions n_in={} n_out={}", p.n_in, p.n_out));
-    }
-  }
-  std::string kernel = to_string(p.kernel);
-  a.scalar("kernel", kernel);
-  if constexpr (A::reading) {
-    try {
-      p.kernel = kernel_from_string(kernel);
-    } catch (const std::invalid_argument& e) {
-      throw FormatError(std::string("parameters.kernel: ") + e.what());
-    }
-  }
-  a.scalar("diag_only", p.diag_only);
-  a.scalar("update_D", p.update_D);
-  a.scalar("meta", p.meta);
-  a.scalar("meta_rate", p.meta_rate);
-  a.scalar("penalty", p.penalty);
-  a.scalar("w_gen", p.w_gen);
-  a.scalar("w_prune", p.w_prune);
-  a.scalar("init_lambda", p.init_lambda);
-  a.scalar("final_lambda", p.final_lambda);
-  a.scalar("tau_lambda", p.tau_lambda);
-  a.scalar("init_S2", p.init_S2);
-  a.scalar("add_threshold", p.add_threshold);
-  a.scalar("untrusted_offsets", p.untrusted_offsets);
-  a.scalar("capacity", p.capacity);
-  a.vector("norm_in", p.norm_in, p.n_in);
-  a.vector("norm_out", p.norm_out, p.n_out);
-  a.matrix("init_D", p.init_D, p.n_in, p.n_in);
-  a.matrix("init_alpha", p.init_alpha, p.n_in, p.n_in);
+  io::describe_fields<FormatError>(a, p);  // the field table's order is the format's order
   a.pop();
 }
 

@@ -42,42 +42,45 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
   EXPECT_EQ(p.joint[1].output_gain, 0.65);
   EXPECT_EQ(p.joint[2].range_signal.hi, 3.0);
   EXPECT_EQ(p.at(2, 1).range_io.lo, -0.6);
-  EXPECT_EQ(p.at(1, 0).pf_pc.alpha, 3.0);      // override
-  EXPECT_EQ(p.at(0, 0).pf_pc.ltp, 1e-2);       // from the preset
-  EXPECT_EQ(p.at(2, 1).io_dcn.mtp, 0.5);       // override, every microcircuit
-  EXPECT_EQ(p.at(2, 1).io_dcn.alpha, 1000.0);  // from the preset
+  EXPECT_EQ(p.at(1, 0).rule<PfPcRule>().alpha, 3.0);      // override
+  EXPECT_EQ(p.at(0, 0).rule<PfPcRule>().ltp, 1e-2);       // from the preset
+  EXPECT_EQ(p.at(2, 1).rule<IoDcnRule>().mtp, 0.5);       // override, every microcircuit
+  EXPECT_EQ(p.at(2, 1).rule<IoDcnRule>().alpha, 1000.0);  // from the preset
 }
 
 TEST(CircuitConfigYaml, ErrorsNameTheKey) {
   EXPECT_EQ(error_of("joints: 3\nchannels: 2\n"),
             "c.yaml:1: key 'inputs': missing required key (got joints: 3\nchannels: 2)");
-  EXPECT_EQ(error_of(kHead + "gain: 2\n"), "c.yaml:4: key 'gain': unknown key (got gain)");
+  EXPECT_EQ(error_of(kHead + "gain: 2\n"),
+            "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
+            "learn_granular, learn_synapses, clip, granular, lwpr, output_gain, plasticity, preset, range_io, "
+            "range_signal) (got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");
   EXPECT_EQ(error_of(kHead + "range_io: [[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]]\n"),
-            "c.yaml:4: key 'range_io': expected [lo, hi] or 3 joints, each a list of 2 ranges (got 2 entries) (got "
+            "c.yaml:4: key 'range_io': expected one value or 3 joints, each a list of 2 channels (got "
             "[[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]])");
   EXPECT_EQ(error_of(kHead + "range_signal: [0.5, 0.5]\n"),
             "c.yaml:4: key 'range_signal': lo must be smaller than hi (got [0.5, 0.5])");
   EXPECT_EQ(error_of(kHead + "plasticity:\n  pf_pc: {alpha: -3}\n"),
-            "c.yaml:5: key 'plasticity.pf_pc.alpha': must be >= 0 (got -3)");
+            "c.yaml:5: key 'plasticity.pf_pc.alpha': must be finite and >= 0 (got -3)");
   EXPECT_EQ(error_of(kHead + "plasticity:\n  pf_pc: {beta: 1}\n"),
-            "c.yaml:5: key 'plasticity.pf_pc.beta': unknown key (got beta)");
+            "c.yaml:5: key 'plasticity.pf_pc.beta': unknown key (expected ltp, ltd, alpha) (got beta)");
   EXPECT_EQ(error_of(kHead + "plasticity:\n  io_dcn: {mtp: [[1, 2], [3, 4]]}\n"),
-            "c.yaml:5: key 'plasticity.io_dcn.mtp': expected a number or a list of 3 joints, each a list of 2 channels "
+            "c.yaml:5: key 'plasticity.io_dcn.mtp': expected one value or 3 joints, each a list of 2 channels "
             "(got [[1, 2], [3, 4]])");
   EXPECT_EQ(error_of(kHead + "output_gain: [1, 2]\n"),
-            "c.yaml:4: key 'output_gain': expected a number or a list of 3 numbers (got [1, 2])");
+            "c.yaml:4: key 'output_gain': expected one value or a list of 3 (one per joint) (got [1, 2])");
   EXPECT_EQ(error_of(kHead + "dcn: max\n"), "c.yaml:4: key 'dcn': expected nested_tanh or plain_sum (got max)");
   EXPECT_EQ(error_of("joints: 2\nchannels: 2\ninputs: 4\npreset: table_c1_inverse\n")
                 .rfind("c.yaml:4: key 'preset': plasticity preset table_c1_inverse is defined for 3 joints", 0),
             0u);
-  EXPECT_EQ(error_of(kHead + "lwpr: {w_gen: 2}\n"), "c.yaml (lwpr): LWPR parameter w_gen must be in (0, 1) (got 2)");
+  EXPECT_EQ(error_of(kHead + "lwpr: {w_gen: 2}\n"), "c.yaml:4: key 'lwpr.w_gen': must be in (0, 1) (got 2)");
 }
 
 TEST(CircuitConfigYaml, ShippedExampleIsValid) {
   const CircuitParameters p = load_circuit_config(MCNN_DATA_DIR "/../examples/circuits/inverse_wrist.yaml");
   EXPECT_EQ(p.joints, 3);
-  EXPECT_EQ(p.at(2, 0).pf_pc.alpha, 500.0);  // Table C.1 inverse, joint 3, channel 1
+  EXPECT_EQ(p.at(2, 0).rule<PfPcRule>().alpha, 500.0);  // Table C.1 inverse, joint 3, channel 1
   EXPECT_EQ(p.joint[0].output_gain, 0.45);
   EXPECT_EQ(p.at(1, 0).range_io.hi, 0.3);
 }

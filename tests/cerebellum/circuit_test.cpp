@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -31,19 +33,24 @@ TEST(Circuit, EverySignalMatchesAnIndependentImplementationOfTheSpec) {
   const std::string out = temp("replay_2x2.csv");
   EXPECT_EQ(replay_stream(p, kData + "stream_2x2.csv", out), 50);
   const io::CsvTable ours = io::read_csv_table(out), expected = io::read_csv_table(kData + "expected_2x2.csv");
-  ASSERT_EQ(ours.names, expected.names);
+  // The same columns (the order is ours: weights first, from PlasticityRules), every value to 1e-12.
+  std::vector<std::string> a = ours.names, b = expected.names;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  ASSERT_EQ(a, b);
   ASSERT_EQ(ours.data.rows(), 50);
-  for (Eigen::Index r = 0; r < 50; ++r) {
-    for (Eigen::Index c = 0; c < ours.data.cols(); ++c) {
-      ASSERT_NEAR(ours.data(r, c), expected.data(r, c), 1e-12)
-          << "tick " << r + 1 << ", " << ours.names[static_cast<std::size_t>(c)];
+  for (std::size_t e = 0; e < expected.names.size(); ++e) {
+    const int c = ours.column(expected.names[e]);
+    for (Eigen::Index r = 0; r < 50; ++r) {
+      ASSERT_NEAR(ours.data(r, c), expected.data(r, static_cast<Eigen::Index>(e)), 1e-12)
+          << "tick " << r + 1 << ", " << expected.names[e];
     }
   }
 }
 
 CircuitParameters one_joint_external() {
   CircuitParameters p = CircuitParameters::make(1, 2, 1);
-  p.granular = GranularKind::external;
+  p.granular = kExternalGranular;
   p.at(0, 0).range_io = {-0.4, 0.4};
   p.at(0, 1).range_io = {-0.4, 0.4};
   return p;
@@ -61,11 +68,11 @@ TEST(Circuit, ConstantPositiveErrorDrivesTheOutputUpWhileTheIoDcnWeightGrows) {
   for (int t = 0; t < 500; ++t) {
     ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
     EXPECT_GT(y[0], previous_out) << t;
-    EXPECT_GT(c.state().w_iodcn(0, 0), previous_w) << t;
+    EXPECT_GT(c.state().weight<IoDcnRule>()(0, 0), previous_w) << t;
     previous_out = y[0];
-    previous_w = c.state().w_iodcn(0, 0);
+    previous_w = c.state().weight<IoDcnRule>()(0, 0);
   }
-  EXPECT_NEAR(c.state().w_iodcn(0, 0), 500 * (1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100)), 1e-15);
+  EXPECT_NEAR(c.state().weight<IoDcnRule>()(0, 0), 500 * (1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100)), 1e-15);
 }
 
 TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
@@ -76,10 +83,10 @@ TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
   const Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
   for (int t = 0; t < 100; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
   for (int ch = 0; ch < 2; ++ch) {
-    EXPECT_NEAR(c.state().w_pfpc(0, ch), 100 * 1e-3, 1e-15);
-    EXPECT_NEAR(c.state().w_pcdcn(0, ch), -100 * 1e-4, 1e-15);
-    EXPECT_NEAR(c.state().w_mfdcn(0, ch), 100 * 1e-4, 1e-15);
-    EXPECT_NEAR(c.state().w_iodcn(0, ch), -100 * 1e-5, 1e-15);
+    EXPECT_NEAR(c.state().weight<PfPcRule>()(0, ch), 100 * 1e-3, 1e-15);
+    EXPECT_NEAR(c.state().weight<PcDcnRule>()(0, ch), -100 * 1e-4, 1e-15);
+    EXPECT_NEAR(c.state().weight<MfDcnRule>()(0, ch), 100 * 1e-4, 1e-15);
+    EXPECT_NEAR(c.state().weight<IoDcnRule>()(0, ch), -100 * 1e-5, 1e-15);
   }
   // Only the MF path carries signal: x_dcn = k(k(Σ w_mfdcn · teach)).
   EXPECT_NEAR(c.state().x_dcn[0], std::tanh(std::tanh(2 * 100 * 1e-4 * 0.3)), 1e-15);
@@ -102,12 +109,12 @@ TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
   EXPECT_EQ(s.dcn_io[0], 0.0);
   EXPECT_DOUBLE_EQ(s.x_dcn[0], s.x_mfdcn(0, 0) + s.x_mfdcn(0, 1));
   EXPECT_DOUBLE_EQ(y[0], 4.0 * s.x_dcn[0]);
-  EXPECT_NE(s.w_iodcn(0, 0), 0.0) << "switched-off paths still learn";
+  EXPECT_NE(s.weight<IoDcnRule>()(0, 0), 0.0) << "switched-off paths still learn";
 
   p.learn_synapses = false;
   Circuit frozen(p);
   for (int t = 0; t < 5; ++t) ASSERT_EQ(frozen.tick(mf, teach, e, pf, y), CircuitStatus::ok);
-  EXPECT_EQ(frozen.state().w_pfpc.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(frozen.state().weight<PfPcRule>().cwiseAbs().maxCoeff(), 0.0);
 
   p.learn_synapses = true;
   p.clip_weights = true;
@@ -116,10 +123,10 @@ TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
   Circuit clipped(p);
   for (int t = 0; t < 50; ++t) ASSERT_EQ(clipped.tick(mf, teach, e, pf, y), CircuitStatus::ok);
   // Channel 1: io = 0.1/0.4 = 0.25 > 0.0226, PF–PC depresses by ≈ 2.5e−4 per tick → held at the lower bound.
-  EXPECT_DOUBLE_EQ(clipped.state().w_pfpc(0, 0), -0.001);
+  EXPECT_DOUBLE_EQ(clipped.state().weight<PfPcRule>()(0, 0), -0.001);
   // And every weight of every synapse stays inside the interval.
-  for (const Eigen::MatrixXd* w :
-       {&clipped.state().w_pfpc, &clipped.state().w_pcdcn, &clipped.state().w_mfdcn, &clipped.state().w_iodcn}) {
+  for (const Eigen::MatrixXd* w : {&clipped.state().weight<PfPcRule>(), &clipped.state().weight<PcDcnRule>(),
+                                   &clipped.state().weight<MfDcnRule>(), &clipped.state().weight<IoDcnRule>()}) {
     EXPECT_GE(w->minCoeff(), -0.001);
     EXPECT_LE(w->maxCoeff(), 0.002);
   }
@@ -140,10 +147,10 @@ TEST(Circuit, InvalidInputIsRejectedAndChangesNothing) {
   e(1, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(c.tick(mf, teach, e, y), CircuitStatus::non_finite_input);
   EXPECT_EQ(c.state().ticks, before.ticks);
-  EXPECT_EQ(c.state().w_iodcn, before.w_iodcn);
+  EXPECT_EQ(c.state().weight<IoDcnRule>(), before.weight<IoDcnRule>());
   EXPECT_EQ(c.state().x_dcn, before.x_dcn);
   CircuitParameters ext = CircuitParameters::make(2, 2, 3);
-  ext.granular = GranularKind::external;
+  ext.granular = kExternalGranular;
   Circuit needs_pf(ext);
   e(1, 1) = 0.0;
   EXPECT_EQ(needs_pf.tick(mf, teach, e, y), CircuitStatus::missing_granular_signal);
@@ -152,15 +159,15 @@ TEST(Circuit, InvalidInputIsRejectedAndChangesNothing) {
 TEST(Circuit, TableC1PresetsCarryTheThesisValues) {
   CircuitParameters p = CircuitParameters::make(3, 2, 6);
   p.apply_preset(PlasticityPreset::table_c1_forward);
-  EXPECT_EQ(p.at(0, 0).pf_pc.alpha, 800.0);
-  EXPECT_NEAR(p.at(0, 1).pf_pc.ltp, std::pow(10.0, -3.3), 1e-18);
-  EXPECT_EQ(p.at(2, 1).pf_pc.ltd, 1e-1);
-  EXPECT_EQ(p.at(1, 0).io_dcn.alpha, 600.0);
-  EXPECT_EQ(p.at(2, 1).io_dcn.alpha, 1000.0);
+  EXPECT_EQ(p.at(0, 0).rule<PfPcRule>().alpha, 800.0);
+  EXPECT_NEAR(p.at(0, 1).rule<PfPcRule>().ltp, std::pow(10.0, -3.3), 1e-18);
+  EXPECT_EQ(p.at(2, 1).rule<PfPcRule>().ltd, 1e-1);
+  EXPECT_EQ(p.at(1, 0).rule<IoDcnRule>().alpha, 600.0);
+  EXPECT_EQ(p.at(2, 1).rule<IoDcnRule>().alpha, 1000.0);
   p.apply_preset(PlasticityPreset::table_c1_inverse);
-  EXPECT_EQ(p.at(2, 0).pf_pc.alpha, 500.0);
-  EXPECT_EQ(p.at(1, 1).io_dcn.alpha, 200.0);
-  EXPECT_EQ(p.at(0, 0).mf_dcn.alpha, 2.0);
+  EXPECT_EQ(p.at(2, 0).rule<PfPcRule>().alpha, 500.0);
+  EXPECT_EQ(p.at(1, 1).rule<IoDcnRule>().alpha, 200.0);
+  EXPECT_EQ(p.at(0, 0).rule<MfDcnRule>().alpha, 2.0);
   CircuitParameters two = CircuitParameters::make(2, 2, 4);
   EXPECT_THROW(two.apply_preset(PlasticityPreset::table_c1_forward), std::invalid_argument);
 }
@@ -197,9 +204,9 @@ TEST(Circuit, SavedAndReloadedCircuitContinuesBitForBit) {
     ASSERT_TRUE(succeeded(second.tick(mf, teach, e, y2)));
     ASSERT_EQ(y, y2) << "tick " << t;
   }
-  EXPECT_EQ(straight.state().w_pfpc, second.state().w_pfpc);
-  EXPECT_GT(straight.state().receptive_fields.minCoeff(), 1);
-  EXPECT_EQ(straight.state().receptive_fields, second.state().receptive_fields);
+  EXPECT_EQ(straight.state().weight<PfPcRule>(), second.state().weight<PfPcRule>());
+  EXPECT_GT(straight.state().units.minCoeff(), 1);
+  EXPECT_EQ(straight.state().units, second.state().units);
 
   // A circuit of another configuration refuses the state and stays as it was.
   CircuitParameters other = p;
@@ -225,7 +232,7 @@ TEST(Network, SavesAndRestoresAllItsCircuits) {
   }
   net.save(temp("net.state"));
   copy.load_state(temp("net.state"));
-  EXPECT_EQ(copy.circuit(1).state().w_iodcn, net.circuit(1).state().w_iodcn);
+  EXPECT_EQ(copy.circuit(1).state().weight<IoDcnRule>(), net.circuit(1).state().weight<IoDcnRule>());
   Eigen::VectorXd y2(2);
   for (int t = 0; t < 200; ++t) {
     mf.setConstant(std::sin(0.05 * t));

@@ -91,11 +91,11 @@ TEST(CerebellarController, NothingIsLearnedBeforeLearnStartAndNothingAppliedBefo
   p.correct_start = 4.0;
   CerebellarController c(p, sine());
   drive(c, 99);  // t < 2 s
-  EXPECT_EQ(c.inverse_circuit()->state().w_iodcn.cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(c.forward_circuit()->state().receptive_fields.maxCoeff(), 0);
+  EXPECT_EQ(c.inverse_circuit()->state().weight<cerebellum::IoDcnRule>().cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(c.forward_circuit()->state().units.maxCoeff(), 0);
   EXPECT_FALSE(c.signals().learning);
   drive(c, 95, 2.0);  // 2 ≤ t < 4
-  EXPECT_GT(c.inverse_circuit()->state().w_iodcn.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(c.inverse_circuit()->state().weight<cerebellum::IoDcnRule>().cwiseAbs().maxCoeff(), 0.0);
   EXPECT_TRUE(c.signals().learning);
   EXPECT_FALSE(c.signals().correcting);
   EXPECT_EQ(c.signals().dtau_c.cwiseAbs().maxCoeff(), 0.0);

@@ -119,15 +119,15 @@ TEST(ExperimentConfig, CircuitKeyErrorsNameTheirLineAlsoThroughExtends) {
   const std::string text = io::read_file(path);
   const auto line =
       1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("output_gain: slow")), '\n');
-  EXPECT_NE(error_of(path).find(
-                fmt::format("(controller.inverse):{}: key 'output_gain': expected a number (got slow)", line)),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(path).find(fmt::format(":{}: key 'controller.inverse.output_gain': expected a number (got slow)", line)),
+      std::string::npos)
       << error_of(path);
   // In an extending file, values and keys of that file keep their lines.
   (void)variant("good_base.yaml", 12);
   io::write_file_atomically(temp("ext_bad.yaml"),
                             "extends: good_base.yaml\nname: x\ncontroller:\n  forward: {outptu_gain: 3}\n");
-  EXPECT_NE(error_of(temp("ext_bad.yaml")).find("(controller.forward):4: key 'outptu_gain': unknown key"),
+  EXPECT_NE(error_of(temp("ext_bad.yaml")).find(":4: key 'controller.forward.outptu_gain': unknown key"),
             std::string::npos)
       << error_of(temp("ext_bad.yaml"));
 }
@@ -174,7 +174,7 @@ TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   e = error_of(variant("e5.yaml", 1, {{"kp: [2.9, 2.3]", "kp: [2.9]"}}));
   EXPECT_TRUE(has(e, "key 'controller.pid.kp': expected a number or a list of 2 numbers")) << e;
   e = error_of(variant("e6.yaml", 1, {{"output_gain: 5", "output_gain: [5, 5, 5]"}}));
-  EXPECT_TRUE(has(e, "key 'output_gain': expected a number or a list of 2 numbers")) << e;
+  EXPECT_TRUE(has(e, "output_gain': expected one value or a list of 2 (one per joint)")) << e;
   e = error_of(
       variant("e7.yaml", 1,
               {{"type: two_link_arm", "type: two_link_arm\n  changes: [{time: 1, parameter: mass9, value: 1}]"}}));

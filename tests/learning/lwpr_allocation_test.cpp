@@ -113,7 +113,7 @@ TEST(CircuitRealTime, TickAllocatesNothingAfterWarmUp) {
   g_counting = false;
   EXPECT_TRUE(all_ok);
   EXPECT_EQ(g_allocations.load(), 0);
-  EXPECT_GT(circuit.state().receptive_fields.minCoeff(), 1);
+  EXPECT_GT(circuit.state().units.minCoeff(), 1);
 }
 
 TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {

@@ -59,7 +59,11 @@ TEST(LwprConfigYaml, InitDAsScalarVectorOrMatrix) {
 }
 
 TEST(LwprConfigYaml, ErrorsNameTheFileLineAndKey) {
-  EXPECT_EQ(error_of("w_gen: 0.2\nwgen: 0.3\n"), "test.yaml:2: key 'wgen': unknown key (got wgen)");
+  EXPECT_EQ(error_of("w_gen: 0.2\nwgen: 0.3\n"),
+            "test.yaml:2: key 'wgen': unknown key (expected one of: kernel, diag_only, update_D, meta, meta_rate, "
+            "penalty, w_gen, w_prune, init_lambda, final_lambda, tau_lambda, init_S2, add_threshold, "
+            "untrusted_offsets, capacity, norm_in, norm_out, init_D, init_alpha) (got wgen)");
+  EXPECT_EQ(error_of("n_in: 3\n"), "test.yaml:1: key 'n_in': is implied here and cannot be set (got n_in)");
   EXPECT_EQ(error_of("w_gen: fast\n"), "test.yaml:1: key 'w_gen': expected a number (got fast)");
   EXPECT_EQ(error_of("meta: 3\n"), "test.yaml:1: key 'meta': expected true or false (got 3)");
   EXPECT_EQ(error_of("norm_in: [1, 2, 3]\n"),
@@ -67,7 +71,8 @@ TEST(LwprConfigYaml, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(error_of("kernel: box\n"), "test.yaml:1: key 'kernel': expected gaussian or bisquare (got box)");
   EXPECT_EQ(
       error_of("init_D: [[1, 2], [3]]\n").rfind("test.yaml:1: key 'init_D': row 2 must be a list of 2 numbers", 0), 0u);
-  EXPECT_EQ(error_of("w_gen: 1.5\n"), "test.yaml: LWPR parameter w_gen must be in (0, 1) (got 1.5)");
+  EXPECT_EQ(error_of("w_gen: 1.5\n"), "test.yaml:1: key 'w_gen': must be in (0, 1) (got 1.5)");
+  EXPECT_EQ(error_of("norm_in: [1, -2]\n"), "test.yaml:1: key 'norm_in': must be finite and > 0 (got -2)");
   EXPECT_EQ(error_of("init_D: [1, -1]\n"), "test.yaml: LWPR parameter init_D: must be positive definite");
   EXPECT_EQ(error_of("init_D: [[1, 0.5], [0.5, 1]]\n"),
             "test.yaml: LWPR parameter init_D: must be diagonal when diag_only is true");

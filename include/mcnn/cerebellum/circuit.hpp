@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// One Modular Cerebellar Circuit (MCC, SPEC §5): a granular layer and N unit learning machines,
+/// One Modular Cerebellar Circuit (MCC, docs/model.md §3): a granular layer and N unit learning machines,
 /// each with C canonical microcircuits and one deep-cerebellar-nuclei output.
 ///
-/// One tick (SPEC §5.3), for mossy fibres mf ∈ R^D, teaching signal x_teach ∈ R^N and errors
+/// One tick (docs/model.md §3), for mossy fibres mf ∈ R^D, teaching signal x_teach ∈ R^N and errors
 /// e ∈ R^{N×C}: (1) the granular layer learns (mf → x_teach) and predicts x̂_pf = G(mf); (2) for each
 /// joint n and each channel c in order: io = Nsym(e[n][c]); w_pfpc += ΔPF–PC(io); x_pc = w_pfpc x̂_pf[n];
 /// p = Nsym(x_pc); d = Nsym(x_dcn[n](k−1)); w_pcdcn += ΔPC–DCN(p, d); x_pcdcn = w_pcdcn p;
@@ -48,11 +48,12 @@ const char* describe(CircuitStatus s) noexcept;
 /// An MCC: immutable `CircuitParameters`, preallocated `CircuitState`, and its granular layer.
 class Circuit {
  public:
-  /// Validates `params` (std::invalid_argument naming the problem) and allocates everything. With
-  /// GranularKind::lwpr the granular layer is an `LwprGranularLayer` built from params.lwpr.
+  /// Validates `params` (std::invalid_argument naming the problem) and allocates everything. The
+  /// granular layer is the registered layer params.granular names (LWPR: built from params.lwpr),
+  /// or none for kExternalGranular.
   explicit Circuit(CircuitParameters params);
-  /// A circuit whose granular layer is the caller's own regressor (params.granular must be lwpr-like:
-  /// the layer is called every tick; params.lwpr is ignored).
+  /// A circuit whose granular layer is the caller's own regressor, called every tick; params.granular
+  /// becomes the layer's type() (and params.lwpr its parameters for an LWPR layer).
   Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer);
   Circuit(const Circuit& other);
   Circuit& operator=(const Circuit& other);
@@ -66,7 +67,7 @@ class Circuit {
                                    const Eigen::Ref<const Eigen::VectorXd>& teach,
                                    const Eigen::Ref<const Eigen::MatrixXd>& errors,
                                    Eigen::Ref<Eigen::VectorXd> output) noexcept;
-  /// One tick with the granular prediction x̂_pf given from outside (GranularKind::external).
+  /// One tick with the granular prediction x̂_pf given from outside (kExternalGranular).
   [[nodiscard]] CircuitStatus tick(const Eigen::Ref<const Eigen::VectorXd>& mf,
                                    const Eigen::Ref<const Eigen::VectorXd>& teach,
                                    const Eigen::Ref<const Eigen::MatrixXd>& errors,

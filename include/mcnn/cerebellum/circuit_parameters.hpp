@@ -1,13 +1,10 @@
 #pragma once
 /// @file
-/// Configuration of one Modular Cerebellar Circuit (MCC, SPEC §5): N joints (unit learning machines),
+/// Configuration of one Modular Cerebellar Circuit (MCC, docs/model.md §3): N joints (unit learning machines),
 /// C channels (canonical microcircuits) per joint, D mossy-fibre inputs, one granular layer.
 /// Immutable once a `Circuit` is built from it; its mutable state lives in `CircuitState`.
 
-#include "mcnn/cerebellum/io_dcn_rule.hpp"
-#include "mcnn/cerebellum/mf_dcn_rule.hpp"
-#include "mcnn/cerebellum/pc_dcn_rule.hpp"
-#include "mcnn/cerebellum/pf_pc_rule.hpp"
+#include "mcnn/cerebellum/microcircuit.hpp"
 #include "mcnn/cerebellum/signal_range.hpp"
 #include "mcnn/learning/lwpr_parameters.hpp"
 
@@ -17,11 +14,10 @@
 
 namespace mcnn::cerebellum {
 
-/// Where the parallel-fibre signal x̂_pf comes from.
-enum class GranularKind {
-  lwpr,      ///< an LWPR model with D inputs and N outputs, updated and queried every tick
-  external,  ///< given to every tick by the caller (tests, or a user's own regressor)
-};
+/// The granular layer that ignores the mossy fibres: x̂_pf is given to every tick by the caller.
+inline constexpr const char* kExternalGranular = "external";
+/// The LWPR granular layer (the thesis's), configured by `CircuitParameters::lwpr`.
+inline constexpr const char* kLwprGranular = "lwpr";
 
 /// How the deep cerebellar nuclei combine their three inputs.
 enum class DcnKind {
@@ -29,19 +25,18 @@ enum class DcnKind {
   plain_sum,    ///< x_dcn = −Σ x_pcdcn + Σ x_mfdcn + Σ x_iodcn (Appendix B, Eq. B.25)
 };
 
-/// The four synapses and the error range of one canonical microcircuit (joint n, channel c).
-struct ChannelParameters {
-  PfPcRule pf_pc;
-  PcDcnRule pc_dcn;
-  MfDcnRule mf_dcn;
-  IoDcnRule io_dcn;
-  SignalRange range_io{-1.0, 1.0};  ///< range of the error e[n][c] mapped to io ∈ [−1, 1]
-};
-
 /// Per-joint settings of a unit learning machine.
 struct JointParameters {
-  SignalRange range_signal{-1.0, 1.0};  ///< range of x_pc and x_dcn for p and d
-  double output_gain = 1.0;             ///< physical output = output_gain · x_dcn
+  SignalRange range_signal{-1.0, 1.0};
+  double output_gain = 1.0;
+
+  static constexpr auto fields() {
+    using J = JointParameters;
+    return std::make_tuple(
+        io::field("range_signal", &J::range_signal, "range of x_pc and x_dcn mapped to p and d"),
+        io::field("output_gain", &J::output_gain,
+                  "physical output = output_gain · x_dcn (e.g. N·m for an inverse model)", "", io::positive));
+  }
 };
 
 /// The known parameter sets of the thesis.
@@ -53,24 +48,47 @@ enum class PlasticityPreset {
 
 /// Complete configuration of one circuit. Build with `CircuitParameters::make` and adjust.
 struct CircuitParameters {
-  int joints = 1;    ///< N ≥ 1
-  int channels = 2;  ///< C ≥ 1
-  int inputs = 2;    ///< D ≥ 1 (mossy fibres)
+  int joints = 1;
+  int channels = 2;
+  int inputs = 2;
 
-  GranularKind granular = GranularKind::lwpr;
-  /// LWPR of the granular layer (n_in = D, n_out = N). `make` sets the authors' values (SPEC §5.1).
+  /// The granular layer: kLwprGranular, kExternalGranular or the name of a registered layer
+  /// (granular_layer_registry.hpp), whose settings are `granular_settings`.
+  std::string granular = kLwprGranular;
+  /// Settings of a registered granular layer other than LWPR, as canonical JSON ("{}": none).
+  std::string granular_settings = "{}";
+  /// LWPR of the granular layer (n_in = D, n_out = N). `make` sets the authors' values (docs/model.md §2).
   learning::LwprParameters lwpr;
 
   DcnKind dcn = DcnKind::nested_tanh;
-  bool pc_on = true;           ///< include the Purkinje (PC–DCN) term in the DCN
-  bool mf_on = true;           ///< include the mossy-fibre (MF–DCN) term
-  bool io_on = true;           ///< include the inferior-olive (IO–DCN) term
-  bool learn_granular = true;  ///< update the granular layer every tick
-  bool learn_synapses = true;  ///< apply the four plasticity rules every tick
+  bool pc_on = true;
+  bool mf_on = true;
+  bool io_on = true;
+  bool learn_granular = true;
+  bool learn_synapses = true;
 
-  bool clip_weights = false;  ///< clip all four weights to [weight_min, weight_max] after each change
+  bool clip_weights = false;  ///< clip all four weights to [weight_min, weight_max] after each change (`clip`)
   double weight_min = -std::numeric_limits<double>::infinity();
   double weight_max = std::numeric_limits<double>::infinity();
+
+  /// The scalar settings of a circuit. The structured ones are read and written beside the table:
+  /// `lwpr` (LwprParameters' table), `clip` ([lo, hi]), `preset`, the per-joint fields of
+  /// JointParameters (a value or a list of N), the per-channel `range_io` and `plasticity.<rule>`
+  /// (a value, or N lists of C).
+  static constexpr auto fields() {
+    using P = CircuitParameters;
+    using io::field;
+    constexpr io::Bounds dims{1.0, 100000.0};
+    return std::make_tuple(field("joints", &P::joints, "N, joints (unit learning machines)", "", dims),
+                           field("channels", &P::channels, "C, channels (canonical microcircuits) per joint", "", dims),
+                           field("inputs", &P::inputs, "D, mossy-fibre inputs", "", dims),
+                           field("dcn", &P::dcn, "how the deep cerebellar nuclei combine their three inputs"),
+                           field("pc_on", &P::pc_on, "include the Purkinje (PC–DCN) term in the DCN"),
+                           field("mf_on", &P::mf_on, "include the mossy-fibre (MF–DCN) term"),
+                           field("io_on", &P::io_on, "include the inferior-olive (IO–DCN) term"),
+                           field("learn_granular", &P::learn_granular, "update the granular layer every tick"),
+                           field("learn_synapses", &P::learn_synapses, "apply the plasticity rules every tick"));
+  }
 
   std::vector<JointParameters> joint;      ///< N entries
   std::vector<ChannelParameters> channel;  ///< N·C entries, index n·C + c (use `at`)
@@ -80,7 +98,7 @@ struct CircuitParameters {
 
   /// N joints, C channels, D inputs; Appendix-B plasticity, ranges [−1, 1], gain 1, and the
   /// granular LWPR of the authors: init_D = 0.5·I, init_alpha = 100, w_gen = 0.4, w_prune = 0.95,
-  /// diagonal metric, no metric learning, no meta learning (SPEC §5.1).
+  /// diagonal metric, no metric learning, no meta learning (docs/model.md §2).
   static CircuitParameters make(int joints, int channels, int inputs);
 
   /// Sets the plasticity of every microcircuit from a preset. Table C.1 presets need N = 3, C = 2
@@ -93,8 +111,20 @@ struct CircuitParameters {
   void validate() const;
 };
 
-std::string to_string(GranularKind k);
 std::string to_string(DcnKind k);
 std::string to_string(PlasticityPreset p);
 
 }  // namespace mcnn::cerebellum
+
+template <>
+struct mcnn::io::EnumNames<mcnn::cerebellum::DcnKind> {
+  static constexpr std::array<std::pair<std::string_view, cerebellum::DcnKind>, 2> values{
+      {{"nested_tanh", cerebellum::DcnKind::nested_tanh}, {"plain_sum", cerebellum::DcnKind::plain_sum}}};
+};
+template <>
+struct mcnn::io::EnumNames<mcnn::cerebellum::PlasticityPreset> {
+  static constexpr std::array<std::pair<std::string_view, cerebellum::PlasticityPreset>, 3> values{
+      {{"appendix_b", cerebellum::PlasticityPreset::appendix_b},
+       {"table_c1_forward", cerebellum::PlasticityPreset::table_c1_forward},
+       {"table_c1_inverse", cerebellum::PlasticityPreset::table_c1_inverse}}};
+};

@@ -1,38 +1,103 @@
 #pragma once
 /// @file
-/// The mutable state of a circuit: the four synaptic weights of every microcircuit and every
-/// internal signal of the last tick (SPEC §5.3), preallocated, readable without copying.
+/// The mutable state of a circuit: the weights of every microcircuit (one N × C matrix per plasticity
+/// rule) and every internal signal of the last tick (docs/model.md §3), preallocated, readable without
+/// copying. The signals are declared once, in `CircuitState::signal_fields()`; the state file, the
+/// replay CSV and the experiment CSV take their names and order from it and from `PlasticityRules`.
+
+#include "mcnn/cerebellum/microcircuit.hpp"
+#include "mcnn/io/field_table.hpp"
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
+#include <string_view>
+#include <tuple>
+#include <vector>
 
 namespace mcnn::cerebellum {
 
+/// Where a signal is written besides the state file.
+enum SignalOutput : unsigned {
+  in_state_only = 0,
+  in_replay = 1u << 0,      ///< a column of `mcnn replay`'s CSV
+  in_experiment = 1u << 1,  ///< a column of each circuit in `mcnn run`'s CSV
+};
+
 /// N × C matrices are indexed (joint n, channel c); vectors by joint. All start at 0.
 struct CircuitState {
-  // Synaptic weights (state that persists across ticks).
-  Eigen::MatrixXd w_pfpc, w_pcdcn, w_mfdcn, w_iodcn;
+  /// Synaptic weights (state that persists across ticks), one N × C matrix per rule of
+  /// `PlasticityRules`, in list order. Read one with `weight<PfPcRule>()`.
+  std::array<Eigen::MatrixXd, PlasticityRules::size> weights;
   // Signals of the last tick, per microcircuit.
-  Eigen::MatrixXd io;       ///< Nsym(e[n][c]; range_io[n][c]), the inferior-olive signal
-  Eigen::MatrixXd x_pc;     ///< Purkinje output w_pfpc · x̂_pf[n]
-  Eigen::MatrixXd p;        ///< Nsym(x_pc; range_signal[n])
-  Eigen::MatrixXd d;        ///< Nsym(x_dcn[n](k−1); range_signal[n])
-  Eigen::MatrixXd x_pcdcn;  ///< w_pcdcn · p
-  Eigen::MatrixXd x_mfdcn;  ///< w_mfdcn · x_teach[n]
-  Eigen::MatrixXd x_iodcn;  ///< w_iodcn · io
+  Eigen::MatrixXd io, x_pc, p, d, x_pcdcn, x_mfdcn, x_iodcn;
   // Signals of the last tick, per joint.
-  Eigen::VectorXd x_pf;    ///< parallel-fibre signal (granular prediction)
-  Eigen::VectorXd dcn_pc;  ///< Σ_c x_pcdcn (0 when pc_on is false)
-  Eigen::VectorXd dcn_mf;  ///< Σ_c x_mfdcn (0 when mf_on is false)
-  Eigen::VectorXd dcn_io;  ///< Σ_c x_iodcn (0 when io_on is false)
-  Eigen::VectorXd x_dcn;   ///< DCN output before the gain, in (−1, 1) for the nested-tanh DCN; d of the next tick
-  Eigen::VectorXd output;  ///< output_gain ⊙ x_dcn
-  Eigen::VectorXi receptive_fields;  ///< granule cells per joint after the tick (0 for an external layer)
-  std::int64_t ticks = 0;            ///< accepted ticks
+  Eigen::VectorXd x_pf, dcn_pc, dcn_mf, dcn_io, x_dcn, output;
+  Eigen::VectorXi units;   ///< units of the granular layer per joint after the tick (LWPR: receptive fields)
+  std::int64_t ticks = 0;  ///< accepted ticks
+
+  template <class R>
+  Eigen::MatrixXd& weight() {
+    return weights[PlasticityRules::index<R>()];
+  }
+  template <class R>
+  const Eigen::MatrixXd& weight() const {
+    return weights[PlasticityRules::index<R>()];
+  }
+
+  /// A declared signal: an N × C matrix (per microcircuit), an N vector (per joint) or per-joint
+  /// integers, with its name, doc, CSV column name ("rfs" for the units), the outputs it appears in
+  /// (SignalOutput flags) and the member.
+  template <class T>
+  struct Signal {
+    std::string_view name;
+    std::string_view doc;
+    std::string_view column;
+    unsigned outputs;
+    T CircuitState::*member;
+  };
+
+  /// Every signal of the last tick, in the order of the state file.
+  static constexpr auto signal_fields() {
+    using S = CircuitState;
+    using M = Signal<Eigen::MatrixXd>;
+    using V = Signal<Eigen::VectorXd>;
+    constexpr unsigned r = in_replay, x = in_experiment;
+    return std::make_tuple(M{"io", "Nsym(e[n][c]; range_io[n][c]), the inferior-olive signal", "io", r, &S::io},
+                           M{"x_pc", "Purkinje output w_pfpc · x̂_pf[n]", "x_pc", r, &S::x_pc},
+                           M{"p", "Nsym(x_pc; range_signal[n])", "p", r, &S::p},
+                           M{"d", "Nsym(x_dcn[n](k−1); range_signal[n])", "d", r, &S::d},
+                           M{"x_pcdcn", "w_pcdcn · p", "x_pcdcn", r, &S::x_pcdcn},
+                           M{"x_mfdcn", "w_mfdcn · x_teach[n]", "x_mfdcn", r, &S::x_mfdcn},
+                           M{"x_iodcn", "w_iodcn · io", "x_iodcn", r, &S::x_iodcn},
+                           V{"x_pf", "parallel-fibre signal (granular prediction)", "x_pf", r, &S::x_pf},
+                           V{"dcn_pc", "Σ_c x_pcdcn (0 when pc_on is false)", "dcn_pc", x, &S::dcn_pc},
+                           V{"dcn_mf", "Σ_c x_mfdcn (0 when mf_on is false)", "dcn_mf", x, &S::dcn_mf},
+                           V{"dcn_io", "Σ_c x_iodcn (0 when io_on is false)", "dcn_io", x, &S::dcn_io},
+                           V{"x_dcn", "DCN output before the gain; d of the next tick", "x_dcn", r | x, &S::x_dcn},
+                           V{"output", "output_gain ⊙ x_dcn", "output", in_state_only, &S::output},
+                           Signal<Eigen::VectorXi>{"units", "units of the granular layer (LWPR: receptive fields)",
+                                                   "rfs", r | x, &S::units});
+  }
 
   /// All matrices N × C and vectors N, zero.
   void resize(int joints, int channels);
 };
+
+/// A column of a CSV of circuit signals: its name and where its values are (per joint: `real` or
+/// `integer`, an N vector; per microcircuit: `matrix`, N × C). The pointers are into the state.
+struct SignalColumn {
+  std::string_view name;
+  const Eigen::VectorXd* real = nullptr;
+  const Eigen::VectorXi* integer = nullptr;
+  const Eigen::MatrixXd* matrix = nullptr;
+};
+
+/// The per-microcircuit columns for `output` (SignalOutput): the weights first when `weights`, then
+/// the N × C signals marked with `output`, in table order.
+std::vector<SignalColumn> channel_columns(const CircuitState& s, unsigned output, bool weights);
+/// The per-joint columns marked with `output`, in table order.
+std::vector<SignalColumn> joint_columns(const CircuitState& s, unsigned output);
 
 }  // namespace mcnn::cerebellum

@@ -2,7 +2,11 @@
 /// @file
 /// Purkinje-cell → deep-cerebellar-nuclei plasticity (SPEC §5.3 step 4; thesis II.2.7).
 
+#include "mcnn/io/field_table.hpp"
+
 #include <cmath>
+#include <string_view>
+#include <tuple>
 
 namespace mcnn::cerebellum {
 
@@ -10,9 +14,19 @@ namespace mcnn::cerebellum {
 /// normalised Purkinje output and d = Nsym(x_dcn(k−1)) the normalised previous DCN output.
 /// Potentiation needs both an active Purkinje cell and an active nucleus; an idle Purkinje cell depresses.
 struct PcDcnRule {
-  double ltp = 1e-4;  ///< (Appendix B)
-  double ltd = 1e-4;  ///< (Appendix B)
-  double alpha = 2;   ///< (Appendix B)
+  static constexpr std::string_view name = "pc_dcn";     ///< key in files: plasticity.pc_dcn
+  static constexpr std::string_view weight = "w_pcdcn";  ///< name of its weight in the state and in CSV columns
+  double ltp = 1e-4;                                     ///< (Appendix B)
+  double ltd = 1e-4;                                     ///< (Appendix B)
+  double alpha = 2;                                      ///< (Appendix B)
+
+  /// Parameters, per joint and channel (docs/model.md §3).
+  static constexpr auto fields() {
+    using R = PcDcnRule;
+    return std::make_tuple(io::field("ltp", &R::ltp, "long-term potentiation maximum", "", io::non_negative),
+                           io::field("ltd", &R::ltd, "long-term depression maximum", "", io::non_negative),
+                           io::field("alpha", &R::alpha, "exponent α", "", io::non_negative));
+  }
 
   double delta(double p, double d) const {
     const double ap = std::abs(p);

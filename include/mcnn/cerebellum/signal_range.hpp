@@ -2,6 +2,8 @@
 /// @file
 /// The normalisation Nsym used inside the cerebellar network (SPEC §5.2).
 
+#include "mcnn/io/field_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,3 +29,15 @@ inline double nsym(double x, const SignalRange& r) {
 inline double dcn_activation(double z) { return std::tanh(z); }
 
 }  // namespace mcnn::cerebellum
+
+/// In files a range is the list [lo, hi], with lo < hi.
+template <>
+struct mcnn::io::NumberList<mcnn::cerebellum::SignalRange> {
+  static constexpr int size = 2;
+  static double& at(cerebellum::SignalRange& r, int i) { return i == 0 ? r.lo : r.hi; }
+  static double at(const cerebellum::SignalRange& r, int i) { return i == 0 ? r.lo : r.hi; }
+  static const char* problem(const cerebellum::SignalRange& r) {
+    if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) return "bounds must be finite";
+    return r.lo < r.hi ? nullptr : "lo must be smaller than hi";
+  }
+};

@@ -7,6 +7,8 @@
 /// written for it carry over unchanged. The maths they control is in Vijayakumar, D'Souza & Schaal,
 /// "Incremental online learning in high dimensions", Neural Computation 17:2602–2634, 2005.
 
+#include "mcnn/io/field_table.hpp"
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -23,74 +25,92 @@ enum class Kernel {
 
 /// Immutable configuration of an LWPR model with `n_in` inputs and `n_out` outputs.
 ///
-/// Every member has the reference library's default. Matrices given per input dimension
-/// (init_D, init_alpha) are n_in × n_in; vectors (norm_in, norm_out) have one entry per input or
-/// output. `validate()` checks all of it and names the offending member.
+/// Every member has the reference library's default; its meaning, unit and bounds are declared once,
+/// in `fields()`, which also drives the YAML reading, `validate()` and the file formats. Matrices given
+/// per input dimension (init_D, init_alpha) are n_in × n_in; vectors (norm_in, norm_out) have one
+/// entry per input or output.
 struct LwprParameters {
-  /// Number of input dimensions (≥ 1).
   int n_in = 1;
-  /// Number of output dimensions (≥ 1); each output has its own independent set of receptive fields.
   int n_out = 1;
-
-  /// Input scaling: the model works on x_j / norm_in[j] (default 1). Set it to the input's spread.
   Eigen::VectorXd norm_in;
-  /// Output scaling: the model learns y_i / norm_out[i] (default 1).
   Eigen::VectorXd norm_out;
-
-  /// Weighting kernel (default Gaussian).
   Kernel kernel = Kernel::gaussian;
-
-  /// Learn only the diagonal of the distance metric D (default true). Off: a full metric
-  /// D = MᵀM with M upper triangular (Cholesky factor) is learned.
   bool diag_only = true;
-  /// Learn the distance metric by gradient descent on the leave-one-out cost (default true).
   bool update_D = true;
-  /// Second-order (incremental delta-bar-delta, IDBD) adaptation of the metric learning rates
-  /// (default false).
   bool meta = false;
-  /// Learning rate θ of the meta (IDBD) update of log α (default 250).
   double meta_rate = 250.0;
-  /// Weight γ of the penalty term (γ / n_in) Σ D_ij² that keeps metrics from shrinking to
-  /// single points (default 1e−6).
   double penalty = 1e-6;
-
-  /// Initial distance metric of a new receptive field, symmetric positive definite n_in × n_in
-  /// (default 25·I). Use `set_init_D_spherical`, `set_init_D_diagonal` or assign a matrix.
   Eigen::MatrixXd init_D;
-  /// Initial learning rates α of the metric parameters, n_in × n_in with positive entries
-  /// (default 50 everywhere). Only entries that are parameters of M (diagonal, or upper triangle) are used.
   Eigen::MatrixXd init_alpha;
-
-  /// Activation threshold for creating a receptive field: a sample whose largest activation is
-  /// ≤ w_gen becomes the centre of a new field (default 0.1).
   double w_gen = 0.1;
-  /// Pruning threshold: when two fields are both activated above w_prune, one of them is removed
-  /// (default 1.0, i.e. never).
   double w_prune = 1.0;
-
-  /// Initial forgetting factor λ of a new field or projection (default 0.999).
   double init_lambda = 0.999;
-  /// Asymptotic forgetting factor (default 0.99999).
   double final_lambda = 0.99999;
-  /// Annealing rate: after every update of a field λ ← τ λ + (1 − τ) final_lambda (default 0.9999).
   double tau_lambda = 0.9999;
-
-  /// Initial value of the sufficient statistic Σ w s² of a new projection, which regularises the
-  /// first regression steps (default 1e−10).
   double init_S2 = 1e-10;
-  /// A projection direction is added when the leave-one-out error with r projections falls below
-  /// add_threshold × the error with r − 1 (default 0.5).
   double add_threshold = 0.5;
-
-  /// What an output predicts where no *trustworthy* field (more than 2·n_in updates) is active.
-  /// false (the reference library): 0. true (an mcnn extension): the activation-weighted mean of the
-  /// offsets β0 (local output means) of the active untrustworthy fields, so a young model predicts
-  /// the local mean instead of 0; 0 only where no field is active at all. Default false.
   bool untrusted_offsets = false;
-
-  /// Receptive fields preallocated per output. Updates allocate nothing while every output has at
-  /// most this many fields; beyond it the store grows (a heap allocation, reported by the model).
   int capacity = 64;
+
+  static int inputs(const LwprParameters& p) { return p.n_in; }
+  static int outputs(const LwprParameters& p) { return p.n_out; }
+
+  /// The field table (docs/model.md §1 for the maths). Its order is the order of the binary format.
+  static constexpr auto fields() {
+    using P = LwprParameters;
+    using io::field;
+    using io::sized_field;
+    constexpr io::Bounds dims{1.0, 100000.0};
+    constexpr io::Bounds unit_open{0.0, 1.0, true, true};
+    constexpr io::Bounds unit_lo_open{0.0, 1.0, true, false};
+    constexpr io::Bounds unit_closed{0.0, 1.0};
+    return std::make_tuple(
+        field("n_in", &P::n_in, "number of input dimensions", "", dims),
+        field("n_out", &P::n_out, "number of output dimensions; each output has its own set of receptive fields", "",
+              dims),
+        field("kernel", &P::kernel, "weighting kernel of a receptive field"),
+        field("diag_only", &P::diag_only,
+              "learn only the diagonal of the distance metric D; off: a full metric D = MᵀM, M upper triangular"),
+        field("update_D", &P::update_D, "learn the distance metric by gradient descent on the leave-one-out cost"),
+        field("meta", &P::meta, "second-order (IDBD) adaptation of the metric learning rates"),
+        field("meta_rate", &P::meta_rate, "learning rate θ of the meta (IDBD) update of log α", "", io::non_negative),
+        field("penalty", &P::penalty, "weight γ of the penalty (γ / n_in) Σ D_ij² that keeps metrics from shrinking", "",
+              io::non_negative),
+        field("w_gen", &P::w_gen, "a sample whose largest activation is <= w_gen becomes the centre of a new field", "",
+              unit_open),
+        field("w_prune", &P::w_prune, "when two fields are both activated above w_prune, one is removed (1: never)", "",
+              io::positive),
+        field("init_lambda", &P::init_lambda, "initial forgetting factor λ of a new field or projection", "",
+              unit_lo_open),
+        field("final_lambda", &P::final_lambda, "asymptotic forgetting factor", "", unit_lo_open),
+        field("tau_lambda", &P::tau_lambda, "annealing rate: λ ← τ λ + (1 − τ) final_lambda after every update", "",
+              unit_closed),
+        field("init_S2", &P::init_S2, "initial Σ w s² of a new projection (regularises the first regression steps)",
+              "", io::positive),
+        field("add_threshold", &P::add_threshold,
+              "a projection is added when the leave-one-out error with r projections falls below add_threshold × "
+              "the error with r − 1",
+              "", io::positive),
+        field("untrusted_offsets", &P::untrusted_offsets,
+              "mcnn extension: where no trustworthy field is active, predict the activation-weighted mean of the "
+              "offsets β0 of the active untrustworthy fields instead of 0 (false: the reference library)"),
+        field("capacity", &P::capacity,
+              "receptive fields preallocated per output: updates allocate nothing within it, beyond it the store "
+              "grows (reported)",
+              "fields", io::at_least_one),
+        sized_field("norm_in", &P::norm_in, &P::inputs,
+                    "input scaling: the model works on x_j / norm_in[j]; set it to the input's spread", "",
+                    io::positive),
+        sized_field("norm_out", &P::norm_out, &P::outputs, "output scaling: the model learns y_i / norm_out[i]", "",
+                    io::positive),
+        sized_field("init_D", &P::init_D, &P::inputs,
+                    "initial distance metric of a new field, symmetric positive definite n_in × n_in (a number d "
+                    "means d·I, a list the diagonal)",
+                    "", io::any_finite, io::ScalarMeans::identity),
+        sized_field("init_alpha", &P::init_alpha, &P::inputs,
+                    "initial learning rates α of the metric parameters, n_in × n_in (a number means every entry)", "",
+                    io::positive));
+  }
 
   /// Defaults for a model with n_in inputs and n_out outputs.
   static LwprParameters defaults(int n_in, int n_out);
@@ -116,3 +136,9 @@ std::string to_string(Kernel k);
 Kernel kernel_from_string(const std::string& name);
 
 }  // namespace mcnn::learning
+
+template <>
+struct mcnn::io::EnumNames<mcnn::learning::Kernel> {
+  static constexpr std::array<std::pair<std::string_view, learning::Kernel>, 2> values{
+      {{"gaussian", learning::Kernel::gaussian}, {"bisquare", learning::Kernel::bisquare}}};
+};

@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Granular layers by name. A circuit or experiment file selects one with `granular: {type: NAME, ...}`
+/// (shorthands: `granular: lwpr`, `granular: external`); the keys besides `type` are the layer's
+/// settings, handed to its factory as canonical JSON. "lwpr" is built in (its settings are the LWPR
+/// keys, stored typed in CircuitParameters::lwpr); users register their own at start-up.
+
+#include "mcnn/cerebellum/circuit_parameters.hpp"
+#include "mcnn/cerebellum/granular_layer.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mcnn::cerebellum {
+
+/// Builds a layer for a circuit: D = params.inputs inputs, N = params.joints outputs, settings in
+/// params.granular_settings (a JSON object). Throws std::invalid_argument naming a bad setting.
+using GranularLayerFactory = std::function<std::unique_ptr<GranularLayer>(const CircuitParameters& params)>;
+
+/// Registers `factory` under `name` (set-up time; thread-safe). Throws std::invalid_argument if the
+/// name is taken or is "external".
+void register_granular_layer(const std::string& name, const std::string& doc, GranularLayerFactory factory);
+
+/// Whether `name` is registered.
+bool granular_layer_registered(const std::string& name);
+
+/// The registered names, sorted ("lwpr" and the users').
+std::vector<std::string> granular_layer_names();
+
+/// The layer `params.granular` names, built by its factory; nullptr for "external". Throws
+/// std::invalid_argument for an unknown name (listing the known ones) or bad settings.
+std::unique_ptr<GranularLayer> make_granular_layer(const CircuitParameters& params);
+
+}  // namespace mcnn::cerebellum
