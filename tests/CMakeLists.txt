@@ -15,6 +15,7 @@ add_executable(mcnn_unit_tests
   cerebellum/plasticity_rules_test.cpp
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp
+  cerebellum/user_granular_layer_test.cpp
   control/pid_test.cpp
   control/planner_test.cpp
   control/cerebellar_controller_test.cpp
@@ -25,7 +26,7 @@ add_executable(mcnn_unit_tests
   plants/icub_model_test.cpp
   experiments/experiment_test.cpp
 )
-target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mujoco::mujoco mcnn_warnings)
 target_compile_definitions(mcnn_unit_tests PRIVATE MCNN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            MCNN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -33,7 +34,7 @@ gtest_discover_tests(mcnn_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 
 # Allocation tests (LWPR update/predict, circuit tick): their own program, because it replaces the global operator new to count allocations.
 add_executable(mcnn_allocation_tests learning/lwpr_allocation_test.cpp)
-target_include_directories(mcnn_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(mcnn_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(mcnn_allocation_tests PRIVATE mcnn::mcnn GTest::gtest_main mcnn_warnings)
 target_compile_definitions(mcnn_allocation_tests PRIVATE MCNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mcnn_allocation_tests DISCOVERY_TIMEOUT 60)

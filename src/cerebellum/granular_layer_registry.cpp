@@ -3,7 +3,10 @@
 #include "mcnn/cerebellum/lwpr_granular_layer.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -80,6 +83,39 @@ std::unique_ptr<GranularLayer> make_granular_layer(const CircuitParameters& para
   if (!layer)
     throw std::invalid_argument(fmt::format("granular layer '{}': its factory returned nothing", params.granular));
   return layer;
+}
+
+namespace {
+nlohmann::json settings_of(const CircuitParameters& params) {
+  try {
+    nlohmann::json j = nlohmann::json::parse(params.granular_settings);
+    if (j.is_object()) return j;
+  } catch (const nlohmann::json::exception&) {
+  }
+  throw std::invalid_argument(fmt::format("granular layer '{}': settings must be a JSON object (got {})",
+                                          params.granular, params.granular_settings));
+}
+}  // namespace
+
+void check_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed) {
+  const nlohmann::json settings = settings_of(params);
+  for (const auto& [key, value] : settings.items()) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw std::invalid_argument(fmt::format("granular layer '{}': unknown setting '{}' (expected {})",
+                                              params.granular, key, fmt::join(allowed, ", ")));
+    }
+  }
+}
+
+double granular_setting(const CircuitParameters& params, const std::string& key, double fallback) {
+  const nlohmann::json j = settings_of(params);
+  if (!j.contains(key)) return fallback;
+  const nlohmann::json& v = j[key];
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw std::invalid_argument(fmt::format("granular layer '{}': setting '{}' must be a finite number (got {})",
+                                            params.granular, key, v.dump()));
+  }
+  return v.get<double>();
 }
 
 }  // namespace mcnn::cerebellum

@@ -1,5 +1,7 @@
 // Real-time contract: update and the predict calls allocate nothing while every output stays within
 // its preallocated capacity. This program replaces the global operator new to count allocations.
+#include "cpp/rls_granular_layer.hpp"
+
 #include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/control/presets.hpp"
 #include "mcnn/experiments/experiment_config.hpp"
@@ -114,6 +116,29 @@ TEST(CircuitRealTime, TickAllocatesNothingAfterWarmUp) {
   EXPECT_TRUE(all_ok);
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(circuit.state().units.minCoeff(), 1);
+}
+
+TEST(CircuitRealTime, TickWithARegisteredUserGranularLayerAllocatesNothing) {
+  example::RlsGranularLayer::register_once();
+  cerebellum::CircuitParameters p = cerebellum::CircuitParameters::make(3, 2, 6);
+  p.granular = "rls";
+  p.granular_settings = R"({"forgetting": 0.995})";
+  cerebellum::Circuit circuit(p);
+  Eigen::VectorXd mf(6), teach(3), y(3);
+  Eigen::MatrixXd e(3, 2);
+  g_allocations = 0;
+  g_counting = true;
+  bool all_ok = true;
+  for (int t = 0; t < 5000; ++t) {
+    for (int i = 0; i < 6; ++i) mf[i] = std::sin(0.01 * t + i);
+    teach = mf.head(3) - 0.5 * mf.tail(3);
+    e.setConstant(0.1 * std::sin(0.05 * t));
+    all_ok &= circuit.tick(mf, teach, e, y) == cerebellum::CircuitStatus::ok;
+  }
+  g_counting = false;
+  EXPECT_TRUE(all_ok);
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(circuit.state().units[0], 7);
 }
 
 TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {

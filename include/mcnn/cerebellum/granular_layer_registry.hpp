@@ -33,4 +33,12 @@ std::vector<std::string> granular_layer_names();
 /// std::invalid_argument for an unknown name (listing the known ones) or bad settings.
 std::unique_ptr<GranularLayer> make_granular_layer(const CircuitParameters& params);
 
+/// For factories: throws std::invalid_argument unless every key of params.granular_settings is in
+/// `allowed` ("granular layer 'rls': unknown setting 'x' (expected forgetting, delta)").
+void check_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed);
+
+/// For factories: the number `key` of params.granular_settings, or `fallback` when it is absent.
+/// Throws std::invalid_argument when it is not a finite number.
+double granular_setting(const CircuitParameters& params, const std::string& key, double fallback);
+
 }  // namespace mcnn::cerebellum
