@@ -59,6 +59,7 @@ add_library(mcnn
   src/io/csv_table.cpp
   src/control/planner.cpp
   src/control/pid.cpp
+  src/control/architecture.cpp
   src/control/cerebellar_controller.cpp
   src/control/presets.cpp
   src/plants/rigid_body_plant.cpp

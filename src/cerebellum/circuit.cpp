@@ -57,6 +57,13 @@ Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer)
   x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
 }
 
+void Circuit::reset() {
+  state_.resize(params_.joints, params_.channels);
+  if (layer_) layer_->reset();
+  x_pf_external_.setZero();
+  learning_enabled_ = true;
+}
+
 Circuit::Circuit(const Circuit& other)
     : params_(other.params_),
       state_(other.state_),

@@ -146,12 +146,7 @@ std::string Circuit::state_bytes() const {
   describe_state(body, s, N, C);
   std::string granular = layer_ ? layer_->save_bytes() : std::string();
   body.scalar("granular", granular);
-  std::string file(kMagic, sizeof(kMagic));
-  io::detail::put_le<std::int32_t>(file, kVersion);
-  io::detail::put_le<std::int64_t>(file, static_cast<std::int64_t>(body.out.size()));
-  file += body.out;
-  io::detail::put_le<std::uint64_t>(file, io::detail::fnv1a(body.out.data(), body.out.size()));
-  return file;
+  return io::detail::seal(kMagic, kVersion, body.out);
 }
 
 void Circuit::load_state_bytes(const std::string& bytes, const std::string& path) {
@@ -159,24 +154,8 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     throw std::runtime_error(fmt::format("cannot load circuit state '{}': {}", path, why));
   };
   try {
-    if (bytes.size() < sizeof(kMagic) + 12 + 8 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
-      fail("not an mcnn circuit state file");
-    }
-    io::detail::BinaryReader header(bytes.data() + sizeof(kMagic), 12);
-    int version = 0;
-    header.scalar("version", version);
-    if (version != kVersion)
-      fail(fmt::format("format version {} is not supported (this build reads version {})", version, kVersion));
-    std::int64_t payload = 0;
-    header.scalar("payload size", payload);
-    const std::size_t start = sizeof(kMagic) + 12;
-    if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8)
-      fail("truncated or extended file");
-    std::uint64_t checksum;
-    std::memcpy(&checksum, bytes.data() + start + payload, 8);
-    if (checksum != io::detail::fnv1a(bytes.data() + start, static_cast<std::size_t>(payload)))
-      fail("checksum mismatch: the file is corrupt");
-    io::detail::BinaryReader body(bytes.data() + start, static_cast<std::size_t>(payload));
+    const std::string payload = io::detail::unseal(bytes, kMagic, kVersion, "circuit state");
+    io::detail::BinaryReader body(payload.data(), payload.size());
     std::string config;
     body.scalar("config", config);
     const std::string mine = circuit_parameters_json(params_);
@@ -188,7 +167,7 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     describe_state(body, s, N, C);
     std::string granular;
     body.scalar("granular", granular);
-    if (body.position() != static_cast<std::size_t>(payload)) fail("trailing bytes");
+    if (body.position() != payload.size()) fail("trailing bytes");
     std::unique_ptr<GranularLayer> layer = layer_ ? layer_->clone() : nullptr;
     if (layer) layer->load_bytes(granular, path);
     state_ = std::move(s);

@@ -15,7 +15,6 @@ constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'N', 'E', 'T', '1'};
 }
 
 Network::Network(const std::vector<CircuitParameters>& circuits) {
-  if (circuits.empty()) throw std::invalid_argument("network: needs at least one circuit");
   circuits_.reserve(circuits.size());
   for (std::size_t m = 0; m < circuits.size(); ++m) {
     try {
@@ -26,7 +25,11 @@ Network::Network(const std::vector<CircuitParameters>& circuits) {
   }
 }
 
-void Network::save(const std::string& path) const {
+void Network::save(const std::string& path) const { io::write_file_atomically(path, state_bytes()); }
+
+void Network::load_state(const std::string& path) { load_state_bytes(io::read_file(path), path); }
+
+std::string Network::state_bytes() const {
   std::string file(kMagic, sizeof(kMagic));
   io::detail::put_le<std::int32_t>(file, size());
   for (const Circuit& c : circuits_) {
@@ -34,13 +37,12 @@ void Network::save(const std::string& path) const {
     io::detail::put_le<std::int64_t>(file, static_cast<std::int64_t>(bytes.size()));
     file += bytes;
   }
-  io::write_file_atomically(path, file);
+  return file;
 }
 
-void Network::load_state(const std::string& path) {
-  const std::string bytes = io::read_file(path);
+void Network::load_state_bytes(const std::string& bytes, const std::string& where) {
   const auto fail = [&](const std::string& why) {
-    throw std::runtime_error(fmt::format("cannot load network state '{}': {}", path, why));
+    throw std::runtime_error(fmt::format("cannot load network state '{}': {}", where, why));
   };
   if (bytes.size() < sizeof(kMagic) + 4 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     fail("not an mcnn network file");
@@ -58,7 +60,7 @@ void Network::load_state(const std::string& path) {
       pos += 8;
       if (n < 0 || pos + static_cast<std::size_t>(n) > bytes.size()) fail(fmt::format("circuit {}: truncated", m + 1));
       loaded[static_cast<std::size_t>(m)].load_state_bytes(bytes.substr(pos, static_cast<std::size_t>(n)),
-                                                           fmt::format("{} (circuit {})", path, m + 1));
+                                                           fmt::format("{} (circuit {})", where, m + 1));
       pos += static_cast<std::size_t>(n);
     }
     if (pos != bytes.size()) fail("trailing bytes");
@@ -66,6 +68,10 @@ void Network::load_state(const std::string& path) {
   } catch (const io::detail::FormatError& e) {
     fail(e.what());
   }
+}
+
+void Network::reset() {
+  for (Circuit& c : circuits_) c.reset();
 }
 
 }  // namespace mcnn::cerebellum

@@ -1,35 +1,19 @@
 #include "mcnn/control/cerebellar_controller.hpp"
 
+#include "io/binary_archive.hpp"
+#include "mcnn/cerebellum/circuit_serialization.hpp"
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstring>
+#include <vector>
 #include <cmath>
 #include <stdexcept>
 
 namespace mcnn::control {
-
-std::string to_string(Architecture a) {
-  switch (a) {
-    case Architecture::feedback_only:
-      return "I";
-    case Architecture::inverse:
-      return "II";
-    case Architecture::forward:
-      return "III";
-    case Architecture::tandem:
-      return "IV";
-  }
-  return "?";
-}
-
-Architecture architecture_from_string(const std::string& s) {
-  if (s == "I" || s == "feedback_only") return Architecture::feedback_only;
-  if (s == "II" || s == "inverse") return Architecture::inverse;
-  if (s == "III" || s == "forward") return Architecture::forward;
-  if (s == "IV" || s == "tandem") return Architecture::tandem;
-  throw std::invalid_argument(
-      "architecture must be I, II, III or IV (or feedback_only, inverse, forward, tandem), got '" + s + "'");
-}
 
 const char* describe(ControllerStatus s) noexcept {
   switch (s) {
@@ -41,6 +25,8 @@ const char* describe(ControllerStatus s) noexcept {
       return "q, qdot or tau has the wrong number of entries";
     case ControllerStatus::non_finite_measurement:
       return "time or measurement contains NaN or Inf";
+    case ControllerStatus::bad_period:
+      return "the control period is not finite and > 0";
     case ControllerStatus::circuit_rejected:
       return "a cerebellar circuit rejected its tick";
   }
@@ -58,8 +44,11 @@ void ControllerParameters::validate() const {
     }
     c.validate();
   };
-  if (uses_inverse(architecture)) check_circuit(inverse_circuit, "inverse");
-  if (uses_forward(architecture)) check_circuit(forward_circuit, "forward");
+  const ArchitectureWiring& w = wiring(architecture);
+  for (int i = 0; i < w.circuits; ++i) {
+    const CircuitRole role = w.circuit[static_cast<std::size_t>(i)].role;
+    check_circuit(role == CircuitRole::forward ? forward_circuit : inverse_circuit, to_string(role));
+  }
   if (std::isnan(learn_start) || std::isnan(learn_stop) || std::isnan(correct_start)) {
     throw std::invalid_argument("controller: learn_start, learn_stop and correct_start must not be NaN");
   }
@@ -68,18 +57,40 @@ void ControllerParameters::validate() const {
   }
 }
 
+namespace {
+
+/// The configurations of the architecture's circuits, in tick order.
+std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameters& p) {
+  p.validate();
+  std::vector<cerebellum::CircuitParameters> out;
+  const ArchitectureWiring& w = wiring(p.architecture);
+  for (int i = 0; i < w.circuits; ++i) {
+    out.push_back(w.circuit[static_cast<std::size_t>(i)].role == CircuitRole::forward ? p.forward_circuit
+                                                                                      : p.inverse_circuit);
+  }
+  return out;
+}
+
+constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
+constexpr std::int32_t kVersion = 1;
+
+}  // namespace
+
 CerebellarController::CerebellarController(ControllerParameters params, std::shared_ptr<const Planner> planner)
-    : params_(std::move(params)), planner_(std::move(planner)), pid_((params_.validate(), params_.pid)) {
+    : params_(std::move(params)),
+      planner_(std::move(planner)),
+      wiring_(&wiring(params_.architecture)),
+      pid_((params_.validate(), params_.pid)),
+      network_(circuits_of(params_)) {
   const int N = params_.joints();
   if (!planner_ || planner_->joints() != N) {
     throw std::invalid_argument(fmt::format("controller: the planner must have {} joints", N));
   }
-  if (uses_inverse(params_.architecture)) inverse_.emplace(params_.inverse_circuit);
-  if (uses_forward(params_.architecture)) forward_.emplace(params_.forward_circuit);
   for (Eigen::VectorXd* v : {&signals_.q_r, &signals_.qdot_r, &signals_.epsilon, &signals_.e_fb, &signals_.e_tot,
                              &signals_.tau_fb, &signals_.dtau_c, &signals_.dqdot_c, &signals_.tau_tot}) {
     *v = Eigen::VectorXd::Zero(N);
   }
+  qdot_ = Eigen::VectorXd::Zero(N);
   mf_ = Eigen::VectorXd::Zero(2 * N);
   teach_ = Eigen::VectorXd::Zero(N);
   out_ = Eigen::VectorXd::Zero(N);
@@ -88,59 +99,180 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   errors_ = Eigen::MatrixXd::Zero(N, 2);
 }
 
-ControllerStatus CerebellarController::update(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
+  for (int i = 0; i < wiring_->circuits; ++i) {
+    if (std::strcmp(to_string(wiring_->circuit[static_cast<std::size_t>(i)].role), name) == 0)
+      return &network_.circuit(i);
+  }
+  return nullptr;
+}
+
+const Eigen::VectorXd& CerebellarController::value(LoopSignal s) const noexcept {
+  switch (s) {
+    case LoopSignal::qdot_r:
+      return signals_.qdot_r;
+    case LoopSignal::qdot:
+      return qdot_;
+    case LoopSignal::tau_prev:
+      return tau_prev_;
+    case LoopSignal::epsilon:
+      return signals_.epsilon;
+    case LoopSignal::e_fb:
+      return signals_.e_fb;
+    case LoopSignal::e_tot:
+      return signals_.e_tot;
+    case LoopSignal::dtau_c:
+      return signals_.dtau_c;
+    case LoopSignal::dqdot_c:
+      break;
+  }
+  return signals_.dqdot_c;
+}
+
+ControllerStatus CerebellarController::update(double t, double period, const Eigen::Ref<const Eigen::VectorXd>& q,
                                               const Eigen::Ref<const Eigen::VectorXd>& qdot,
                                               Eigen::Ref<Eigen::VectorXd> tau) noexcept {
   const int N = params_.joints();
   if (q.size() != N || qdot.size() != N || tau.size() != N) return ControllerStatus::wrong_size;
   if (!std::isfinite(t) || !q.allFinite() || !qdot.allFinite()) return ControllerStatus::non_finite_measurement;
+  if (!(period > 0.0) || !std::isfinite(period)) return ControllerStatus::bad_period;
   ControllerSignals& s = signals_;
   planner_->sample(t, s.q_r, s.qdot_r);
+  qdot_ = qdot;
   s.epsilon = s.q_r - q;
   s.e_fb = s.qdot_r - qdot;
   s.learning = t >= params_.learn_start && t < params_.learn_stop;
   s.correcting = t >= params_.correct_start;
+  s.dqdot_c.setZero();
+  s.dtau_c.setZero();
+  s.e_tot = s.e_fb + s.dqdot_c;
   ControllerStatus status = ControllerStatus::ok;
-  const auto tick = [&](cerebellum::Circuit& c) {
+  // The circuits in the order of the wiring table (docs/model.md §5).
+  for (int i = 0; i < wiring_->circuits; ++i) {
+    const CircuitWiring& w = wiring_->circuit[static_cast<std::size_t>(i)];
+    mf_.head(N) = value(w.mossy[0]);
+    mf_.tail(N) = value(w.mossy[1]);
+    teach_ = value(w.teach);
+    errors_.col(0) = value(w.errors[0]);
+    errors_.col(1) = value(w.errors[1]);
+    cerebellum::Circuit& c = network_.circuit(i);
     c.set_learning(s.learning);
     const cerebellum::CircuitStatus cs = c.tick(mf_, teach_, errors_, out_);
+    if (!cerebellum::succeeded(cs)) {
+      failure_ = {to_string(w.role), cs};
+      return ControllerStatus::circuit_rejected;
+    }
     if (cs == cerebellum::CircuitStatus::granular_capacity_grown) status = ControllerStatus::granular_capacity_grown;
-    return cerebellum::succeeded(cs);
-  };
-
-  // Forward model first (III, IV).
-  s.dqdot_c.setZero();
-  if (forward_) {
-    mf_.head(N) = s.qdot_r;
-    mf_.tail(N) = tau_prev_;
-    teach_ = qdot;
-    errors_.col(0) = s.epsilon;
-    errors_.col(1) = s.e_fb;
-    if (!tick(*forward_)) return ControllerStatus::circuit_rejected;
-    if (s.correcting) s.dqdot_c = out_;
+    if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
+    if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c;
   }
-  s.e_tot = s.e_fb + s.dqdot_c;
-
-  // Inverse model (II, IV).
-  s.dtau_c.setZero();
-  if (inverse_) {
-    mf_.head(N) = s.qdot_r;
-    mf_.tail(N) = qdot;
-    teach_ = tau_prev_;
-    errors_.col(0) = s.epsilon;
-    errors_.col(1) = forward_ ? s.e_tot : s.e_fb;
-    if (!tick(*inverse_)) return ControllerStatus::circuit_rejected;
-    if (s.correcting) s.dtau_c = out_;
-  }
-
-  e_pid_ = forward_ ? s.e_tot : s.e_fb;
-  pid_.step(e_pid_, s.tau_fb);
+  e_pid_ = value(wiring_->pid_error);
+  pid_.step(e_pid_, period, s.tau_fb);
   s.tau_tot = s.tau_fb + s.dtau_c;
   if (params_.torque_limit.size() != 0)
     s.tau_tot = s.tau_tot.cwiseMax(-params_.torque_limit).cwiseMin(params_.torque_limit);
   tau_prev_ = s.tau_tot;
   tau = s.tau_tot;
   return status;
+}
+
+void CerebellarController::reset() {
+  pid_.reset();
+  network_.reset();
+  for (Eigen::VectorXd* v :
+       {&signals_.q_r, &signals_.qdot_r, &signals_.epsilon, &signals_.e_fb, &signals_.e_tot, &signals_.tau_fb,
+        &signals_.dtau_c, &signals_.dqdot_c, &signals_.tau_tot, &qdot_, &tau_prev_}) {
+    v->setZero();
+  }
+  signals_.learning = signals_.correcting = false;
+  failure_ = {};
+}
+
+namespace {
+/// The signals in the order of the state file.
+template <class Signals>
+auto signal_vectors(Signals& s) {
+  return std::array{&s.q_r, &s.qdot_r, &s.epsilon, &s.e_fb, &s.e_tot, &s.tau_fb, &s.dtau_c, &s.dqdot_c, &s.tau_tot};
+}
+}  // namespace
+
+std::string CerebellarController::save_state() const {
+  io::detail::BinaryWriter w;
+  std::string config = controller_parameters_json(params_), pid = pid_.save_state(), network = network_.state_bytes();
+  w.scalar("config", config);
+  const int N = params_.joints();
+  Eigen::VectorXd tau_prev = tau_prev_, qdot = qdot_;
+  w.vector("tau_prev", tau_prev, N);
+  w.vector("qdot", qdot, N);
+  ControllerSignals s = signals_;
+  for (Eigen::VectorXd* v : signal_vectors(s)) w.vector("signals", *v, N);
+  w.scalar("learning", s.learning);
+  w.scalar("correcting", s.correcting);
+  w.scalar("pid", pid);
+  w.scalar("network", network);
+  return io::detail::seal(kMagic, kVersion, w.out);
+}
+
+void CerebellarController::restore_state(const std::string& bytes, const std::string& where) {
+  const auto fail = [&](const std::string& why) {
+    throw std::runtime_error(fmt::format("cannot restore controller state '{}': {}", where, why));
+  };
+  try {
+    const std::string payload = io::detail::unseal(bytes, kMagic, kVersion, "controller state");
+    io::detail::BinaryReader r(payload.data(), payload.size());
+    std::string config, pid, network;
+    r.scalar("config", config);
+    const std::string mine = controller_parameters_json(params_);
+    if (config != mine) {
+      fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
+    }
+    const int N = params_.joints();
+    Eigen::VectorXd tau_prev, qdot;
+    r.vector("tau_prev", tau_prev, N);
+    r.vector("qdot", qdot, N);
+    ControllerSignals s = signals_;
+    for (Eigen::VectorXd* v : signal_vectors(s)) r.vector("signals", *v, N);
+    r.scalar("learning", s.learning);
+    r.scalar("correcting", s.correcting);
+    r.scalar("pid", pid);
+    r.scalar("network", network);
+    if (r.position() != payload.size()) fail("trailing bytes");
+    // Restore into copies, then commit.
+    Pid pid_copy = pid_;
+    pid_copy.restore_state(pid, where);
+    cerebellum::Network network_copy = network_;
+    network_copy.load_state_bytes(network, where);
+    pid_ = std::move(pid_copy);
+    network_ = std::move(network_copy);
+    tau_prev_ = tau_prev;
+    qdot_ = qdot;
+    signals_ = std::move(s);
+    failure_ = {};
+  } catch (const io::detail::FormatError& e) {
+    fail(e.what());
+  }
+}
+
+std::string controller_parameters_json(const ControllerParameters& p) {
+  const auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  nlohmann::json j;
+  j["architecture"] = to_string(p.architecture);
+  j["pid"] = {{"kp", vec(p.pid.kp)},    {"ki", vec(p.pid.ki)}, {"kd", vec(p.pid.kd)},
+              {"window", p.pid.window}, {"dt", p.pid.dt},      {"limit", vec(p.pid.limit)}};
+  const auto time = [](double t) {
+    return std::isfinite(t) ? nlohmann::json(t) : nlohmann::json(t > 0 ? "inf" : "-inf");
+  };
+  j["learn_start"] = time(p.learn_start);
+  j["learn_stop"] = time(p.learn_stop);
+  j["correct_start"] = time(p.correct_start);
+  j["torque_limit"] = vec(p.torque_limit);
+  const ArchitectureWiring& w = wiring(p.architecture);
+  for (int i = 0; i < w.circuits; ++i) {
+    const CircuitRole role = w.circuit[static_cast<std::size_t>(i)].role;
+    j[std::string(to_string(role)) + "_circuit"] = nlohmann::json::parse(
+        cerebellum::circuit_parameters_json(role == CircuitRole::forward ? p.forward_circuit : p.inverse_circuit));
+  }
+  return j.dump();
 }
 
 }  // namespace mcnn::control

@@ -1,5 +1,7 @@
 #include "mcnn/control/pid.hpp"
 
+#include "io/binary_archive.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -48,11 +50,15 @@ void Pid::reset() noexcept {
 }
 
 void Pid::step(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+  step(e, params_.dt, tau);
+}
+
+void Pid::step(const Eigen::Ref<const Eigen::VectorXd>& e, double period, Eigen::Ref<Eigen::VectorXd> tau) noexcept {
   const int W = params_.window;
   head_ = (head_ + 1) % W;
   window_.col(head_) = e;
   filled_ = std::min(filled_ + 1, W);
-  const double dt = params_.dt;
+  const double dt = period;
   for (int n = 0; n < params_.joints(); ++n) {
     // Trapezoids between consecutive samples of the window; the oldest sample pairs with e = 0 while
     // the window is still filling (e(i) = 0 for i < 0).
@@ -68,6 +74,56 @@ void Pid::step(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::Vec
     if (params_.limit.size() != 0) u = std::clamp(u, -params_.limit[n], params_.limit[n]);
     tau[n] = u;
     previous_[n] = e[n];
+  }
+}
+
+namespace {
+constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'P', 'I', 'D', '1'};
+}
+
+std::string Pid::save_state() const {
+  io::detail::BinaryWriter w;
+  int joints = params_.joints(), window = params_.window, head = head_, filled = filled_;
+  Eigen::MatrixXd m = window_;
+  Eigen::VectorXd previous = previous_, integral = integral_;
+  w.scalar("joints", joints);
+  w.scalar("window", window);
+  w.scalar("head", head);
+  w.scalar("filled", filled);
+  w.matrix("window samples", m, joints, window);
+  w.vector("previous", previous, joints);
+  w.vector("integral", integral, joints);
+  return io::detail::seal(kMagic, 1, w.out);
+}
+
+void Pid::restore_state(const std::string& bytes, const std::string& where) {
+  try {
+    const std::string payload = io::detail::unseal(bytes, kMagic, 1, "PID state");
+    io::detail::BinaryReader r(payload.data(), payload.size());
+    int joints = 0, window = 0, head = 0, filled = 0;
+    r.scalar("joints", joints);
+    r.scalar("window", window);
+    if (joints != params_.joints() || window != params_.window) {
+      throw io::detail::FormatError(fmt::format("it is for {} joints and a window of {} (this PID: {} and {})", joints,
+                                                window, params_.joints(), params_.window));
+    }
+    r.scalar("head", head);
+    r.scalar("filled", filled);
+    if (head < 0 || head >= window || filled < 0 || filled > window)
+      throw io::detail::FormatError("bad window indices");
+    Eigen::MatrixXd m;
+    Eigen::VectorXd previous, integral;
+    r.matrix("window samples", m, joints, window);
+    r.vector("previous", previous, joints);
+    r.vector("integral", integral, joints);
+    if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
+    window_ = m;
+    previous_ = previous;
+    integral_ = integral;
+    head_ = head;
+    filled_ = filled;
+  } catch (const io::detail::FormatError& e) {
+    throw std::runtime_error(fmt::format("cannot restore PID state '{}': {}", where, e.what()));
   }
 }
 

@@ -128,7 +128,10 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     const control::ControllerStatus s = controller.update(t, sensors.q(), sensors.qdot(), tau);
     if (!control::succeeded(s)) {
       r.diverged = true;
-      r.message = fmt::format("stopped at t = {:.2f} s: {}", t, control::describe(s));
+      r.message = s == control::ControllerStatus::circuit_rejected
+                      ? fmt::format("stopped at t = {:.2f} s: the {} circuit rejected its tick: {}", t,
+                                    controller.failure().circuit, cerebellum::describe(controller.failure().status))
+                      : fmt::format("stopped at t = {:.2f} s: {}", t, control::describe(s));
       break;
     }
     const int p = std::min(periods - 1, static_cast<int>(std::floor(t / x.period + 1e-9)));

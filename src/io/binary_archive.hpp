@@ -124,5 +124,38 @@ class BinaryReader {
   std::size_t pos_ = 0;
   const char* where_ = "";
 };
+/// A versioned, checksummed container: magic (8 bytes) | int32 version | int64 payload size |
+/// payload | uint64 FNV-1a of the payload. Used by every binary file of mcnn.
+inline std::string seal(const char (&magic)[8], std::int32_t version, const std::string& payload) {
+  std::string file(magic, 8);
+  put_le<std::int32_t>(file, version);
+  put_le<std::int64_t>(file, static_cast<std::int64_t>(payload.size()));
+  file += payload;
+  put_le<std::uint64_t>(file, fnv1a(payload.data(), payload.size()));
+  return file;
+}
+
+/// The payload of a container written by `seal`; FormatError naming `what` ("circuit state") when the
+/// magic, the version, the size or the checksum does not match.
+inline std::string unseal(const std::string& bytes, const char (&magic)[8], std::int32_t version, const char* what) {
+  if (bytes.size() < 8 + 12 + 8 || std::memcmp(bytes.data(), magic, 8) != 0)
+    throw FormatError(fmt::format("not an mcnn {} file", what));
+  BinaryReader header(bytes.data() + 8, 12);
+  int v = 0;
+  header.scalar("version", v);
+  if (v != version)
+    throw FormatError(fmt::format("format version {} is not supported (this build reads version {})", v, version));
+  std::int64_t payload = 0;
+  header.scalar("payload size", payload);
+  const std::size_t start = 8 + 12;
+  if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8)
+    throw FormatError("truncated or extended file");
+  BinaryReader trailer(bytes.data() + start + payload, 8);
+  std::int64_t checksum = 0;
+  trailer.scalar("checksum", checksum);
+  if (static_cast<std::uint64_t>(checksum) != fnv1a(bytes.data() + start, static_cast<std::size_t>(payload)))
+    throw FormatError("checksum mismatch: the file is corrupt");
+  return bytes.substr(start, static_cast<std::size_t>(payload));
+}
 
 }  // namespace mcnn::io::detail

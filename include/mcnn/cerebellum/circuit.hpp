@@ -74,6 +74,10 @@ class Circuit {
                                    const Eigen::Ref<const Eigen::VectorXd>& x_pf,
                                    Eigen::Ref<Eigen::VectorXd> output) noexcept;
 
+  /// Back to the state after construction: weights and signals zero, the granular layer untrained,
+  /// learning open. Not real-time (the granular layer may reallocate).
+  void reset();
+
   /// Run-time learning gate, ANDed with learn_granular / learn_synapses (a controller opens it at its
   /// learning start time and closes it at its stop time). Open after construction. Real-time safe.
   void set_learning(bool enabled) noexcept { learning_enabled_ = enabled; }

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A Modular Cerebellar-like Neural Network (MCNN): M circuits, one per internal model (SPEC §5;
+/// A Modular Cerebellar-like Neural Network (MCNN): M circuits, one per internal model (docs/model.md §3;
 /// M = 2 in the tandem scheme: a forward and an inverse circuit). The control schemes decide how the
 /// circuits are wired and in which order they tick; the network owns them and saves them together.
 
@@ -14,6 +14,7 @@ namespace mcnn::cerebellum {
 class Network {
  public:
   /// One circuit per entry (each validated; std::invalid_argument names the circuit and the problem).
+  /// No entries is a valid, empty network (the PID-only architecture).
   explicit Network(const std::vector<CircuitParameters>& circuits);
 
   int size() const noexcept { return static_cast<int>(circuits_.size()); }
@@ -25,6 +26,11 @@ class Network {
   /// Restores a file written by `save` into a network of the same configuration (std::runtime_error
   /// naming the file and the circuit otherwise); on error nothing changes.
   void load_state(const std::string& path);
+  /// The bytes `save` writes, and their inverse (`where` names the source in messages).
+  std::string state_bytes() const;
+  void load_state_bytes(const std::string& bytes, const std::string& where);
+  /// Every circuit back to its untrained state (Circuit::reset).
+  void reset();
 
  private:
   std::vector<Circuit> circuits_;

@@ -1,20 +1,23 @@
 #pragma once
 /// @file
 /// The cerebellar controller: a weak PID corrected by inverse and/or forward cerebellar circuits, in
-/// the four architectures of SPEC §7, as a real-time block: configure once, then every control period
-/// `update(t, q, q̇) → τ`. It never does I/O; a user with a real robot calls it from their own loop.
+/// the four architectures of docs/model.md §5, as a real-time lifecycle block: configure once, then
+/// every control period `update(t, period, q, q̇, τ)`; `reset()` starts over; `save_state` /
+/// `restore_state` checkpoint it exactly. It never does I/O; a user with a real robot calls it from
+/// their own loop.
 ///
-/// Per tick, with ε = q_r − q and e_fb = q̇_r − q̇ (SPEC §6):
+/// Per tick, with ε = q_r − q and e_fb = q̇_r − q̇ (docs/model.md §5), the circuits of the
+/// architecture's wiring table (architecture.hpp) tick in order:
 ///  - forward circuit (III, IV): mossy fibres [q̇_r, τ_tot(k−1)], teaching q̇(k), errors [ε, e_fb];
 ///    output Δq̇_c; e_tot = e_fb + Δq̇_c.
 ///  - inverse circuit (II, IV): mossy fibres [q̇_r, q̇], teaching τ_tot(k−1), errors [ε, e] with
 ///    e = e_fb (II) or e_tot (IV); output Δτ_c.
 ///  - τ_fb = PID(e_fb) (I, II) or PID(e_tot) (III, IV); τ_tot = τ_fb + Δτ_c (II, IV) or τ_fb.
-///  In IV the forward circuit is ticked before the inverse one, which then sees e_tot of this tick.
 /// The circuits learn only for learn_start ≤ t < learn_stop, and their outputs are applied only for
 /// t ≥ correct_start (before that Δq̇_c = Δτ_c = 0, while the circuits still tick).
 
-#include "mcnn/cerebellum/circuit.hpp"
+#include "mcnn/cerebellum/network.hpp"
+#include "mcnn/control/architecture.hpp"
 #include "mcnn/control/pid.hpp"
 #include "mcnn/control/planner.hpp"
 
@@ -23,25 +26,9 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace mcnn::control {
-
-/// The control schemes of SPEC §7.
-enum class Architecture {
-  feedback_only,  ///< I:   τ = PID(e_fb)
-  inverse,        ///< II:  τ = PID(e_fb) + Δτ_c
-  forward,        ///< III: τ = PID(e_fb + Δq̇_c)
-  tandem,         ///< IV:  τ = PID(e_fb + Δq̇_c) + Δτ_c, forward circuit first
-};
-
-/// "I", "II", "III", "IV".
-std::string to_string(Architecture a);
-/// Parses "I".."IV" (or feedback_only, inverse, forward, tandem); throws std::invalid_argument.
-Architecture architecture_from_string(const std::string& s);
-constexpr bool uses_inverse(Architecture a) { return a == Architecture::inverse || a == Architecture::tandem; }
-constexpr bool uses_forward(Architecture a) { return a == Architecture::forward || a == Architecture::tandem; }
 
 struct ControllerParameters {
   Architecture architecture = Architecture::tandem;
@@ -75,44 +62,81 @@ struct ControllerSignals {
   bool correcting = false;      ///< corrections were applied in this tick
 };
 
-/// Outcome of an update; on a rejection τ is left unchanged and nothing is updated.
+/// Outcome of an update; on a rejection τ is left unchanged.
 enum class ControllerStatus : std::uint8_t {
   ok,
-  granular_capacity_grown,  ///< done; a circuit's LWPR store grew (heap allocation)
+  granular_capacity_grown,  ///< done; a circuit's granular layer grew its storage (heap allocation)
   wrong_size,               ///< q, q̇ or τ does not have N entries
   non_finite_measurement,   ///< NaN or Inf in t, q or q̇
-  circuit_rejected,         ///< a circuit rejected its tick
+  bad_period,               ///< the period is not finite and > 0
+  circuit_rejected,         ///< a circuit rejected its tick: `failure()` says which and why
 };
 constexpr bool succeeded(ControllerStatus s) noexcept {
   return s == ControllerStatus::ok || s == ControllerStatus::granular_capacity_grown;
 }
 const char* describe(ControllerStatus s) noexcept;
 
+/// Which circuit rejected the last failed update, and its reason.
+struct ControllerFailure {
+  const char* circuit = "";  ///< "forward" or "inverse"; "" when no circuit failed
+  cerebellum::CircuitStatus status = cerebellum::CircuitStatus::ok;
+};
+
 class CerebellarController {
  public:
   /// Validates and allocates everything; the planner gives q_r, q̇_r and must have N joints.
   CerebellarController(ControllerParameters params, std::shared_ptr<const Planner> planner);
 
-  /// One control period at time t with the measured q, q̇: writes τ_tot into `tau`. Real-time safe.
-  [[nodiscard]] ControllerStatus update(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+  /// One control period of length `period` [s] at time t with the measured q, q̇: writes τ_tot into
+  /// `tau`. Real-time safe. The PID integrates and differentiates over `period`.
+  [[nodiscard]] ControllerStatus update(double t, double period, const Eigen::Ref<const Eigen::VectorXd>& q,
                                         const Eigen::Ref<const Eigen::VectorXd>& qdot,
                                         Eigen::Ref<Eigen::VectorXd> tau) noexcept;
+  /// `update` with the configured period pid.dt.
+  [[nodiscard]] ControllerStatus update(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                                        Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+    return update(t, params_.pid.dt, q, qdot, tau);
+  }
+  /// Back to the state after construction: PID history, circuits (weights, granular layers), the
+  /// previous command and the signals. Not real-time (the granular layers may reallocate).
+  void reset();
+
+  /// The complete state (PID window, previous command, signals, every circuit with its granular
+  /// layer) as a versioned, checksummed byte string, and its inverse: after restore_state, updates
+  /// continue bit for bit as the saved controller's would. The configuration must be the same
+  /// (std::runtime_error naming `where` and the difference otherwise); on error nothing changes.
+  std::string save_state() const;
+  void restore_state(const std::string& bytes, const std::string& where);
 
   const ControllerParameters& parameters() const noexcept { return params_; }
   const ControllerSignals& signals() const noexcept { return signals_; }
-  /// The circuits (nullptr when the architecture does not use them).
-  const cerebellum::Circuit* inverse_circuit() const noexcept { return inverse_ ? &*inverse_ : nullptr; }
-  const cerebellum::Circuit* forward_circuit() const noexcept { return forward_ ? &*forward_ : nullptr; }
+  /// Which circuit failed in the last update that returned circuit_rejected.
+  const ControllerFailure& failure() const noexcept { return failure_; }
+  /// The circuits, in tick order (the wiring of the architecture).
+  const cerebellum::Network& network() const noexcept { return network_; }
+  /// The circuits by role (nullptr when the architecture does not use them).
+  const cerebellum::Circuit* inverse_circuit() const noexcept { return circuit_named("inverse"); }
+  const cerebellum::Circuit* forward_circuit() const noexcept { return circuit_named("forward"); }
 
  private:
+  const cerebellum::Circuit* circuit_named(const char* name) const noexcept;
+  const Eigen::VectorXd& value(LoopSignal s) const noexcept;
+
   ControllerParameters params_;
   std::shared_ptr<const Planner> planner_;
+  const ArchitectureWiring* wiring_;
   Pid pid_;
-  std::optional<cerebellum::Circuit> inverse_, forward_;
+  cerebellum::Network network_;
   ControllerSignals signals_;
+  ControllerFailure failure_;
   // preallocated circuit inputs
-  Eigen::VectorXd mf_, teach_, out_, tau_prev_, e_pid_;
+  Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, e_pid_;
   Eigen::MatrixXd errors_;
 };
+
+/// The controller's configuration as canonical JSON (architecture, PID, times, torque limit and the
+/// circuits it uses): the identity a state file is checked against.
+std::string controller_parameters_json(const ControllerParameters& p);
 
 }  // namespace mcnn::control
