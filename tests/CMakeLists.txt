@@ -19,6 +19,7 @@ add_executable(mcnn_unit_tests
   control/pid_test.cpp
   control/planner_test.cpp
   control/cerebellar_controller_test.cpp
+  control/controller_lifecycle_test.cpp
   control/closed_loop_test.cpp
   plants/plants_test.cpp
   plants/sensing_and_disturbance_test.cpp
