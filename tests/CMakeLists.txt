@@ -114,6 +114,15 @@ if(TARGET mcnn_cli)
       set_tests_properties(invariance.recorded_figures PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "invariance check: 1 passed")
     endif()
   endif()
+  # Checkpoints: pause at 50 s writing one state file per repetition, then resume from them.
+  add_test(NAME cli.run_until_save_state
+           COMMAND mcnn_cli run ${PROJECT_SOURCE_DIR}/examples/arm2_IV.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/ck_paused
+                   --reps 2 --until 50 --save-state ${CMAKE_CURRENT_BINARY_DIR}/ck/arm.state --no-report)
+  set_tests_properties(cli.run_until_save_state PROPERTIES PASS_REGULAR_EXPRESSION "paused at t = 50 s: state of repetition i in .*ck/arm.<i>.state")
+  add_test(NAME cli.run_resume
+           COMMAND mcnn_cli run ${PROJECT_SOURCE_DIR}/examples/arm2_IV.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/ck_resumed
+                   --reps 2 --resume ${CMAKE_CURRENT_BINARY_DIR}/ck/arm.state --no-report)
+  set_tests_properties(cli.run_resume PROPERTIES DEPENDS cli.run_until_save_state PASS_REGULAR_EXPRESSION "2 of 2 repetitions completed")
   add_test(NAME cli.run_rejects_bad_plant COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/bad_experiment.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.run_rejects_bad_plant PROPERTIES PASS_REGULAR_EXPRESSION "bad_experiment.yaml:1: key 'plant.type': expected two_link_arm, pendulum, joint_chain or mujoco \\(got robot\\)")
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)

@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -22,6 +24,8 @@ struct RunCommandOptions {
   int reps = 0, jobs = 0;
   long long seed = -1;
   bool no_report = false;
+  double until = std::numeric_limits<double>::infinity();
+  std::string save_state, resume;
 };
 
 int run(const RunCommandOptions& o) {
@@ -30,6 +34,9 @@ int run(const RunCommandOptions& o) {
   ro.repetitions = o.reps;
   ro.jobs = o.jobs;
   if (o.seed >= 0) ro.seed = static_cast<std::uint64_t>(o.seed);
+  ro.until = o.until;
+  ro.save_state = o.save_state;
+  ro.resume = o.resume;
   ro.stop = &InterruptScope::flag();
   ro.progress = progress_printer();
   const experiments::ExperimentResult r = [&] {
@@ -39,13 +46,25 @@ int run(const RunCommandOptions& o) {
   int completed = 0;
   for (const auto& rep : r.repetitions) {
     completed += rep.completed;
-    if (rep.diverged) fmt::print(stderr, "repetition {} (seed {}): {}\n", rep.index, rep.seed, rep.message);
+    if (rep.diverged || rep.failed)
+      fmt::print(stderr, "repetition {} (seed {}): {}\n", rep.index, rep.seed, rep.message);
   }
   fmt::print(
       "{}: {} of {} repetitions completed in {:.2f} s on {} thread(s) ({:.0f}x real time per thread); wrote "
       "{}/summary.json\n",
       x.name, completed, r.repetitions.size(), r.wall_s, r.jobs, r.realtime_factor, o.out);
-  if (r.interrupted) fmt::print("interrupted: the summary and the files of the finished repetitions are complete\n");
+  const bool paused = std::isfinite(o.until) && !InterruptScope::flag().load();
+  if (paused && !o.save_state.empty()) {
+    fmt::print("paused at t = {} s: state of repetition i in {}\n", o.until,
+               experiments::repetition_state_path(o.save_state, 0)
+                   .replace(experiments::repetition_state_path(o.save_state, 0).rfind(".0"), 2, ".<i>"));
+  } else if (r.interrupted) {
+    fmt::print("interrupted: the summary and the files of the finished repetitions are complete\n");
+  }
+  for (const auto& rep : r.repetitions) {
+    if (rep.failed) return 1;
+  }
+  if (paused) return 0;
   if (!o.no_report && completed > 0) {
     if (run_python_script("report.py", {o.out}) == 0) {
       fmt::print("report: {}/report.html\n", o.out);
@@ -68,6 +87,12 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Base seed (default: as in the file)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-report", o->no_report, "Do not write report.html");
+  cmd->add_option("--until", o->until, "Stop every repetition at this time [s] (with --save-state: a checkpoint)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--save-state", o->save_state,
+                  "With --until: write repetition i's complete state to FILE with .<i> before its extension");
+  cmd->add_option("--resume", o->resume,
+                  "Continue every repetition from the state files written with --save-state FILE");
   return [o] { return run(*o); };
 }
 

@@ -170,7 +170,7 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     if (body.position() != payload.size()) fail("trailing bytes");
     std::unique_ptr<GranularLayer> layer = layer_ ? layer_->clone() : nullptr;
     if (layer) layer->load_bytes(granular, path);
-    state_ = std::move(s);
+    state_ = s;  // copy-assignment: the state's arrays keep their addresses (views of them stay valid)
     layer_ = std::move(layer);
   } catch (const io::detail::FormatError& e) {
     fail(e.what());

@@ -51,7 +51,9 @@ void Network::load_state_bytes(const std::string& bytes, const std::string& wher
     int count = 0;
     r.scalar("circuit count", count);
     if (count != size()) fail(fmt::format("it holds {} circuits, this network {}", count, size()));
-    std::vector<Circuit> loaded = circuits_;
+    // Check every circuit on a copy first, then load into the circuits themselves, so that nothing
+    // changes on an error and the circuits' states keep their addresses.
+    std::vector<std::string> pieces;
     std::size_t pos = sizeof(kMagic) + 4;
     for (int m = 0; m < count; ++m) {
       io::detail::BinaryReader len(bytes.data() + pos, bytes.size() - pos);
@@ -59,12 +61,16 @@ void Network::load_state_bytes(const std::string& bytes, const std::string& wher
       len.scalar("circuit size", n);
       pos += 8;
       if (n < 0 || pos + static_cast<std::size_t>(n) > bytes.size()) fail(fmt::format("circuit {}: truncated", m + 1));
-      loaded[static_cast<std::size_t>(m)].load_state_bytes(bytes.substr(pos, static_cast<std::size_t>(n)),
-                                                           fmt::format("{} (circuit {})", where, m + 1));
+      pieces.push_back(bytes.substr(pos, static_cast<std::size_t>(n)));
+      Circuit check = circuits_[static_cast<std::size_t>(m)];
+      check.load_state_bytes(pieces.back(), fmt::format("{} (circuit {})", where, m + 1));
       pos += static_cast<std::size_t>(n);
     }
     if (pos != bytes.size()) fail("trailing bytes");
-    circuits_ = std::move(loaded);
+    for (int m = 0; m < count; ++m) {
+      circuits_[static_cast<std::size_t>(m)].load_state_bytes(pieces[static_cast<std::size_t>(m)],
+                                                              fmt::format("{} (circuit {})", where, m + 1));
+    }
   } catch (const io::detail::FormatError& e) {
     fail(e.what());
   }

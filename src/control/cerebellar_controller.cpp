@@ -237,16 +237,14 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     r.scalar("pid", pid);
     r.scalar("network", network);
     if (r.position() != payload.size()) fail("trailing bytes");
-    // Restore into copies, then commit.
+    // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
     Pid pid_copy = pid_;
     pid_copy.restore_state(pid, where);
-    cerebellum::Network network_copy = network_;
-    network_copy.load_state_bytes(network, where);
-    pid_ = std::move(pid_copy);
-    network_ = std::move(network_copy);
+    network_.load_state_bytes(network, where);  // checks every circuit before it changes any
+    pid_ = pid_copy;
     tau_prev_ = tau_prev;
     qdot_ = qdot;
-    signals_ = std::move(s);
+    signals_ = s;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());

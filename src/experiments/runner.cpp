@@ -1,5 +1,6 @@
 #include "mcnn/experiments/runner.hpp"
 
+#include "io/binary_archive.hpp"
 #include "mcnn/cerebellum/circuit_serialization.hpp"
 #include "mcnn/experiments/statistics.hpp"
 #include "mcnn/io/atomic_file.hpp"
@@ -92,6 +93,84 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
   out += '\n';
 }
 
+constexpr char kRepetitionMagic[8] = {'M', 'C', 'N', 'N', 'R', 'E', 'P', '1'};
+
+/// Identifies the experiment a checkpoint belongs to: its resolved file and the repetition's seed.
+std::uint64_t fingerprint(const ExperimentConfig& x, std::uint64_t seed) {
+  const std::string id = x.resolved_yaml + fmt::format("|seed {}|dt {}|duration {}", seed, x.dt, x.duration);
+  return io::detail::fnv1a(id.data(), id.size());
+}
+
+template <class A>
+void describe_sums(A& a, std::vector<std::vector<double>>& mae, std::vector<int>& counts) {
+  for (auto& joint : mae) a.array("mae sums", joint.data(), static_cast<int>(joint.size()));
+  for (int& c : counts) a.scalar("period count", c);
+}
+
+std::string save_repetition(const ExperimentConfig& x, std::uint64_t seed, int index, long k,
+                            std::vector<std::vector<double>> mae, std::vector<int> counts,
+                            const control::CerebellarController& controller, const plants::Plant& plant,
+                            const plants::SensorModel& sensors, const plants::TorqueDisturbance& disturbance) {
+  io::detail::BinaryWriter w;
+  auto id = static_cast<std::int64_t>(fingerprint(x, seed));
+  std::int64_t tick = k;
+  int rep = index, joints = x.joints, periods = static_cast<int>(counts.size());
+  w.scalar("experiment", id);
+  w.scalar("repetition", rep);
+  w.scalar("joints", joints);
+  w.scalar("periods", periods);
+  w.scalar("tick", tick);
+  describe_sums(w, mae, counts);
+  std::string c = controller.save_state(), p = plant.save_state(), s = sensors.save_state(),
+              d = disturbance.save_state();
+  w.scalar("controller", c);
+  w.scalar("plant", p);
+  w.scalar("sensors", s);
+  w.scalar("disturbance", d);
+  return io::detail::seal(kRepetitionMagic, 1, w.out);
+}
+
+/// Restores a checkpoint written by save_repetition; returns the tick to continue from. Throws
+/// std::runtime_error naming the file when it belongs to another experiment, seed or repetition.
+long restore_repetition(const std::string& bytes, const std::string& path, const ExperimentConfig& x,
+                        std::uint64_t seed, int periods, std::vector<std::vector<double>>& mae,
+                        std::vector<int>& counts, control::CerebellarController& controller, plants::Plant& plant,
+                        plants::SensorModel& sensors, plants::TorqueDisturbance& disturbance) {
+  const auto fail = [&](const std::string& why) {
+    throw std::runtime_error(fmt::format("cannot resume from '{}': {}", path, why));
+  };
+  try {
+    const std::string payload = io::detail::unseal(bytes, kRepetitionMagic, 1, "repetition state");
+    io::detail::BinaryReader r(payload.data(), payload.size());
+    std::int64_t id = 0, tick = 0;
+    int rep = 0, joints = 0, n_periods = 0;
+    r.scalar("experiment", id);
+    r.scalar("repetition", rep);
+    if (static_cast<std::uint64_t>(id) != fingerprint(x, seed))
+      fail("it was saved by another experiment file, seed, dt or duration");
+    r.scalar("joints", joints);
+    r.scalar("periods", n_periods);
+    if (joints != x.joints || n_periods != periods) fail("its joints or MAE periods differ from this experiment's");
+    r.scalar("tick", tick);
+    if (tick < 0 || tick > std::lround(x.duration / x.dt)) fail("its tick is outside the experiment");
+    describe_sums(r, mae, counts);
+    std::string c, p, s, d;
+    r.scalar("controller", c);
+    r.scalar("plant", p);
+    r.scalar("sensors", s);
+    r.scalar("disturbance", d);
+    if (r.position() != payload.size()) fail("trailing bytes");
+    controller.restore_state(c, path);
+    plant.restore_state(p, path);
+    sensors.restore_state(s, path);
+    disturbance.restore_state(d, path);
+    return static_cast<long>(tick);
+  } catch (const io::detail::FormatError& e) {
+    fail(e.what());
+  }
+  return 0;
+}
+
 RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint64_t seed, int periods,
                                 const std::string& out_dir, const RunOptions& o) {
   RepetitionResult r;
@@ -112,12 +191,21 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   std::string csv;
   const std::vector<std::string> signal_names = plant->signal_names();
   Eigen::VectorXd plant_signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(signal_names.size()));
-  const std::vector<CircuitColumns> columns = circuit_columns(controller);
+  // A checkpoint: everything that evolves, and the MAE sums so far.
+  long k_start = 0;
+  if (!o.resume.empty()) {
+    const std::string path = repetition_state_path(o.resume, index);
+    k_start = restore_repetition(io::read_file(path), path, x, seed, periods, r.mae, counts, controller, *plant,
+                                 sensors, disturbance);
+  }
+  const std::vector<CircuitColumns> columns = circuit_columns(controller);  // after a restore: views of the state
   if (write_csv) header(csv, N, columns, signal_names);
   Eigen::VectorXd tau(N), command(N);
   const long ticks = std::lround(x.duration / x.dt);
+  const long k_stop = std::isfinite(o.until) ? std::min(ticks, std::max(k_start, std::lround(o.until / x.dt))) : ticks;
   bool stopped = false;
-  for (long k = 0; k < ticks; ++k) {
+  long k = k_start;
+  for (; k < k_stop; ++k) {
     if (o.stop && o.stop->load(std::memory_order_relaxed)) {
       stopped = true;
       r.message = fmt::format("interrupted at t = {:.2f} s", static_cast<double>(k) * x.dt);
@@ -125,7 +213,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     }
     const double t = static_cast<double>(k) * x.dt;
     sensors.sense(plant->q(), plant->qdot());
-    const control::ControllerStatus s = controller.update(t, sensors.q(), sensors.qdot(), tau);
+    const control::ControllerStatus s = controller.update(t, x.dt, sensors.q(), sensors.qdot(), tau);
     if (!control::succeeded(s)) {
       r.diverged = true;
       r.message = s == control::ControllerStatus::circuit_rejected
@@ -156,6 +244,15 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
       break;
     }
   }
+  const bool paused = !stopped && !r.diverged && k < ticks;
+  if (paused && !o.save_state.empty()) {
+    const std::string path = repetition_state_path(o.save_state, index);
+    io::write_file_atomically(
+        path, save_repetition(x, seed, index, k, r.mae, counts, controller, *plant, sensors, disturbance));
+    r.message = fmt::format("paused at t = {:.2f} s; state saved to {}", static_cast<double>(k) * x.dt, path);
+  } else if (paused) {
+    r.message = fmt::format("paused at t = {:.2f} s", static_cast<double>(k) * x.dt);
+  }
   for (int p = 0; p < periods; ++p) {
     for (int n = 0; n < N; ++n) {
       auto& m = r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)];
@@ -170,7 +267,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   plant->signals(plant_signals);
   for (std::size_t i = 0; i < signal_names.size(); ++i)
     r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
-  r.completed = !stopped && !r.diverged;
+  r.completed = !stopped && !r.diverged && !paused;
   // Interrupted repetitions leave no file; diverged ones keep theirs (up to the divergence) for diagnosis.
   if (write_csv && !stopped) io::write_file_atomically(fmt::format("{}/run_{}.csv", out_dir, index), csv);
   r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
@@ -179,8 +276,19 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
 
 }  // namespace
 
+std::string repetition_state_path(const std::string& base, int repetition) {
+  const std::filesystem::path p(base);
+  const std::string ext = p.extension().string();
+  const std::string stem = ext.empty() ? base : base.substr(0, base.size() - ext.size());
+  return fmt::format("{}.{}{}", stem, repetition, ext);
+}
+
 ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& out_dir, const RunOptions& o) {
   std::filesystem::create_directories(out_dir);
+  if (!o.save_state.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(o.save_state).parent_path();
+    if (!folder.empty()) std::filesystem::create_directories(folder);
+  }
   const int reps = o.repetitions > 0 ? o.repetitions : x.repetitions;
   const std::uint64_t seed = o.seed.value_or(x.seed);
   const int jobs = std::max(
@@ -195,8 +303,16 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   const auto t0 = Clock::now();
   const auto worker = [&] {
     for (int i = next++; i < reps; i = next++) {
-      result.repetitions[static_cast<std::size_t>(i)] =
-          run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
+      try {
+        result.repetitions[static_cast<std::size_t>(i)] =
+            run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
+      } catch (const std::exception& e) {  // e.g. a checkpoint that cannot be read: this repetition fails
+        RepetitionResult& r = result.repetitions[static_cast<std::size_t>(i)];
+        r.index = i;
+        r.seed = seed + static_cast<std::uint64_t>(i);
+        r.failed = true;
+        r.message = e.what();
+      }
       const int d = ++done;
       if (o.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -212,7 +328,7 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   double simulated = 0.0;
   for (const auto& r : result.repetitions) {
     if (r.completed) simulated += x.duration;
-    if (!r.completed && !r.diverged) result.interrupted = true;
+    if (!r.completed && !r.diverged && !r.failed) result.interrupted = true;
   }
   result.realtime_factor = result.wall_s > 0.0 ? simulated / (result.wall_s * jobs) : 0.0;
   io::write_file_atomically(out_dir + "/summary.json", summary_json(x, result));

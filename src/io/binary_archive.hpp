@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 namespace mcnn::io::detail {
@@ -124,6 +125,24 @@ class BinaryReader {
   std::size_t pos_ = 0;
   const char* where_ = "";
 };
+/// A standard random engine or distribution through its exact text form (operator<< / >>).
+template <class A, class T>
+void random_state(A& a, const char* key, T& x) {
+  std::string text;
+  if constexpr (!A::reading) {
+    std::ostringstream out;
+    out.precision(17);
+    out << x;
+    text = out.str();
+  }
+  a.scalar(key, text);
+  if constexpr (A::reading) {
+    std::istringstream in(text);
+    in >> x;
+    if (in.fail()) throw FormatError(fmt::format("'{}': not a random generator state", key));
+  }
+}
+
 /// A versioned, checksummed container: magic (8 bytes) | int32 version | int64 payload size |
 /// payload | uint64 FNV-1a of the payload. Used by every binary file of mcnn.
 inline std::string seal(const char (&magic)[8], std::int32_t version, const std::string& payload) {

@@ -1,5 +1,9 @@
 #include "mcnn/plants/mujoco_plant.hpp"
 
+#include "io/binary_archive.hpp"
+
+#include <cstring>
+
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
@@ -196,6 +200,96 @@ void MujocoPlant::signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept {
     const auto base = static_cast<Eigen::Index>(3 * bodies_.size());
     values.segment<3>(base) = dropped_body_in_site();
     values[base + 3] = drops_;
+  }
+}
+
+namespace {
+constexpr char kMujocoMagic[8] = {'M', 'C', 'N', 'N', 'M', 'J', 'C', '1'};
+
+template <class A>
+void describe_data(A& a, mjData_* d) {
+  a.scalar("time", d->time);
+  a.array("energy", d->energy, 2);
+  a.array("solver_fwdinv", d->solver_fwdinv, 2);
+  a.scalar("ne", d->ne);
+  a.scalar("nf", d->nf);
+  a.scalar("nefc", d->nefc);
+  a.scalar("ncon", d->ncon);
+  a.scalar("solver_iter", d->solver_iter);
+  a.scalar("solver_nnz", d->solver_nnz);
+}
+}  // namespace
+
+std::string MujocoPlant::save_state() const {
+  io::detail::BinaryWriter w;
+  int nbuffer = data_->nbuffer;
+  w.scalar("nbuffer", nbuffer);
+  describe_data(w, data_);
+  std::string buffer(static_cast<const char*>(data_->buffer), static_cast<std::size_t>(nbuffer));
+  w.scalar("buffer", buffer);
+  int drops = drops_;
+  w.scalar("drops", drops);
+  std::mt19937_64 rng = rng_;
+  io::detail::random_state(w, "rng", rng);
+  int held = static_cast<int>(held_.size());
+  w.scalar("held", held);
+  for (const Held& h : held_) {
+    double offset = h.offset;
+    w.scalar("held offset", offset);
+  }
+  return io::detail::seal(kMujocoMagic, 1, w.out);
+}
+
+void MujocoPlant::restore_state(const std::string& bytes, const std::string& where) {
+  try {
+    const std::string payload = io::detail::unseal(bytes, kMujocoMagic, 1, "MuJoCo plant state");
+    io::detail::BinaryReader r(payload.data(), payload.size());
+    int nbuffer = 0;
+    r.scalar("nbuffer", nbuffer);
+    if (nbuffer != data_->nbuffer) {
+      throw io::detail::FormatError(
+          fmt::format("its MuJoCo data has {} bytes, this model's {}: another model", nbuffer, data_->nbuffer));
+    }
+    mjData_* scratch = mj_makeData(model_);
+    if (!scratch) throw io::detail::FormatError("MuJoCo could not allocate data");
+    try {
+      describe_data(r, scratch);
+      std::string buffer;
+      r.scalar("buffer", buffer);
+      if (buffer.size() != static_cast<std::size_t>(nbuffer)) throw io::detail::FormatError("buffer of the wrong size");
+      int drops = 0, held = 0;
+      r.scalar("drops", drops);
+      std::mt19937_64 rng;
+      io::detail::random_state(r, "rng", rng);
+      r.scalar("held", held);
+      if (held != static_cast<int>(held_.size())) throw io::detail::FormatError("another number of held joints");
+      std::vector<double> offsets(held_.size());
+      for (double& o : offsets) r.scalar("held offset", o);
+      if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
+      // Commit.
+      std::memcpy(data_->buffer, buffer.data(), buffer.size());
+      data_->time = scratch->time;
+      data_->energy[0] = scratch->energy[0];
+      data_->energy[1] = scratch->energy[1];
+      data_->solver_fwdinv[0] = scratch->solver_fwdinv[0];
+      data_->solver_fwdinv[1] = scratch->solver_fwdinv[1];
+      data_->ne = scratch->ne;
+      data_->nf = scratch->nf;
+      data_->nefc = scratch->nefc;
+      data_->ncon = scratch->ncon;
+      data_->solver_iter = scratch->solver_iter;
+      data_->solver_nnz = scratch->solver_nnz;
+      drops_ = drops;
+      rng_ = rng;
+      for (std::size_t i = 0; i < held_.size(); ++i) held_[i].offset = offsets[i];
+      read_state();
+    } catch (...) {
+      mj_deleteData(scratch);
+      throw;
+    }
+    mj_deleteData(scratch);
+  } catch (const io::detail::FormatError& e) {
+    throw std::runtime_error(fmt::format("cannot restore MuJoCo plant state '{}': {}", where, e.what()));
   }
 }
 

@@ -52,6 +52,23 @@ TEST(ControllerLifecycle, ARestoredCheckpointContinuesBitForBit) {
   }
 }
 
+TEST(ControllerLifecycle, RestoringKeepsTheAddressesOfTheSignalsAndWeights) {
+  // Views of the state (e.g. numpy arrays without copies) stay valid across a restore.
+  plants::TwoLinkArm arm(arm2_spec_plant());
+  CerebellarController c(early(Architecture::tandem), arm2_spec_reference());
+  (void)run(c, arm, 0, 200);
+  const std::string checkpoint = c.save_state();
+  const double* weights = c.inverse_circuit()->state().weight<cerebellum::IoDcnRule>().data();
+  const double* x_dcn = c.forward_circuit()->state().x_dcn.data();
+  const double* tau = c.signals().tau_tot.data();
+  (void)run(c, arm, 200, 50);
+  c.restore_state(checkpoint, "memory");
+  EXPECT_EQ(c.inverse_circuit()->state().weight<cerebellum::IoDcnRule>().data(), weights);
+  EXPECT_EQ(c.forward_circuit()->state().x_dcn.data(), x_dcn);
+  EXPECT_EQ(c.signals().tau_tot.data(), tau);
+  EXPECT_EQ(c.save_state(), checkpoint);
+}
+
 TEST(ControllerLifecycle, ResetStartsOverLikeAFreshController) {
   plants::TwoLinkArm arm(arm2_spec_plant()), arm_fresh(arm2_spec_plant());
   CerebellarController c(early(Architecture::tandem), arm2_spec_reference());

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace mcnn::experiments {
 namespace {
@@ -295,6 +296,92 @@ TEST(Runner, AnInterruptedRunKeepsOnlyCompleteFiles) {
   EXPECT_FALSE(std::filesystem::exists(temp("stop") + "/run_0.csv"));
   const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("stop") + "/summary.json"));
   EXPECT_TRUE(j["interrupted"].get<bool>());
+}
+
+}  // namespace
+}  // namespace mcnn::experiments
+
+namespace mcnn::experiments {
+namespace {
+
+/// summary.json without the timings.
+nlohmann::json summary_without_timings(const std::string& folder) {
+  nlohmann::json j = nlohmann::json::parse(io::read_file(folder + "/summary.json"));
+  j.erase("wall_s");
+  j.erase("realtime_factor");
+  for (auto& rep : j["repetitions"]) {
+    rep.erase("wall_s");
+    rep.erase("realtime_factor");
+  }
+  return j;
+}
+
+std::vector<std::string> lines(const std::string& path) {
+  std::vector<std::string> out;
+  std::istringstream in(io::read_file(path));
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// Runs `file` straight through, and again paused at `until` with checkpoints and resumed: the
+/// resumed CSV rows and summary must equal the straight run's.
+void expect_resume_is_exact(const std::string& file, const std::string& tag, double until) {
+  const ExperimentConfig x = load_experiment(file);
+  RunOptions o;
+  o.repetitions = 2;
+  const ExperimentResult straight = run_experiment(x, temp(tag + "_straight"), o);
+  ASSERT_TRUE(straight.repetitions[1].completed) << straight.repetitions[1].message;
+  RunOptions pause = o;
+  pause.until = until;
+  pause.save_state = temp(tag + "_ck/rep.state");
+  const ExperimentResult paused = run_experiment(x, temp(tag + "_paused"), pause);
+  EXPECT_FALSE(paused.repetitions[0].completed);
+  EXPECT_NE(paused.repetitions[0].message.find("paused at t = "), std::string::npos) << paused.repetitions[0].message;
+  EXPECT_TRUE(std::filesystem::exists(temp(tag + "_ck/rep.1.state")));
+  RunOptions resume = o;
+  resume.resume = pause.save_state;
+  const ExperimentResult resumed = run_experiment(x, temp(tag + "_resumed"), resume);
+  ASSERT_TRUE(resumed.repetitions[1].completed) << resumed.repetitions[1].message;
+  EXPECT_EQ(summary_without_timings(temp(tag + "_resumed")), summary_without_timings(temp(tag + "_straight")));
+  for (int i = 0; i < 2; ++i) {
+    const auto a = lines(temp(tag + "_straight") + fmt::format("/run_{}.csv", i));
+    const auto b = lines(temp(tag + "_resumed") + fmt::format("/run_{}.csv", i));
+    ASSERT_GT(b.size(), 10u);
+    ASSERT_LT(b.size(), a.size());
+    EXPECT_EQ(a[0], b[0]) << "header";
+    for (std::size_t r = 1; r < b.size(); ++r) ASSERT_EQ(a[a.size() - b.size() + r], b[r]) << tag << " row " << r;
+  }
+}
+
+TEST(Checkpoints, AResumedTwoLinkArmRunEqualsTheUninterruptedOne) {
+  // With sensor noise (its generator is part of the checkpoint) and learning under way at 37 s.
+  expect_resume_is_exact(variant("ck_arm.yaml", 60), "arm", 37.02);
+}
+
+TEST(Checkpoints, AResumedMujocoIcubRunWithTheBallEqualsTheUninterruptedOne) {
+  // Case B: sensor noise, whose generator is part of the checkpoint.
+  io::write_file_atomically(temp("ck_icub.yaml"),
+                            "extends: " + kExamples + "icub/appendix_c/archIV_caseB.yaml\nduration: 32\n");
+  expect_resume_is_exact(temp("ck_icub.yaml"), "icub", 24.5);  // the ball is on, learning since 20 s
+}
+
+TEST(Checkpoints, ACheckpointOfAnotherExperimentIsRefusedAndTheRepetitionFails) {
+  const ExperimentConfig a = load_experiment(variant("ck_a.yaml", 20));
+  RunOptions pause;
+  pause.repetitions = 1;
+  pause.until = 10;
+  pause.save_state = temp("ck_other/a.state");
+  (void)run_experiment(a, temp("ck_a_out"), pause);
+  const ExperimentConfig b = load_experiment(variant("ck_b.yaml", 20, {{"output_gain: 5", "output_gain: 4"}}));
+  RunOptions resume;
+  resume.repetitions = 1;
+  resume.resume = pause.save_state;
+  const ExperimentResult r = run_experiment(b, temp("ck_b_out"), resume);
+  EXPECT_TRUE(r.repetitions[0].failed);
+  EXPECT_NE(r.repetitions[0].message.find("cannot resume from '" + temp("ck_other/a.0.state") + "'"), std::string::npos)
+      << r.repetitions[0].message;
+  EXPECT_EQ(repetition_state_path("x/ck.state", 3), "x/ck.3.state");
+  EXPECT_EQ(repetition_state_path("ck", 0), "ck.0");
 }
 
 }  // namespace

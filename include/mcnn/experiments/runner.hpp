@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,15 +33,28 @@ struct RunOptions {
   /// Called after every plant step with (repetition, time after the step, plant), from the worker
   /// thread of that repetition — for rendering or inspection; it runs inside the loop, so keep it cheap.
   std::function<void(int, double, const plants::Plant&)> observer;
+  /// Stop every repetition at this time [s] (rounded to a tick); ∞: run to the end. The stopped
+  /// repetitions are not completed ("paused").
+  double until = std::numeric_limits<double>::infinity();
+  /// With `until`: write each paused repetition's complete state (controller, plant, sensors,
+  /// disturbance, MAE sums) to repetition_state_path(save_state, i), versioned and checksummed.
+  std::string save_state;
+  /// Continue each repetition from repetition_state_path(resume, i). Its CSV then holds the rows
+  /// from the checkpoint on; those rows and summary.json (timings excepted) equal an uninterrupted run's.
+  std::string resume;
 };
+
+/// The state file of repetition i for the base name `base`: "ck.state" → "ck.<i>.state", "ck" → "ck.<i>".
+std::string repetition_state_path(const std::string& base, int repetition);
 
 struct RepetitionResult {
   int index = 0;
   std::uint64_t seed = 0;
   bool completed = false;  ///< ran to the end (not diverged, not interrupted)
   bool diverged = false;
-  std::string message;                              ///< why it stopped early
-  std::vector<std::vector<double>> mae;             ///< joint → period → MAE of |ε| [rad]
+  bool failed = false;                   ///< could not run (e.g. an unreadable checkpoint); `message` says why
+  std::string message;                   ///< why it stopped early
+  std::vector<std::vector<double>> mae;  ///< joint → period → MAE of |ε| [rad]
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
   std::vector<std::pair<std::string, double>>
       plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)

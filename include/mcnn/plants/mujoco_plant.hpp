@@ -83,6 +83,11 @@ class MujocoPlant final : public Plant {
   const Eigen::VectorXd& q() const noexcept override { return q_; }
   const Eigen::VectorXd& qdot() const noexcept override { return qdot_; }
   double time() const noexcept override;
+  /// The whole of MuJoCo's mjData (its buffer and scalars, so that even derived quantities such as
+  /// body positions are those of the saved moment), the generator of the seeded draws, the drop count
+  /// and the held joints' offsets.
+  std::string save_state() const override;
+  void restore_state(const std::string& bytes, const std::string& where) override;
   std::vector<std::string> signal_names() const override;
   void signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept override;
 

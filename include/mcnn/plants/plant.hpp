@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,15 @@ class Plant {
   virtual const Eigen::VectorXd& qdot() const noexcept = 0;
   /// Simulated time [s] since reset.
   virtual double time() const noexcept = 0;
+  /// The complete mutable state (time, q, q̇ and whatever else evolves: integrator state, applied
+  /// parameter changes, random generators) as bytes, and its inverse: after
+  /// `restore_state(save_state())` stepping continues bit for bit. Not real-time. A plant that
+  /// cannot be saved throws std::logic_error (the default); `restore_state` throws
+  /// std::runtime_error naming `where` for bytes of another plant, and leaves the plant unchanged.
+  virtual std::string save_state() const { throw std::logic_error("this plant cannot save its state"); }
+  virtual void restore_state(const std::string& /*bytes*/, const std::string& /*where*/) {
+    throw std::logic_error("this plant cannot restore a state");
+  }
   /// Names and current values of extra ground-truth signals for logging (e.g. energy, a payload mass).
   virtual std::vector<std::string> signal_names() const { return {}; }
   virtual void signals(Eigen::Ref<Eigen::VectorXd> /*values*/) const noexcept {}

@@ -23,6 +23,9 @@ class RigidBodyPlant : public Plant {
   const Eigen::VectorXd& q() const noexcept override { return q_; }
   const Eigen::VectorXd& qdot() const noexcept override { return qdot_; }
   double time() const noexcept override { return t_; }
+  /// Time, q, q̇ and how many scheduled changes have been applied.
+  std::string save_state() const override;
+  void restore_state(const std::string& bytes, const std::string& where) override;
 
   /// Uniform perturbation of the initial state at reset: q0 + U(±q_spread), q̇0 + U(±qdot_spread).
   void set_initial_spread(double q_spread, double qdot_spread);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 
 namespace mcnn::plants {
 
@@ -29,6 +30,9 @@ class SensorModel {
   /// Records the true state of this tick and returns the sensed one (delayed, noisy). Real-time safe.
   /// During the first d ticks the delay line repeats the first state.
   void sense(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot) noexcept;
+  /// The delay line, the last output and the noise generators as bytes, and their inverse (exact).
+  std::string save_state() const;
+  void restore_state(const std::string& bytes, const std::string& where);
   const Eigen::VectorXd& q() const noexcept { return q_out_; }
   const Eigen::VectorXd& qdot() const noexcept { return qdot_out_; }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace mcnn::plants {
@@ -26,6 +27,9 @@ class TorqueDisturbance {
   /// The disturbance at time t (call with non-decreasing t). Real-time safe.
   const Eigen::VectorXd& at(double t) noexcept;
   int joints() const noexcept { return static_cast<int>(out_.size()); }
+  /// The random part's generator, held value and next draw time as bytes, and their inverse (exact).
+  std::string save_state() const;
+  void restore_state(const std::string& bytes, const std::string& where);
 
  private:
   struct Step {
