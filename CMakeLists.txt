@@ -69,6 +69,7 @@ add_library(mcnn
   src/plants/sensor_model.cpp
   src/plants/torque_disturbance.cpp
   src/plants/mujoco_plant.cpp
+  src/plants/plant_registry.cpp
   src/experiments/experiment_config.cpp
   src/experiments/experiment_document.cpp
   src/experiments/statistics.cpp

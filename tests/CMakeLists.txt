@@ -12,6 +12,7 @@ add_executable(mcnn_unit_tests
   io/numeric_table_test.cpp
   io/column_selection_test.cpp
   io/atomic_file_test.cpp
+  io/field_table_test.cpp
   cerebellum/plasticity_rules_test.cpp
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp
@@ -124,7 +125,7 @@ if(TARGET mcnn_cli)
                    --reps 2 --resume ${CMAKE_CURRENT_BINARY_DIR}/ck/arm.state --no-report)
   set_tests_properties(cli.run_resume PROPERTIES DEPENDS cli.run_until_save_state PASS_REGULAR_EXPRESSION "2 of 2 repetitions completed")
   add_test(NAME cli.run_rejects_bad_plant COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/bad_experiment.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/x)
-  set_tests_properties(cli.run_rejects_bad_plant PROPERTIES PASS_REGULAR_EXPRESSION "bad_experiment.yaml:1: key 'plant.type': expected two_link_arm, pendulum, joint_chain or mujoco \\(got robot\\)")
+  set_tests_properties(cli.run_rejects_bad_plant PROPERTIES PASS_REGULAR_EXPRESSION "bad_experiment.yaml:1: key 'plant.type': expected one of: joint_chain, mujoco, pendulum, two_link_arm \\(got robot\\)")
   add_test(NAME cli.demo_cross COMMAND mcnn_cli demo-cross --out ${CMAKE_CURRENT_BINARY_DIR}/cross_demo)
   set_tests_properties(cli.demo_cross PROPERTIES PASS_REGULAR_EXPRESSION "test MSE 0\\.00[0-3][0-9]+")
 endif()

@@ -4,10 +4,7 @@
 
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/io/yaml_reader.hpp"
-#include "mcnn/plants/joint_chain.hpp"
-#include "mcnn/plants/mujoco_plant.hpp"
-#include "mcnn/plants/pendulum.hpp"
-#include "mcnn/plants/two_link_arm.hpp"
+#include "mcnn/plants/plant_registry.hpp"
 
 #include <fmt/format.h>
 
@@ -37,237 +34,6 @@ void for_each_key(const YamlReader& rd, const YAML::Node& node, const std::strin
 
 Eigen::VectorXd vec(const YamlReader& rd, const YAML::Node& v, const std::string& key, int n) {
   return rd.vector(v, key, n);
-}
-
-struct PlantSpec {
-  std::function<std::unique_ptr<plants::Plant>()> make;
-  int joints = 0;
-};
-
-PlantSpec parse_mujoco_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
-  plants::MujocoPlantParameters m;
-  for_each_key(rd, node, "plant",
-               {"type", "model", "joints", "effort_limit", "held", "timestep", "integrator", "torque_start",
-                "logged_bodies", "initial_spread", "held_spread", "dropped_body"},
-               [&](const std::string& k, const YAML::Node& v) {
-                 const std::string key = "plant." + k;
-                 if (k == "model") {
-                   const std::string file = rd.scalar<std::string>(v, key, "a file name");
-                   m.model_path =
-                       std::filesystem::path(file).is_absolute() ? file : (std::filesystem::path(dir) / file).string();
-                 } else if (k == "joints" || k == "logged_bodies") {
-                   if (!v.IsSequence()) rd.fail(v, key, "expected a list of names");
-                   auto& list = k == "joints" ? m.joints : m.logged_bodies;
-                   for (const auto& item : v) list.push_back(rd.scalar<std::string>(item, key, "a name"));
-                 } else if (k == "held") {
-                   if (!v.IsSequence()) rd.fail(v, key, "expected a list of {joint, position, kp, kd, start}");
-                   for (const auto& item : v) {
-                     plants::MujocoPlantParameters::HeldJoint h;
-                     for_each_key(rd, item, key,
-                                  {"joint", "position", "kp", "kd", "start", "initial", "effort", "release"},
-                                  [&](const std::string& hk, const YAML::Node& hv) {
-                                    if (hk == "joint") {
-                                      h.joint = rd.scalar<std::string>(hv, key + ".joint", "a joint name");
-                                      return;
-                                    }
-                                    double& field = hk == "position"  ? h.position
-                                                    : hk == "kp"      ? h.kp
-                                                    : hk == "kd"      ? h.kd
-                                                    : hk == "start"   ? h.start
-                                                    : hk == "initial" ? h.initial
-                                                    : hk == "effort"  ? h.effort
-                                                                      : h.release;
-                                    field = rd.number(hv, key + "." + hk);
-                                  });
-                     m.held.push_back(h);
-                   }
-                 } else if (k == "integrator") {
-                   m.integrator = rd.scalar<std::string>(v, key, "euler, rk4 or implicit");
-                 } else if (k == "timestep") {
-                   m.timestep = rd.number(v, key);
-                 } else if (k == "torque_start") {
-                   m.torque_start = rd.number(v, key);
-                 } else if (k == "initial_spread") {
-                   m.initial_spread = rd.number(v, key);
-                 } else if (k == "held_spread") {
-                   m.held_spread = rd.number(v, key);
-                 } else if (k == "dropped_body") {
-                   plants::MujocoPlantParameters::DroppedBody d;
-                   for_each_key(rd, v, key, {"body", "site", "first_drop", "height", "spread", "speed", "fall_below"},
-                                [&](const std::string& dk, const YAML::Node& dv) {
-                                  const std::string dkey = key + "." + dk;
-                                  if (dk == "body" || dk == "site") {
-                                    (dk == "body" ? d.body : d.site) = rd.scalar<std::string>(dv, dkey, "a name");
-                                    return;
-                                  }
-                                  double& field = dk == "first_drop" ? d.first_drop
-                                                  : dk == "height"   ? d.height
-                                                  : dk == "spread"   ? d.spread
-                                                  : dk == "speed"    ? d.speed
-                                                                     : d.fall_below;
-                                  field = rd.number(dv, dkey);
-                                });
-                   if (d.body.empty() || d.site.empty())
-                     rd.fail(v, key, "needs 'body' (with a free joint) and 'site' (where it is dropped)");
-                   m.dropped = d;
-                 }
-               });
-  if (m.model_path.empty()) rd.fail(node, "plant.model", "missing: a mujoco plant needs 'model' (an MJCF file)");
-  if (m.joints.empty()) rd.fail(node, "plant.joints", "missing: a mujoco plant needs the list of controlled 'joints'");
-  if (const YAML::Node v = node["effort_limit"])
-    m.effort_limit = rd.vector(v, "plant.effort_limit", static_cast<int>(m.joints.size()));
-  try {
-    plants::MujocoPlant probe(m);  // reports a missing file, MuJoCo's errors, unknown joints now
-  } catch (const std::exception& e) {
-    rd.fail(node, "plant", e.what());
-  }
-  return {[m] { return std::make_unique<plants::MujocoPlant>(m); }, static_cast<int>(m.joints.size())};
-}
-
-PlantSpec parse_plant(const YamlReader& rd, const YAML::Node& node, const std::string& dir) {
-  if (!node.IsMap() || !node["type"])
-    rd.fail(node, "plant", "expected a map with a 'type' (two_link_arm, pendulum, joint_chain, mujoco)");
-  enum class Type { arm, pendulum, chain, mujoco };
-  const Type type = rd.choice<Type>(node["type"], "plant.type",
-                                    {{"two_link_arm", Type::arm},
-                                     {"pendulum", Type::pendulum},
-                                     {"joint_chain", Type::chain},
-                                     {"mujoco", Type::mujoco}});
-  if (type == Type::mujoco) return parse_mujoco_plant(rd, node, dir);
-  double q_spread = 0.0, v_spread = 0.0;
-  struct ChangeSpec {
-    double t;
-    std::string name;
-    double value;
-    YAML::Node node;
-  };
-  std::vector<ChangeSpec> changes;
-  const auto common = [&](const std::string& key, const YAML::Node& v) {
-    if (key == "initial_spread") {
-      for_each_key(rd, v, "plant.initial_spread", {"q", "qdot"}, [&](const std::string& k, const YAML::Node& x) {
-        (k == "q" ? q_spread : v_spread) = rd.number(x, "plant.initial_spread." + k);
-      });
-      return true;
-    }
-    if (key == "changes") {
-      if (!v.IsSequence()) rd.fail(v, "plant.changes", "expected a list of {time, parameter, value}");
-      for (const auto& c : v) {
-        ChangeSpec cs{0.0, "", 0.0, c};
-        for_each_key(rd, c, "plant.changes", {"time", "parameter", "value"},
-                     [&](const std::string& k, const YAML::Node& x) {
-                       if (k == "time") cs.t = rd.number(x, "plant.changes.time");
-                       if (k == "parameter")
-                         cs.name = rd.scalar<std::string>(x, "plant.changes.parameter", "a parameter name");
-                       if (k == "value") cs.value = rd.number(x, "plant.changes.value");
-                     });
-        changes.push_back(cs);
-      }
-      return true;
-    }
-    return key == "type";
-  };
-  PlantSpec spec;
-  std::function<std::unique_ptr<plants::RigidBodyPlant>()> base;
-  if (type == Type::arm) {
-    plants::TwoLinkArmParameters a;
-    for_each_key(rd, node, "plant",
-                 {"type", "initial_spread", "changes", "m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2", "friction",
-                  "armature", "gravity", "payload", "q0", "qdot0", "substep"},
-                 [&](const std::string& k, const YAML::Node& v) {
-                   if (common(k, v)) return;
-                   const std::string key = "plant." + k;
-                   if (k == "friction" || k == "armature" || k == "q0" || k == "qdot0") {
-                     const Eigen::VectorXd x = vec(rd, v, key, 2);
-                     if (k == "friction") a.friction1 = x[0], a.friction2 = x[1];
-                     if (k == "armature") a.armature1 = x[0], a.armature2 = x[1];
-                     if (k == "q0") a.q1 = x[0], a.q2 = x[1];
-                     if (k == "qdot0") a.qdot1 = x[0], a.qdot2 = x[1];
-                     return;
-                   }
-                   double* target = k == "m1"        ? &a.m1
-                                    : k == "m2"      ? &a.m2
-                                    : k == "l1"      ? &a.l1
-                                    : k == "l2"      ? &a.l2
-                                    : k == "lc1"     ? &a.lc1
-                                    : k == "lc2"     ? &a.lc2
-                                    : k == "I1"      ? &a.I1
-                                    : k == "I2"      ? &a.I2
-                                    : k == "gravity" ? &a.gravity
-                                    : k == "payload" ? &a.payload
-                                                     : &a.substep;
-                   *target = rd.number(v, key);
-                 });
-    spec.joints = 2;
-    base = [a] { return std::make_unique<plants::TwoLinkArm>(a); };
-  } else if (type == Type::pendulum) {
-    plants::PendulumParameters a;
-    for_each_key(rd, node, "plant",
-                 {"type", "initial_spread", "changes", "mass", "length", "damping", "armature", "gravity", "q0",
-                  "qdot0", "substep"},
-                 [&](const std::string& k, const YAML::Node& v) {
-                   if (common(k, v)) return;
-                   double* target = k == "mass"       ? &a.mass
-                                    : k == "length"   ? &a.length
-                                    : k == "damping"  ? &a.damping
-                                    : k == "armature" ? &a.armature
-                                    : k == "gravity"  ? &a.gravity
-                                    : k == "q0"       ? &a.q0
-                                    : k == "qdot0"    ? &a.qdot0
-                                                      : &a.substep;
-                   *target = rd.number(v, "plant." + k);
-                 });
-    spec.joints = 1;
-    base = [a] { return std::make_unique<plants::Pendulum>(a); };
-  } else {
-    if (!node["joints"]) rd.fail(node, "plant.joints", "missing: a joint_chain needs 'joints'");
-    const int n = rd.integer(node["joints"], "plant.joints");
-    if (n < 1) rd.fail(node["joints"], "plant.joints", "must be >= 1");
-    plants::JointChainParameters a = plants::JointChainParameters::uniform(n);
-    for_each_key(rd, node, "plant",
-                 {"type", "initial_spread", "changes", "joints", "inertia", "viscous", "coulomb", "load", "coupling",
-                  "q0", "qdot0", "substep"},
-                 [&](const std::string& k, const YAML::Node& v) {
-                   if (common(k, v) || k == "joints") return;
-                   const std::string key = "plant." + k;
-                   if (k == "coupling")
-                     a.coupling = rd.number(v, key);
-                   else if (k == "substep")
-                     a.substep = rd.number(v, key);
-                   else {
-                     Eigen::VectorXd& target = k == "inertia"   ? a.inertia
-                                               : k == "viscous" ? a.viscous
-                                               : k == "coulomb" ? a.coulomb
-                                               : k == "load"    ? a.load
-                                               : k == "q0"      ? a.q0
-                                                                : a.qdot0;
-                     target = vec(rd, v, key, n);
-                   }
-                 });
-    spec.joints = n;
-    base = [a] { return std::make_unique<plants::JointChain>(a); };
-  }
-  // Build once now, so that bad values and unknown change parameters are reported at load time.
-  try {
-    auto probe = base();
-    probe->set_initial_spread(q_spread, v_spread);
-    for (const ChangeSpec& c : changes) {
-      try {
-        probe->schedule_change(c.t, c.name, c.value);
-      } catch (const std::invalid_argument& e) {
-        rd.fail(c.node, "plant.changes", e.what());
-      }
-    }
-  } catch (const std::invalid_argument& e) {
-    if (std::string(e.what()).find(rd.where()) == 0) throw;
-    rd.fail(node, "plant", e.what());
-  }
-  spec.make = [base, q_spread, v_spread, changes] {
-    auto p = base();
-    p->set_initial_spread(q_spread, v_spread);
-    for (const ChangeSpec& c : changes) p->schedule_change(c.t, c.name, c.value);
-    return p;
-  };
-  return spec;
 }
 
 std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, const YAML::Node& node, int N,
@@ -311,8 +77,9 @@ std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, co
         std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(dir) / file;
     return std::make_shared<control::TableTrajectoryPlanner>(
         control::TableTrajectoryPlanner::from_file(path.string(), N));
+  } catch (const io::ConfigError&) {
+    throw;
   } catch (const std::invalid_argument& e) {
-    if (std::string(e.what()).find(rd.where()) == 0) throw;
     rd.fail(node, "reference", e.what());
   } catch (const std::runtime_error& e) {
     rd.fail(node, "reference.file", e.what());
@@ -449,8 +216,9 @@ std::function<plants::TorqueDisturbance()> parse_disturbance(const YamlReader& r
             }
           }
         });
+  } catch (const io::ConfigError&) {
+    throw;
   } catch (const std::invalid_argument& e) {
-    if (std::string(e.what()).find(rd.where()) == 0) throw;
     rd.fail(node, "disturbance", e.what());
   }
   return [d] { return d; };
@@ -471,9 +239,10 @@ ExperimentConfig load_experiment(const std::string& path) {
     if (!root[required]) rd.fail(root, required, "missing required key");
   }
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  const PlantSpec plant = parse_plant(rd, root["plant"], dir);
+  const plants::PlantFactory plant = plants::plant_from_yaml(rd, root["plant"], dir);
   x.make_plant = plant.make;
   x.joints = plant.joints;
+  x.effort_limit = plant.effort_limit;
   bool period_given = false;
   for_each_key(rd, root, "",
                {"name", "duration", "dt", "period", "repetitions", "seed", "plant", "reference", "controller",

@@ -14,7 +14,8 @@ void YamlReader::fail(const YAML::Node& node, const std::string& key, const std:
   } catch (...) {
     got = "?";
   }
-  throw std::invalid_argument(fmt::format("{}:{}: key '{}': {} (got {})", where_, line, key, problem, got));
+  throw ConfigError(where_, line, key, problem,
+                    fmt::format("{}:{}: key '{}': {} (got {})", where_, line, key, problem, got));
 }
 
 Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int size) const {

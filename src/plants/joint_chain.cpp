@@ -1,5 +1,7 @@
 #include "mcnn/plants/joint_chain.hpp"
 
+#include "mcnn/io/field_yaml.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -60,6 +62,14 @@ double* JointChain::parameter(const std::string& name) {
     if (name == fmt::format("load{}", n)) return &p_.load[n - 1];
   }
   return nullptr;
+}
+
+PlantFactory JointChain::from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string&) {
+  if (!section["joints"]) rd.fail(section, "plant.joints", "missing: a joint_chain needs 'joints'");
+  const int n = io::read_value<int>(rd, section["joints"], "plant.joints", io::Bounds{1.0, 10000.0});
+  JointChainParameters a = JointChainParameters::uniform(n);
+  io::read_fields(rd, RigidBodyPlant::own_keys(section), "plant.", a, {"joints"});
+  return RigidBodyPlant::factory_from_yaml(rd, section, n, [a] { return std::make_unique<JointChain>(a); });
 }
 
 }  // namespace mcnn::plants

@@ -1,6 +1,7 @@
 #include "mcnn/plants/mujoco_plant.hpp"
 
 #include "io/binary_archive.hpp"
+#include "mcnn/io/field_yaml.hpp"
 
 #include <cstring>
 
@@ -291,6 +292,35 @@ void MujocoPlant::restore_state(const std::string& bytes, const std::string& whe
   } catch (const io::detail::FormatError& e) {
     throw std::runtime_error(fmt::format("cannot restore MuJoCo plant state '{}': {}", where, e.what()));
   }
+}
+
+PlantFactory MujocoPlant::from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string& dir) {
+  MujocoPlantParameters m;
+  // The effort limits have one entry per controlled joint: read after the joints, wherever they are.
+  io::read_fields(rd, section, "plant.", m, {"type", "effort_limit"});
+  if (m.model_path.empty()) rd.fail(section, "plant.model", "missing: a mujoco plant needs 'model' (an MJCF file)");
+  if (m.joints.empty())
+    rd.fail(section, "plant.joints", "missing: a mujoco plant needs the list of controlled 'joints'");
+  if (const YAML::Node v = section["effort_limit"]) {
+    m.effort_limit =
+        io::read_value<Eigen::VectorXd>(rd, v, "plant.effort_limit", io::positive, static_cast<int>(m.joints.size()));
+  }
+  if (m.dropped && (m.dropped->body.empty() || m.dropped->site.empty())) {
+    rd.fail(section["dropped_body"], "plant.dropped_body",
+            "needs 'body' (with a free joint) and 'site' (where it is dropped)");
+  }
+  if (!std::filesystem::path(m.model_path).is_absolute())
+    m.model_path = (std::filesystem::path(dir) / m.model_path).string();
+  try {
+    MujocoPlant probe(m);  // a missing file, MuJoCo's errors, unknown joints: reported now
+  } catch (const std::exception& e) {
+    rd.fail(section, "plant", e.what());
+  }
+  PlantFactory f;
+  f.joints = static_cast<int>(m.joints.size());
+  f.effort_limit = m.effort_limit;
+  f.make = [m]() -> std::unique_ptr<Plant> { return std::make_unique<MujocoPlant>(m); };
+  return f;
 }
 
 }  // namespace mcnn::plants

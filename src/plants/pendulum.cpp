@@ -1,5 +1,7 @@
 #include "mcnn/plants/pendulum.hpp"
 
+#include "mcnn/io/field_yaml.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -30,6 +32,12 @@ double* Pendulum::parameter(const std::string& name) {
   if (name == "armature") return &p_.armature;
   if (name == "gravity") return &p_.gravity;
   return nullptr;
+}
+
+PlantFactory Pendulum::from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string&) {
+  PendulumParameters a;
+  io::read_fields(rd, RigidBodyPlant::own_keys(section), "plant.", a);
+  return RigidBodyPlant::factory_from_yaml(rd, section, 1, [a] { return std::make_unique<Pendulum>(a); });
 }
 
 }  // namespace mcnn::plants

@@ -1,6 +1,7 @@
 #include "mcnn/plants/rigid_body_plant.hpp"
 
 #include "io/binary_archive.hpp"
+#include "mcnn/io/field_yaml.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -145,6 +146,82 @@ void RigidBodyPlant::restore_state(const std::string& bytes, const std::string& 
   } catch (const io::detail::FormatError& e) {
     throw std::runtime_error(fmt::format("cannot restore plant state '{}': {}", where, e.what()));
   }
+}
+
+const std::set<std::string>& RigidBodyPlant::common_keys() {
+  static const std::set<std::string> keys = {"type", "initial_spread", "changes"};
+  return keys;
+}
+
+YAML::Node RigidBodyPlant::own_keys(const YAML::Node& section) {
+  YAML::Node own(YAML::NodeType::Map);
+  for (const auto& kv : section) {
+    if (common_keys().count(kv.first.as<std::string>()) == 0) own.force_insert(kv.first, kv.second);
+  }
+  return own;
+}
+
+namespace {
+/// The initial spread and the scheduled changes of an analytic plant section.
+struct Common {
+  double q_spread = 0.0, qdot_spread = 0.0;
+  struct Change {
+    double time = 0.0;
+    std::string parameter;
+    double value = 0.0;
+    static constexpr auto fields() {
+      using C = Change;
+      return std::make_tuple(io::field("time", &C::time, "when the change happens", "s"),
+                             io::field("parameter", &C::parameter, "the plant parameter's name"),
+                             io::field("value", &C::value, "its new value"));
+    }
+  };
+  std::vector<Change> changes;
+  std::vector<YAML::Node> change_nodes;
+
+  static constexpr auto fields() {
+    return std::make_tuple(
+        io::field("q", &Common::q_spread, "U(−s, s) added to each initial position", "rad", io::non_negative),
+        io::field("qdot", &Common::qdot_spread, "U(−s, s) added to each initial velocity", "rad/s", io::non_negative));
+  }
+};
+}  // namespace
+
+PlantFactory RigidBodyPlant::factory_from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints,
+                                               std::function<std::unique_ptr<RigidBodyPlant>()> make) {
+  Common c;
+  if (const YAML::Node v = section["initial_spread"]) io::read_fields(rd, v, "plant.initial_spread.", c);
+  if (const YAML::Node v = section["changes"]) {
+    if (!v.IsSequence()) rd.fail(v, "plant.changes", "expected a list of {time, parameter, value}");
+    for (const auto& item : v) {
+      c.changes.push_back(io::read_value<Common::Change>(rd, item, "plant.changes"));
+      c.change_nodes.push_back(item);
+    }
+  }
+  // One plant now, so that bad parameter values and unknown change parameters are reported at load time.
+  std::unique_ptr<RigidBodyPlant> probe;
+  try {
+    probe = make();
+  } catch (const std::invalid_argument& e) {
+    rd.fail(section, "plant", e.what());
+  }
+  probe->set_initial_spread(c.q_spread, c.qdot_spread);
+  for (std::size_t i = 0; i < c.changes.size(); ++i) {
+    try {
+      probe->schedule_change(c.changes[i].time, c.changes[i].parameter, c.changes[i].value);
+    } catch (const std::invalid_argument& e) {
+      rd.fail(c.change_nodes[i], "plant.changes", e.what());
+    }
+  }
+  PlantFactory f;
+  f.joints = joints;
+  f.make = [make, q = c.q_spread, v = c.qdot_spread, changes = c.changes]() -> std::unique_ptr<Plant> {
+    std::unique_ptr<RigidBodyPlant> p = make();
+    p->set_initial_spread(q, v);
+    for (const Common::Change& ch : changes) p->schedule_change(ch.time, ch.parameter, ch.value);
+    return p;
+  };
+  return f;
 }
 
 }  // namespace mcnn::plants

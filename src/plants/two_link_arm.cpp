@@ -1,5 +1,8 @@
 #include "mcnn/plants/two_link_arm.hpp"
 
+#include "mcnn/io/field_yaml.hpp"
+
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -77,6 +80,32 @@ double* TwoLinkArm::parameter(const std::string& name) {
   if (name == "armature2") return &p_.armature2;
   if (name == "gravity") return &p_.gravity;
   return nullptr;
+}
+
+PlantFactory TwoLinkArm::from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string&) {
+  // The pairs may be given as one key: friction: 0.05 or friction: [0.05, 0.04] → friction1, friction2.
+  const std::pair<const char*, std::array<const char*, 2>> pairs[] = {{"friction", {"friction1", "friction2"}},
+                                                                      {"armature", {"armature1", "armature2"}},
+                                                                      {"q0", {"q1", "q2"}},
+                                                                      {"qdot0", {"qdot1", "qdot2"}}};
+  YAML::Node own(YAML::NodeType::Map);
+  for (const auto& kv : RigidBodyPlant::own_keys(section)) {
+    const std::string key = kv.first.as<std::string>();
+    bool paired = false;
+    for (const auto& [name, members] : pairs) {
+      if (key != name) continue;
+      paired = true;
+      const YAML::Node& v = kv.second;
+      if (!v.IsScalar() && !(v.IsSequence() && v.size() == 2)) {
+        rd.fail(v, "plant." + key, "expected a number or a list of 2 numbers");
+      }
+      for (std::size_t i = 0; i < 2; ++i) own.force_insert(YAML::Node(members[i]), v.IsScalar() ? v : v[i]);
+    }
+    if (!paired) own.force_insert(kv.first, kv.second);
+  }
+  TwoLinkArmParameters a;
+  io::read_fields(rd, own, "plant.", a);
+  return RigidBodyPlant::factory_from_yaml(rd, section, 2, [a] { return std::make_unique<TwoLinkArm>(a); });
 }
 
 }  // namespace mcnn::plants

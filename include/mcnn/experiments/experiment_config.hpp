@@ -51,6 +51,7 @@ struct ExperimentConfig {
   std::uint64_t seed = 1;  ///< repetition i uses seed + i
   int joints = 0;
   std::function<std::unique_ptr<plants::Plant>()> make_plant;  ///< a fresh, configured plant
+  Eigen::VectorXd effort_limit;  ///< the plant's torque limits per joint, where it has them (else empty)
   std::shared_ptr<const control::Planner> reference;
   control::ControllerParameters controller;
   plants::SensorParameters sensors;

@@ -9,11 +9,26 @@
 #include "mcnn/io/field_table.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 
+#include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace mcnn::io {
+
+template <class Owner>
+void read_fields(const YamlReader& rd, const YAML::Node& node, const std::string& prefix, Owner& o,
+                 const std::set<std::string>& extra = {}, const std::set<std::string>& implied = {});
+
+template <class T>
+struct is_vector : std::false_type {};
+template <class T>
+struct is_vector<std::vector<T>> : std::true_type {};
+template <class T>
+struct is_optional : std::false_type {};
+template <class T>
+struct is_optional<std::optional<T>> : std::true_type {};
 
 /// Reads one value of type T at `node` (`key` names it in messages). Numbers are checked against
 /// `bounds`; vectors have `size` entries (one number is broadcast); square matrices are size × size
@@ -62,6 +77,17 @@ T read_value(const YamlReader& rd, const YAML::Node& node, const std::string& ke
       if (!bounds.contains(m.data()[i])) rd.fail(node, key, "entries must be " + bounds.describe());
     }
     return m;
+  } else if constexpr (is_vector<T>::value) {  // a list of names, or of maps of a struct with a table
+    if (!node.IsSequence()) rd.fail(node, key, "expected a list");
+    T list;
+    for (const auto& item : node) list.push_back(read_value<typename T::value_type>(rd, item, key, bounds));
+    return list;
+  } else if constexpr (is_optional<T>::value) {
+    return T(read_value<typename T::value_type>(rd, node, key, bounds));
+  } else if constexpr (has_field_table<T>::value) {
+    T v{};
+    read_fields(rd, node, key + ".", v);
+    return v;
   } else if constexpr (has_number_list<T>::value) {
     using L = NumberList<T>;
     if (!node.IsSequence() || static_cast<int>(node.size()) != L::size || !node[0].IsScalar()) {
@@ -93,7 +119,7 @@ bool is_single_value(const YAML::Node& node) {
 /// the context (e.g. an LWPR's dimensions by its circuit) and may not be given.
 template <class Owner>
 void read_fields(const YamlReader& rd, const YAML::Node& node, const std::string& prefix, Owner& o,
-                 const std::set<std::string>& extra = {}, const std::set<std::string>& implied = {}) {
+                 const std::set<std::string>& extra, const std::set<std::string>& implied) {
   if (!node.IsMap())
     rd.fail(node, prefix.empty() ? "(top level)" : prefix.substr(0, prefix.size() - 1), "expected a map");
   for (const auto& kv : node) {
@@ -106,7 +132,7 @@ void read_fields(const YamlReader& rd, const YAML::Node& node, const std::string
       if (found || f.name != name) return;
       found = true;
       if constexpr (has_field_table<T>::value) {
-        read_fields(rd, kv.second, key + ".", f.of(o));
+        read_fields(rd, kv.second, key + ".", f.of(o));  // into the existing value: its defaults stay
       } else {
         f.of(o) = read_value<T>(rd, kv.second, key, f.bounds, f.size ? f.size(o) : 0, f.scalar_means);
       }

@@ -7,17 +7,33 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace mcnn::io {
+
+/// A configuration error at a place in a file: what() is "FILE:LINE: key 'KEY': MESSAGE (got VALUE)".
+/// Derives from std::invalid_argument, so callers that only report messages need not know it.
+struct ConfigError : std::invalid_argument {
+  ConfigError(std::string in_file, int at_line, std::string at_key, std::string problem, const std::string& what)
+      : std::invalid_argument(what),
+        file(std::move(in_file)),
+        line(at_line),
+        key(std::move(at_key)),
+        message(std::move(problem)) {}
+  std::string file;     ///< the file (or other source) the value came from
+  int line;             ///< 1-based line, 0 when unknown
+  std::string key;      ///< the full key, e.g. "controller.inverse.lwpr.w_gen"
+  std::string message;  ///< the problem, e.g. "must be in (0, 1)"
+};
 
 /// Reads values from nodes of one YAML document; `where` (usually the file name) prefixes messages.
 class YamlReader {
  public:
   explicit YamlReader(std::string where) : where_(std::move(where)) {}
 
-  /// Throws std::invalid_argument "WHERE:LINE: key 'KEY': PROBLEM (got NODE)".
+  /// Throws ConfigError "WHERE:LINE: key 'KEY': PROBLEM (got NODE)".
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& problem) const;
 
   /// A scalar convertible to T (double, int, bool, std::string); `what` describes it for the message.

@@ -5,6 +5,7 @@
 /// (inertia I, viscous friction b, Coulomb friction c smoothed over v_c = 0.01 rad/s so the RK4 stays
 /// accurate, a gravity load m g r, and a spring κ to each neighbour; the end joints have one neighbour).
 
+#include "mcnn/io/field_table.hpp"
 #include "mcnn/plants/rigid_body_plant.hpp"
 
 #include <vector>
@@ -22,11 +23,30 @@ struct JointChainParameters {
 
   /// N joints: inertia 0.05, viscous 0.1, no Coulomb friction, no load, no coupling, at rest at 0.
   static JointChainParameters uniform(int joints);
+
+  static int joints(const JointChainParameters& p) { return static_cast<int>(p.inertia.size()); }
+  /// The number of joints is not a field: it is given first (`joints` in files) and sizes the vectors.
+  static constexpr auto fields() {
+    using P = JointChainParameters;
+    using io::sized_field;
+    return std::make_tuple(
+        sized_field("inertia", &P::inertia, &P::joints, "joint inertias I_n", "kg·m²", io::positive),
+        sized_field("viscous", &P::viscous, &P::joints, "viscous friction b_n", "N·m·s/rad", io::non_negative),
+        sized_field("coulomb", &P::coulomb, &P::joints, "Coulomb friction c_n", "N·m", io::non_negative),
+        sized_field("load", &P::load, &P::joints, "gravity torque amplitude m_n g r_n", "N·m", io::non_negative),
+        io::field("coupling", &P::coupling, "spring κ to each neighbour", "N·m/rad"),
+        sized_field("q0", &P::q0, &P::joints, "initial positions", "rad"),
+        sized_field("qdot0", &P::qdot0, &P::joints, "initial velocities", "rad/s"),
+        io::field("substep", &P::substep, "RK4 step", "s", io::positive));
+  }
 };
 
 class JointChain final : public RigidBodyPlant {
  public:
   explicit JointChain(const JointChainParameters& p);
+  /// Reads a `plant: {type: joint_chain, ...}` section of an experiment file (keys: the fields of JointChainParameters;
+  /// `joints` first, and RigidBodyPlant::common_keys()).
+  static PlantFactory from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string& dir);
   /// Scheduling names: inertia<n>, viscous<n>, coulomb<n>, load<n> (n = 1..N) and coupling.
   std::vector<std::string> parameter_names() const override;
 

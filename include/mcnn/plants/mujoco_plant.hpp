@@ -7,7 +7,9 @@
 /// perturbations of the initial state, and a free body (a ball) dropped onto a target at a given time
 /// and again whenever it falls off.
 
+#include "mcnn/io/field_table.hpp"
 #include "mcnn/plants/plant.hpp"
+#include "mcnn/plants/plant_factory.hpp"
 
 #include <limits>
 #include <memory>
@@ -39,6 +41,19 @@ struct MujocoPlantParameters {
     double initial = std::numeric_limits<double>::quiet_NaN();
     double effort = std::numeric_limits<double>::infinity();   ///< |τ| limit of the PD [N·m]
     double release = std::numeric_limits<double>::infinity();  ///< PD off from this time [s]
+
+    static constexpr auto fields() {
+      using H = HeldJoint;
+      using io::field;
+      return std::make_tuple(field("joint", &H::joint, "the held joint's name in the model"),
+                             field("position", &H::position, "target q* from `start` on", "rad"),
+                             field("kp", &H::kp, "PD stiffness", "N·m/rad", io::non_negative),
+                             field("kd", &H::kd, "PD damping", "N·m·s/rad", io::non_negative),
+                             field("start", &H::start, "time from which q* = position", "s"),
+                             field("initial", &H::initial, "target before `start` (absent: free)", "rad"),
+                             field("effort", &H::effort, "|τ| limit of the PD", "N·m", io::positive),
+                             field("release", &H::release, "time from which the PD is off", "s"));
+    }
   };
   std::vector<HeldJoint> held;
   double timestep = 0.0;      ///< physics step [s]; 0 = the model's
@@ -63,8 +78,43 @@ struct MujocoPlantParameters {
     double spread = 0.05;
     double speed = 0.05;
     double fall_below = 0.1;
+
+    static constexpr auto fields() {
+      using D = DroppedBody;
+      using io::field;
+      return std::make_tuple(
+          field("body", &D::body, "the body with a free joint"), field("site", &D::site, "the site it is dropped onto"),
+          field("first_drop", &D::first_drop, "time of the first drop (negative: never)", "s"),
+          field("height", &D::height, "drop height above the site", "m", io::non_negative),
+          field("spread", &D::spread, "horizontal offset U(−spread, spread)", "m", io::non_negative),
+          field("speed", &D::speed, "horizontal velocity U(−speed, speed)", "m/s", io::non_negative),
+          field("fall_below", &D::fall_below, "redropped this far below the site", "m", io::non_negative));
+    }
   };
   std::optional<DroppedBody> dropped;
+
+  static int joint_count(const MujocoPlantParameters& p) { return static_cast<int>(p.joints.size()); }
+  /// Keys of a `plant: {type: mujoco, ...}` section (the model path is relative to the experiment file).
+  static constexpr auto fields() {
+    using P = MujocoPlantParameters;
+    using io::field;
+    return std::make_tuple(
+        field("model", &P::model_path, "MJCF file"),
+        field("joints", &P::joints, "controlled joints, in the controller's order"),
+        io::sized_field("effort_limit", &P::effort_limit, &P::joint_count, "|τ_n| limit per controlled joint", "N·m",
+                        io::positive),
+        field("held", &P::held,
+              "joints held by a PD: list of {joint, position, kp, kd, start, initial, effort, release}"),
+        field("timestep", &P::timestep, "physics step (0: the model's)", "s", io::non_negative),
+        field("integrator", &P::integrator, "euler, rk4 or implicit (empty: the model's)"),
+        field("torque_start", &P::torque_start, "the commanded torque acts from this time on", "s"),
+        field("logged_bodies", &P::logged_bodies, "bodies whose world position is logged"),
+        field("initial_spread", &P::initial_spread, "U(−s, s) added to each controlled joint at reset", "rad",
+              io::non_negative),
+        field("held_spread", &P::held_spread, "U(−s, s) added to each held joint's targets at reset", "rad",
+              io::non_negative),
+        field("dropped_body", &P::dropped, "a free body dropped onto a site, again whenever it falls off"));
+  }
 };
 
 class MujocoPlant final : public Plant {
@@ -73,6 +123,10 @@ class MujocoPlant final : public Plant {
   /// rejects, and std::invalid_argument naming a joint or body that is not in the model, a joint that
   /// is not a hinge/slide, or a bad setting.
   explicit MujocoPlant(const MujocoPlantParameters& p);
+  /// Reads a `plant: {type: mujoco, ...}` section (the fields of MujocoPlantParameters; the model
+  /// path relative to `dir`) and loads the model once, so that MuJoCo's errors and unknown joints are
+  /// reported at the section.
+  static PlantFactory from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string& dir);
   ~MujocoPlant() override;
   MujocoPlant(const MujocoPlant&) = delete;
   MujocoPlant& operator=(const MujocoPlant&) = delete;

@@ -5,8 +5,12 @@
 /// steps from 0 to 1 kg at t = 60 s).
 
 #include "mcnn/plants/plant.hpp"
+#include "mcnn/plants/plant_factory.hpp"
 
+#include <functional>
+#include <memory>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,6 +38,17 @@ class RigidBodyPlant : public Plant {
   void schedule_change(double t, const std::string& name, double value);
   /// Names of the parameters that can be scheduled.
   virtual std::vector<std::string> parameter_names() const = 0;
+
+  /// For the `from_yaml` of analytic plants: reads `initial_spread: {q, qdot}` and
+  /// `changes: [{time, parameter, value}]` of `section`, checks the plant's parameters and the changes
+  /// on one plant built by `make` (errors name their key), and returns a factory whose plants all get
+  /// them. The plant's own keys are the section without common_keys().
+  static PlantFactory factory_from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints,
+                                        std::function<std::unique_ptr<RigidBodyPlant>()> make);
+  /// "type", "initial_spread", "changes".
+  static const std::set<std::string>& common_keys();
+  /// The section without common_keys(), for reading the plant's own fields.
+  static YAML::Node own_keys(const YAML::Node& section);
 
  protected:
   /// q̈ for the state (q, q̇) under torque τ. Must not allocate.

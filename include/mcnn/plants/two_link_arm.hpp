@@ -9,6 +9,7 @@
 /// of mass and a the motor armature. An optional payload (point mass at the tip of link 2) can be
 /// changed during a run; it folds into link 2's mass, centre of mass and inertia.
 
+#include "mcnn/io/field_table.hpp"
 #include "mcnn/plants/rigid_body_plant.hpp"
 
 namespace mcnn::plants {
@@ -24,11 +25,41 @@ struct TwoLinkArmParameters {
   double payload = 0.0;                       ///< point mass at the tip of link 2 [kg]
   double q1 = -1.0, q2 = 0.5, qdot1 = 0.0, qdot2 = 0.0;  ///< initial state
   double substep = 0.001;                                ///< RK4 step [s]
+
+  /// In files the pairs friction1/2, armature1/2, (q1, q2) and (qdot1, qdot2) may also be given as
+  /// `friction`, `armature`, `q0`, `qdot0`: one number for both joints or a list of two.
+  static constexpr auto fields() {
+    using P = TwoLinkArmParameters;
+    using io::field;
+    return std::make_tuple(
+        field("m1", &P::m1, "mass of link 1", "kg", io::positive),
+        field("m2", &P::m2, "mass of link 2", "kg", io::positive),
+        field("l1", &P::l1, "length of link 1", "m", io::positive),
+        field("l2", &P::l2, "length of link 2", "m", io::positive),
+        field("lc1", &P::lc1, "joint 1 to the centre of mass of link 1", "m", io::non_negative),
+        field("lc2", &P::lc2, "joint 2 to the centre of mass of link 2", "m", io::non_negative),
+        field("I1", &P::I1, "inertia of link 1 about its centre of mass", "kg·m²", io::non_negative),
+        field("I2", &P::I2, "inertia of link 2 about its centre of mass", "kg·m²", io::non_negative),
+        field("friction1", &P::friction1, "viscous friction of joint 1", "N·m·s/rad", io::non_negative),
+        field("friction2", &P::friction2, "viscous friction of joint 2", "N·m·s/rad", io::non_negative),
+        field("armature1", &P::armature1, "motor armature of joint 1", "kg·m²", io::non_negative),
+        field("armature2", &P::armature2, "motor armature of joint 2", "kg·m²", io::non_negative),
+        field("gravity", &P::gravity, "gravitational acceleration (0: off)", "m/s²"),
+        field("payload", &P::payload, "point mass at the tip of link 2", "kg", io::non_negative),
+        field("q1", &P::q1, "initial angle of joint 1 from the horizontal", "rad"),
+        field("q2", &P::q2, "initial angle of joint 2 relative to link 1", "rad"),
+        field("qdot1", &P::qdot1, "initial velocity of joint 1", "rad/s"),
+        field("qdot2", &P::qdot2, "initial velocity of joint 2", "rad/s"),
+        field("substep", &P::substep, "RK4 step", "s", io::positive));
+  }
 };
 
 class TwoLinkArm final : public RigidBodyPlant {
  public:
   explicit TwoLinkArm(const TwoLinkArmParameters& p);
+  /// Reads a `plant: {type: two_link_arm, ...}` section of an experiment file (keys: the fields of
+  /// TwoLinkArmParameters; friction, armature, q0 and qdot0 as pairs, and RigidBodyPlant::common_keys()).
+  static PlantFactory from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string& dir);
   /// q̈ for any state and torque (the plant's forward dynamics; for tests and model-based users).
   void forward_dynamics(const Eigen::Vector2d& q, const Eigen::Vector2d& qdot, const Eigen::Vector2d& tau,
                         Eigen::Vector2d& qddot) const;

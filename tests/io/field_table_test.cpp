@@ -1,0 +1,112 @@
+// Field tables: every declared field is read into its own member and no other, bounds and sizes are
+// checked where they are read, and the errors are typed (io::ConfigError with file, line and key).
+#include "mcnn/cerebellum/circuit_parameters.hpp"
+#include "mcnn/experiments/experiment_config.hpp"
+#include "mcnn/io/atomic_file.hpp"
+#include "mcnn/io/field_yaml.hpp"
+#include "mcnn/learning/lwpr_parameters.hpp"
+#include "mcnn/plants/mujoco_plant.hpp"
+#include "mcnn/plants/pendulum.hpp"
+#include "mcnn/plants/two_link_arm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <type_traits>
+
+namespace mcnn::io {
+namespace {
+
+/// For every double field of Owner: a file that sets only that field to a distinct value changes
+/// that member and leaves every other field at its default.
+template <class Owner>
+void expect_each_key_lands_in_its_own_field(const Owner& defaults) {
+  int index = 0;
+  for_each_field(Owner::fields(), [&](const auto& target) {
+    using T = typename std::decay_t<decltype(target)>::value_type;
+    if constexpr (std::is_same_v<T, double>) {
+      const double value = 0.125 + 0.001 * ++index;  // inside every field's bounds, different from every default
+      Owner o = defaults;
+      const YamlReader rd("t.yaml");
+      read_fields(rd, YAML::Load(fmt::format("{}: {}", target.name, value)), "", o);
+      EXPECT_EQ(target.of(o), value) << target.name;
+      for_each_field(Owner::fields(), [&](const auto& other) {
+        using U = typename std::decay_t<decltype(other)>::value_type;
+        if constexpr (std::is_same_v<U, double>) {
+          if (other.name != target.name) {
+            EXPECT_EQ(other.of(o), other.of(defaults)) << target.name << " wrote " << other.name;
+          }
+        }
+      });
+    }
+  });
+  EXPECT_GE(index, 3);
+}
+
+TEST(FieldTable, EveryKeyLandsInItsOwnFieldAndNoOther) {
+  expect_each_key_lands_in_its_own_field(plants::TwoLinkArmParameters{});
+  expect_each_key_lands_in_its_own_field(plants::PendulumParameters{});
+  learning::LwprParameters lwpr = learning::LwprParameters::defaults(2, 1);
+  lwpr.w_prune = 0.9;  // so that 0.126.. differs from every default
+  expect_each_key_lands_in_its_own_field(lwpr);
+  expect_each_key_lands_in_its_own_field(cerebellum::PfPcRule{});
+  expect_each_key_lands_in_its_own_field(cerebellum::IoDcnRule{});
+}
+
+TEST(FieldTable, NamesAreUniqueAndDocumented) {
+  const auto check = [](const auto& table) {
+    std::set<std::string_view> seen;
+    for_each_field(table, [&](const auto& f) {
+      EXPECT_TRUE(seen.insert(f.name).second) << "duplicate field " << f.name;
+      EXPECT_FALSE(f.doc.empty()) << f.name << " has no doc";
+    });
+  };
+  check(learning::LwprParameters::fields());
+  check(cerebellum::CircuitParameters::fields());
+  check(cerebellum::JointParameters::fields());
+  check(plants::TwoLinkArmParameters::fields());
+  check(plants::MujocoPlantParameters::fields());
+  check(plants::MujocoPlantParameters::HeldJoint::fields());
+}
+
+TEST(FieldTable, BoundsDescribeThemselvesAndRejectNonFiniteValues) {
+  EXPECT_EQ(positive.describe(), "finite and > 0");
+  EXPECT_EQ(non_negative.describe(), "finite and >= 0");
+  EXPECT_EQ((Bounds{0.0, 1.0, true, false}).describe(), "in (0, 1]");
+  EXPECT_TRUE(positive.contains(1e-300));
+  EXPECT_FALSE(positive.contains(0.0));
+  EXPECT_FALSE(any_finite.contains(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(any_finite.contains(std::nan("")));
+  learning::LwprParameters p = learning::LwprParameters::defaults(2, 1);
+  p.tau_lambda = 1.5;
+  EXPECT_THROW(
+      {
+        try {
+          check_bounds(p, "LWPR parameter ");
+        } catch (const std::invalid_argument& e) {
+          EXPECT_STREQ(e.what(), "LWPR parameter tau_lambda must be in [0, 1] (got 1.5)");
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
+TEST(FieldTable, ConfigurationErrorsAreTypedWithFileLineAndKey) {
+  const auto dir = std::filesystem::temp_directory_path() / "mcnn_field_table_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "bad.yaml").string();
+  write_file_atomically(path,
+                        "extends: " MCNN_SOURCE_DIR "/examples/arm2_IV.yaml\nplant:\n  type: two_link_arm\n  m1: -2\n");
+  try {
+    (void)experiments::load_experiment(path);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key, "plant.m1");
+    EXPECT_EQ(e.line, 4);
+    EXPECT_EQ(e.message, "must be finite and > 0");
+    EXPECT_NE(e.file.find("bad.yaml"), std::string::npos) << e.file;
+  }
+}
+
+}  // namespace
+}  // namespace mcnn::io
