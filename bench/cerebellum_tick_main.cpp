@@ -1,5 +1,5 @@
 // Latency of one tick of the two-circuit tandem network (a forward and an inverse circuit, each with
-// its LWPR granular layer; SPEC §6–7): N joints, C = 2 channels, D = 2N mossy fibres per circuit,
+// its LWPR granular layer; docs/model.md §5): N joints, C = 2 channels, D = 2N mossy fibres per circuit,
 // fed with 0.25 Hz sinusoidal joint signals sampled at 50 Hz. Each tick of the network is one tick
 // of the forward circuit followed by one of the inverse circuit, as in scheme IV.
 // Reports median, 99th percentile and mean over `ticks` timed ticks after a warm-up.

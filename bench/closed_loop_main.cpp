@@ -1,4 +1,4 @@
-// Real-time factor of the 2-link-arm experiment (SPEC §10 setting) at 50 Hz, and the controller's
+// Real-time factor of the 2-link-arm experiment (docs/model.md §7 setting) at 50 Hz, and the controller's
 // share of each tick: per architecture, `runs` runs of `seconds` simulated seconds on one thread.
 // Usage: mcnn_bench_closed_loop [seconds=100] [runs=5]
 #include "mcnn/control/presets.hpp"

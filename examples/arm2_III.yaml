@@ -1,4 +1,4 @@
-# The 2-link-arm experiment of SPEC §10, architecture III (the four files differ only in that line).
+# The 2-link-arm experiment of docs/model.md §7, architecture III (the four files differ only in that line).
 # Run: build/apps/mcnn run examples/arm2_III.yaml --out out/arm2_III
 name: arm2_III
 duration: 100            # s
@@ -6,7 +6,7 @@ dt: 0.02                 # control period: 50 Hz
 period: 4                # MAE period [s] (the reference's period)
 repetitions: 10
 seed: 1
-plant:                   # planar 2-link arm under gravity (SPEC §10)
+plant:                   # planar 2-link arm under gravity (docs/model.md §7)
   type: two_link_arm
   m1: 1.0
   m2: 0.8
@@ -29,7 +29,7 @@ reference:
   offset: [-1.0, 0.5]
 controller:
   architecture: III
-  pid: {kp: [2.9, 2.3], ki: [1.94, 1.9], kd: [0.005, 0.0001], window: 10}   # SPEC §4, joints 1–2
+  pid: {kp: [2.9, 2.3], ki: [1.94, 1.9], kd: [0.005, 0.0001], window: 10}   # docs/model.md §4, joints 1–2
   learn_start: 20
   correct_start: 28
   inverse:               # one shared setting for both joints

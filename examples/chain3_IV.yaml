@@ -19,7 +19,7 @@ plant:
 reference: {type: sinusoid, amplitude: [0.3, 0.3, 0.3], frequency: 0.25, phase: [0, 1, 2], offset: [0.2, 0.2, 0.2]}
 controller:
   architecture: IV
-  pid: {kp: [2.9, 2.3, 2.35], ki: [1.94, 1.9, 1.9], kd: [0.005, 0.0001, 0.0004], window: 10}   # SPEC §4
+  pid: {kp: [2.9, 2.3, 2.35], ki: [1.94, 1.9, 1.9], kd: [0.005, 0.0001, 0.0004], window: 10}   # docs/model.md §4
   learn_start: 12
   correct_start: 20
   inverse: {range_io: [-0.2, 0.2], range_signal: [-10, 10], output_gain: 3}

@@ -1,8 +1,8 @@
 <!--
   The iCub right arm holding a tray with a rolling ball: the task of the thesis's Appendix B and C
-  (SPEC §8–9), written for mcnn from the published data of the legacy iCub Gazebo model.
+  (docs/model.md §6), written for mcnn from the published data of the legacy iCub Gazebo model.
 
-  Sources and choices (SPEC §9):
+  Sources and choices (docs/model.md §6.2):
   - Bodies, poses in the parent, joint axes, limits, masses, centres of mass and inertias are the
     published values of the legacy iCub Gazebo model (right arm, torso locked at 0, root frame 0.63 m
     above the ground, gravity −z). Link inertias are the model's own 0.01·I simplification.
@@ -13,10 +13,10 @@
     inertia) of 0.22 / 0.067 / 0.21 kg·m² (prosup / yaw / pitch) and a damping of 0.1 N·m·s/rad
     instead of the published 1. With the literal 0.01·I inertias the sampled 50 Hz PID loop chatters
     and the joints drift onto their limits, unlike the original runs; these values give torque and
-    error magnitudes of the order logged in them (SPEC §9). Change the class "wrist" below to try others.
+    error magnitudes of the order logged in them (docs/model.md §6.2). Change the class "wrist" below to try others.
   - The tray (0.3 × 0.3 × 0.01 m, 0.1 kg, as the thesis's 9e−4 m³ table top) has a 2.5 cm rim and
     sits on a post gripped 6 cm along the hand's x axis. Its orientation in the hand makes it level
-    (normal = world +z) at the hold pose of SPEC §8 (shoulder pitch/roll/yaw, elbow = −0.9, 0.1, −0.1,
+    (normal = world +z) at the hold pose of docs/model.md §6.1 (shoulder pitch/roll/yaw, elbow = −0.9, 0.1, −0.1,
     1.14 rad; wrist at 0). CALIBRATION: where the original tray sat in the hand is not published; its
     centre is placed 5.4 cm forward, 8.1 cm inboard and 10.6 cm above the wrist centre (world frame,
     hold pose) so that the wrist pitch carries almost no gravity load, as in the original (its
@@ -28,7 +28,7 @@
     The ball waits on the floor, away from the robot, until the plant drops it onto the tray
     (`dropped_body` in the experiment files: at t = 5 s and again whenever it falls off).
   Licence: this file is part of mcnn (same licence as the project). The iCub model data it transcribes
-  are published by the iCub project (robotology) under a free licence; see SPEC §9 for the table.
+  are published by the iCub project (robotology) under a free licence; see docs/model.md §6.2 for the table.
 -->
 <mujoco model="icub_right_arm_tray">
   <compiler angle="radian" autolimits="true"/>

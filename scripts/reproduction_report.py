@@ -5,7 +5,7 @@ Usage: reproduction_report.py appendix-b|appendix-c RESULT_DIR PRESET
 
 Reads RESULT_DIR/<experiment>/summary.json (and run_0.csv where present) and writes
 RESULT_DIR/report/report.md with PNG figures beside it. Needs numpy and matplotlib (Debian's
-python3-numpy, python3-matplotlib). The thesis's numbers are those of SPEC §8 (Table B.3, the 12 % /
+python3-numpy, python3-matplotlib). The thesis's numbers are those of docs/model.md §6.1 (Table B.3, the 12 % /
 90 % statement and Table C.2 of the thesis's Appendix C).
 """
 import csv
@@ -176,13 +176,13 @@ def simulator_notes():
         "",
         "- Simulator: MuJoCo 2.2.2 (soft contacts, one friction coefficient 0.01) instead of Gazebo/ODE inside the "
         "Neurorobotics Platform (static/dynamic friction 0.02/0.01 and 0.01/0.01).",
-        "- The model is written from the published link data (SPEC §9); the exact robot + tray model of the "
+        "- The model is written from the published link data (docs/model.md §6.2); the exact robot + tray model of the "
         "experiment is not public. The wrist armature/damping and the tray's place in the hand are calibrations "
         "(documented in the MJCF), chosen so that the PID alone shows the original's kind of errors.",
         "- The wrist is held in position mode until its torque control starts at 3 s, so our first period has no "
         "fall of the wrist: our initial MAE (≈ 0.03–0.10 rad) is far below the thesis's 0.31–0.44 rad, whose "
         "first period includes a start-up transient we do not reproduce.",
-        "- The PID acts on the velocity error only (SPEC §4), so nothing pulls a joint back to its reference "
+        "- The PID acts on the velocity error only (docs/model.md §4), so nothing pulls a joint back to its reference "
         "position: under the gravity load of the tray the PID-only wrist drifts until joints rest on their limits "
         "(prosup, yaw, and pitch after prosup has rotated). The thesis's PID-only pitch stayed at 0.002 rad; ours "
         "does not (0.17 rad at its upper limit).",
@@ -316,7 +316,7 @@ def studies(result_dir, s):
             f = [final(v, j)[0] for j in range(3)]
             lines.append(f"| {label} | " + " | ".join(f"{m:.4f}" for m in f) + f" | {sum(f):.4f} |")
         lines += ["", "The improvement comes from the error-driven IO–DCN input: without it IV is no better than the PID "
-                  "alone. Switching the PC or MF path off changes little, as SPEC §10 found on the 2-link arm.", ""]
+                  "alone. Switching the PC or MF path off changes little, as docs/model.md §7 found on the 2-link arm.", ""]
     scaled = {(a, c): load(result_dir, f"arch{a}_case{c}_scaled") for a in ("II", "III", "IV") for c in "AB"}
     if all(v is not None for v in scaled.values()):
         lines += ["## Receptive fields against Table C.2", "",
@@ -335,10 +335,10 @@ def studies(result_dir, s):
                   "The errors barely change: the granular layer is not where the correction comes from (see the ablation).", ""]
     c1 = {(a, c): load(result_dir, f"arch{a}_case{c}_table_c1") for a in ("II", "III", "IV") for c in "AB"}
     if all(v is not None for v in c1.values()):
-        lines += ["## Plasticity of Table C.1 instead of SPEC §5.4", "",
+        lines += ["## Plasticity of Table C.1 instead of docs/model.md §3.5", "",
                   "The same runs with the per-joint, per-channel plasticity of the thesis's Table C.1 (presets table_c1_inverse / "
-                  "table_c1_forward) instead of the Appendix-B values of SPEC §5.4 used by the presets.", "",
-                  "| case | arch | summed final MAE, SPEC §5.4 | summed final MAE, Table C.1 | " + " | ".join(f"{n}, Table C.1" for n in JOINTS) + " |",
+                  "table_c1_forward) instead of the Appendix-B values of docs/model.md §3.5 used by the presets.", "",
+                  "| case | arch | summed final MAE, docs/model.md §3.5 | summed final MAE, Table C.1 | " + " | ".join(f"{n}, Table C.1" for n in JOINTS) + " |",
                   "|---|---|---|---|---|---|---|"]
         for c in "AB":
             for a in ("II", "III", "IV"):

@@ -53,7 +53,7 @@ std::vector<Experiment> appendix_c(bool studies) {
   }
   // Receptive-field counts against Table C.2: the mossy fibres scaled before the granular layer
   // (LWPR norm_in: inverse inputs q̇_r, q̇ divided by 0.1 rad/s; forward inputs q̇_r, τ by 0.03).
-  // And the per-joint, per-channel plasticity of the thesis's Table C.1 instead of SPEC §5.4's.
+  // And the per-joint, per-channel plasticity of the thesis's Table C.1 instead of docs/model.md §3.5's.
   for (const char* a : {"II", "III", "IV"}) {
     for (const char* c : {"A", "B"}) {
       const std::string variant = fmt::format("icub/appendix_c/arch{}_case{}.yaml", a, c);

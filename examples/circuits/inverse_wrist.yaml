@@ -1,4 +1,4 @@
-# An inverse-model circuit (SPEC §6) for the 3 wrist joints of the iCub task, architecture II:
+# An inverse-model circuit (docs/model.md §5) for the 3 wrist joints of the iCub task, architecture II:
 # mossy fibres q̇_r (3) and q̇ (3), teaching signal τ_tot(k−1), channels [position error, velocity error].
 # Replay it from a recorded stream with:
 #   mcnn replay --config examples/circuits/inverse_wrist.yaml --input STREAM.csv --output OUT.csv
@@ -6,7 +6,7 @@ joints: 3
 channels: 2
 inputs: 6
 granular: lwpr
-lwpr:               # the authors' granular layer (SPEC §5.1)
+lwpr:               # the authors' granular layer (docs/model.md §2)
   init_D: 0.5
   init_alpha: 100
   w_gen: 0.4

@@ -1,5 +1,5 @@
 // Using the cerebellar controller from your own control loop, without the experiment runner:
-// a planar 2-link arm under gravity (SPEC §10's setting) tracks 0.25 Hz sinusoids at 50 Hz with the
+// a planar 2-link arm under gravity (docs/model.md §7's setting) tracks 0.25 Hz sinusoids at 50 Hz with the
 // weak PID of the thesis, in architectures I–IV; prints the MAE of the position error per 4 s period.
 //   build/examples/mcnn_example_arm2 [seconds=100]
 #include <mcnn/control/cerebellar_controller.hpp>

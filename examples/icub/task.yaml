@@ -1,4 +1,4 @@
-# The iCub wrist task of the thesis (SPEC §8–9) in MuJoCo: the right arm holds a tray on which a ball
+# The iCub wrist task of the thesis (docs/model.md §6) in MuJoCo: the right arm holds a tray on which a ball
 # rolls; the three wrist joints (prosup, yaw, pitch) are torque-controlled at 50 Hz by the scheme.
 # This file is the common base of examples/icub/appendix_b/*.yaml and appendix_c/*.yaml; it has no
 # cerebellar circuit settings (they come from presets/*.yaml), so on its own it is architecture I.
@@ -16,7 +16,7 @@ plant:
   effort_limit: [0.45, 0.65, 0.65]                       # N·m (published iCub efforts)
   timestep: 0.001                                        # physics step [s]
   integrator: euler                                      # MuJoCo's semi-implicit Euler
-  torque_start: 3                                        # wrist torque control from t = 3 s (SPEC §9)
+  torque_start: 3                                        # wrist torque control from t = 3 s (docs/model.md §6.2)
   initial_spread: 0.02                                   # wrist start U(±0.02) rad, seeded per repetition
   held_spread: 0.02                                      # each held joint's targets + U(±0.02) rad (≈ 1°) per repetition
   held:                                                  # shoulder and elbow: stiff PD at 0 until 2 s, then the hold pose
@@ -36,14 +36,14 @@ plant:
     spread: 0.08         # m, uniform in world x and y around the tray centre
     speed: 0.1           # m/s, uniform horizontal push
     fall_below: 0.1      # m below the tray surface = fell off
-reference:               # SPEC §8
+reference:               # docs/model.md §6.1
   type: sinusoid
   amplitude: [0.1727, 0.1363, 0.0345]
   frequency: 0.25
   phase: [1.5707963267948966, 1.5707963267948966, 0]
 controller:
   architecture: I
-  pid: {kp: [2.9, 2.3, 2.35], ki: [1.94, 1.9, 1.9], kd: [0.005, 0.0001, 0.0004], window: 10}   # SPEC §4
+  pid: {kp: [2.9, 2.3, 2.35], ki: [1.94, 1.9, 1.9], kd: [0.005, 0.0001, 0.0004], window: 10}   # docs/model.md §4
   learn_start: 20        # after trial 5 (Appendix C)
   correct_start: 28      # from trial 8
 sensors: {noise: none}

@@ -32,7 +32,7 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
   EXPECT_EQ(p.inputs, 6);
   EXPECT_EQ(p.lwpr.init_D(0, 0), 5.0);
   EXPECT_EQ(p.lwpr.w_gen, 0.3);
-  EXPECT_EQ(p.lwpr.init_alpha(0, 0), 100.0) << "SPEC defaults for the keys not given";
+  EXPECT_EQ(p.lwpr.init_alpha(0, 0), 100.0) << "docs/model.md §2 defaults for the keys not given";
   EXPECT_EQ(p.dcn, DcnKind::plain_sum);
   EXPECT_FALSE(p.pc_on);
   EXPECT_FALSE(p.io_on);

@@ -1,4 +1,4 @@
-// The circuit: agreement with an independent implementation of SPEC §5.3, behaviour, switches,
+// The circuit: agreement with an independent implementation of docs/model.md §3.2, behaviour, switches,
 // rejection of bad input, presets, and exact save/restore.
 #include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
@@ -26,8 +26,8 @@ std::string temp(const std::string& name) {
 }
 
 TEST(Circuit, EverySignalMatchesAnIndependentImplementationOfTheSpec) {
-  // tests/data/cerebellum/reference_mcc.py implements SPEC §5.3 in plain Python (written from the
-  // SPEC, not from this code) and produced stream_2x2.csv and expected_2x2.csv: 2 joints, 2 channels,
+  // tests/data/cerebellum/reference_mcc.py implements docs/model.md §3.2 in plain Python (written from the
+  // specification, not from this code) and produced stream_2x2.csv and expected_2x2.csv: 2 joints, 2 channels,
   // external granular signal, asymmetric ranges, 50 ticks.
   const CircuitParameters p = load_circuit_config(kData + "circuit_2x2_external.yaml");
   const std::string out = temp("replay_2x2.csv");

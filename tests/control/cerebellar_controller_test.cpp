@@ -1,4 +1,4 @@
-// Signal wiring of architectures I–IV (SPEC §6–7), learning and correction start times.
+// Signal wiring of architectures I–IV (docs/model.md §5), learning and correction start times.
 #include "mcnn/control/cerebellar_controller.hpp"
 #include "mcnn/control/presets.hpp"
 
@@ -10,7 +10,7 @@
 namespace mcnn::control {
 namespace {
 
-/// SPEC §10's 2-link-arm setting, learning and correcting from the first tick.
+/// docs/model.md §7's 2-link-arm setting, learning and correcting from the first tick.
 ControllerParameters two_joint(Architecture a) {
   ControllerParameters p = arm2_spec_setting(a);
   p.learn_start = 0.0;

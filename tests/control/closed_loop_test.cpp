@@ -1,5 +1,5 @@
-// Closed loop on the 2-link arm with SPEC §10's setting: the cerebellum must correct the weak PID.
-// (SPEC §10's prototype: final-period MAE after 100 s, I 0.571 / 0.500, IV 0.092 / 0.057 rad.)
+// Closed loop on the 2-link arm with docs/model.md §7's setting: the cerebellum must correct the weak PID.
+// (docs/model.md §7's prototype: final-period MAE after 100 s, I 0.571 / 0.500, IV 0.092 / 0.057 rad.)
 #include "mcnn/control/presets.hpp"
 #include "mcnn/plants/two_link_arm.hpp"
 
@@ -25,7 +25,7 @@ Eigen::VectorXd final_period_mae(Architecture a, double seconds) {
 TEST(ClosedLoop, TandemCerebellumHalvesThePidErrorOnEveryJointOfTheTwoLinkArm) {
   const Eigen::VectorXd pid_only = final_period_mae(Architecture::feedback_only, 100.0);
   const Eigen::VectorXd tandem = final_period_mae(Architecture::tandem, 100.0);
-  EXPECT_NEAR(pid_only[0], 0.571, 0.01) << "the weak PID lets the arm sink (SPEC §10)";
+  EXPECT_NEAR(pid_only[0], 0.571, 0.01) << "the weak PID lets the arm sink (docs/model.md §7)";
   EXPECT_NEAR(pid_only[1], 0.500, 0.01);
   for (int n = 0; n < 2; ++n) EXPECT_LT(tandem[n], 0.5 * pid_only[n]) << "joint " << n + 1;
   EXPECT_LT(final_period_mae(Architecture::inverse, 100.0).sum(), pid_only.sum());

@@ -1,4 +1,4 @@
-// The PID of SPEC §4 against outputs computed by hand, including the sliding-window trapezoid.
+// The PID of docs/model.md §4 against outputs computed by hand, including the sliding-window trapezoid.
 #include "mcnn/control/pid.hpp"
 
 #include <gtest/gtest.h>

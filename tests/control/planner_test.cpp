@@ -9,7 +9,7 @@ namespace mcnn::control {
 namespace {
 
 TEST(SinusoidPlanner, ValuesAndDerivativeOfTheThesisReference) {
-  // SPEC §8: f = 0.25 Hz, A = [0.1727, 0.1363, 0.0345], φ = [π/2, π/2, 0].
+  // docs/model.md §6.1: f = 0.25 Hz, A = [0.1727, 0.1363, 0.0345], φ = [π/2, π/2, 0].
   const SinusoidPlanner p(Eigen::Vector3d(0.1727, 0.1363, 0.0345), 0.25,
                           Eigen::Vector3d(0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 0.0),
                           Eigen::Vector3d::Zero());

@@ -1,5 +1,5 @@
 // The shipped iCub right-arm model (models/icub_right_arm_tray.xml) against the published data of
-// SPEC §9, and 10 simulated seconds of architecture IV on the shipped Appendix-C task.
+// docs/model.md §6.2, and 10 simulated seconds of architecture IV on the shipped Appendix-C task.
 #include "mcnn/experiments/experiment_config.hpp"
 #include "mcnn/plants/mujoco_plant.hpp"
 
@@ -28,7 +28,7 @@ std::unique_ptr<mjModel, ModelDeleter> load_model() {
   return m;
 }
 
-// SPEC §9, one row per body with a joint: joint name, body, mass, axis in the body, limits.
+// docs/model.md §6.2, one row per body with a joint: joint name, body, mass, axis in the body, limits.
 struct PublishedJoint {
   const char* joint;
   const char* body;
@@ -62,7 +62,7 @@ TEST(IcubModel, MassesJointAxesAndLimitsAreThePublishedOnes) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(m->jnt_axis[3 * j + k], p.axis[static_cast<std::size_t>(k)] / norm, 1e-12);
     EXPECT_DOUBLE_EQ(m->body_mass[m->jnt_bodyid[j]], p.mass);
   }
-  // Fixed bodies of the published chain, the tray top and the ball (SPEC §8: 0.1 kg, 0.01 kg, r = 0.025 m).
+  // Fixed bodies of the published chain, the tray top and the ball (docs/model.md §6.1: 0.1 kg, 0.01 kg, r = 0.025 m).
   EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "chest")], 4.81);
   EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "r_upper_arm")], 0.729);
   EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "tray")], 0.1);
@@ -70,7 +70,7 @@ TEST(IcubModel, MassesJointAxesAndLimitsAreThePublishedOnes) {
   EXPECT_DOUBLE_EQ(m->geom_size[3 * mj_name2id(m.get(), mjOBJ_GEOM, "ball")], 0.025);
   const int top = mj_name2id(m.get(), mjOBJ_GEOM, "tray_top");  // 0.3 × 0.3 × 0.01 m = 9e−4 m³
   EXPECT_NEAR(8.0 * m->geom_size[3 * top] * m->geom_size[3 * top + 1] * m->geom_size[3 * top + 2], 9e-4, 1e-12);
-  // The calibration of SPEC §9: wrist armature 0.22 / 0.067 / 0.21 kg·m² (prosup / yaw / pitch), damping 0.1.
+  // The calibration of docs/model.md §6.2: wrist armature 0.22 / 0.067 / 0.21 kg·m² (prosup / yaw / pitch), damping 0.1.
   for (const auto& [name, armature] :
        {std::pair{"r_wrist_prosup", 0.22}, std::pair{"r_wrist_yaw", 0.067}, std::pair{"r_wrist_pitch", 0.21}}) {
     const int dof = m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, name)];

@@ -78,7 +78,7 @@ Eigen::Vector2d euler_lagrange_torque(const TwoLinkArmParameters& a, const Eigen
 }
 
 TEST(TwoLinkArm, ForwardDynamicsSatisfyTheEulerLagrangeEquations) {
-  TwoLinkArmParameters a;  // SPEC §10 arm
+  TwoLinkArmParameters a;  // docs/model.md §7 arm
   const TwoLinkArm arm(a);
   for (const auto& [q, v, tau] :
        {std::tuple{Eigen::Vector2d(-1.0, 0.5), Eigen::Vector2d(0.3, -0.7), Eigen::Vector2d(1.0, 0.2)},

@@ -1,4 +1,4 @@
-# Appendix B of the thesis (SPEC §8), experiment II: no ball, PID + cerebellum (architecture II).
+# Appendix B of the thesis (docs/model.md §6.1), experiment II: no ball, PID + cerebellum (architecture II).
 # 180 s, 20 repetitions; the cerebellum learns and acts from t = 40 s (trial 10).
 # Run: build/apps/mcnn run examples/icub/appendix_b/expII.yaml --out out/expII
 extends: [../task.yaml, ../presets/quarter_ranges.yaml]

@@ -1,9 +1,9 @@
 # Preset "quarter_ranges" (the headline setting): error ranges a quarter of the thesis's, the setting
-# with which a prototype reached ≥ 97 % reductions on this task (SPEC §10). Per joint only through the
-# ranges and output gains; plasticity of SPEC §5.4 (Appendix B) for both circuits.
+# with which a prototype reached ≥ 97 % reductions on this task (docs/model.md §7). Per joint only through the
+# ranges and output gains; plasticity of docs/model.md §3.5 (Appendix B) for both circuits.
 controller:
   inverse:               # mossy fibres q̇_r, q̇ → τ_tot(k−1); output Δτ_c in N·m
-    preset: appendix_b   # SPEC §5.4 (Appendix B footnotes); Table C.1 is a study of `mcnn reproduce --studies`
+    preset: appendix_b   # docs/model.md §3.5 (Appendix B footnotes); Table C.1 is a study of `mcnn reproduce --studies`
     range_io:            # per joint: [position-error range, velocity-error range]
       - [[-0.1, 0.1], [-0.1, 0.1]]
       - [[-0.075, 0.075], [-0.1, 0.1]]

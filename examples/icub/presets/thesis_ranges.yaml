@@ -1,6 +1,6 @@
-# Preset "thesis_ranges": the error ranges of the thesis (SPEC §5.2: position ±[0.4, 0.3, 0.1] rad,
+# Preset "thesis_ranges": the error ranges of the thesis (docs/model.md §3.1: position ±[0.4, 0.3, 0.1] rad,
 # velocity ±[0.4, 0.4, 0.1] rad/s); signal ranges and output gains as in quarter_ranges.yaml. With these
-# a prototype reached only −46 % on yaw (SPEC §10). Extend after a variant file to use it, e.g.
+# a prototype reached only −46 % on yaw (docs/model.md §7). Extend after a variant file to use it, e.g.
 #   extends: [appendix_c/archIV_caseA.yaml, presets/thesis_ranges.yaml]
 controller:
   inverse:

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Inferior-olive → deep-cerebellar-nuclei plasticity (SPEC §5.3 step 6; thesis II.2.9).
+/// Inferior-olive → deep-cerebellar-nuclei plasticity (docs/model.md §3.2 step 6; thesis II.2.9).
 
 #include "mcnn/io/field_table.hpp"
 

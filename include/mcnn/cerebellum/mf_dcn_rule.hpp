@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Mossy-fibre → deep-cerebellar-nuclei plasticity (SPEC §5.3 step 5; thesis II.2.8).
+/// Mossy-fibre → deep-cerebellar-nuclei plasticity (docs/model.md §3.2 step 5; thesis II.2.8).
 
 #include "mcnn/io/field_table.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Purkinje-cell → deep-cerebellar-nuclei plasticity (SPEC §5.3 step 4; thesis II.2.7).
+/// Purkinje-cell → deep-cerebellar-nuclei plasticity (docs/model.md §3.2 step 4; thesis II.2.7).
 
 #include "mcnn/io/field_table.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Parallel-fibre → Purkinje-cell plasticity (SPEC §5.3 step 2; thesis II.2.5–6, Eq. B.14–B.15).
+/// Parallel-fibre → Purkinje-cell plasticity (docs/model.md §3.2 step 2; thesis II.2.5–6, Eq. B.14–B.15).
 
 #include "mcnn/io/field_table.hpp"
 

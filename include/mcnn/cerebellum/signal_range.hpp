@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The normalisation Nsym used inside the cerebellar network (SPEC §5.2).
+/// The normalisation Nsym used inside the cerebellar network (docs/model.md §3.1).
 
 #include "mcnn/io/field_table.hpp"
 

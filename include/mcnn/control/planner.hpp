@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Trajectory planners: the reference q_r(t), q̇_r(t) of every joint (SPEC §3).
+/// Trajectory planners: the reference q_r(t), q̇_r(t) of every joint (docs/model.md §5).
 
 #include <Eigen/Core>
 
@@ -20,7 +20,7 @@ class Planner {
   virtual double period() const noexcept { return 0.0; }
 };
 
-/// q_r,n(t) = offset_n + A_n sin(2π f t + φ_n), q̇_r,n(t) = 2π f A_n cos(2π f t + φ_n) (SPEC §3, II.3.1–2).
+/// q_r,n(t) = offset_n + A_n sin(2π f t + φ_n), q̇_r,n(t) = 2π f A_n cos(2π f t + φ_n) (docs/model.md §5, II.3.1–2).
 class SinusoidPlanner final : public Planner {
  public:
   /// One entry per joint in amplitude, phase and offset; f > 0 in Hz shared by all joints.

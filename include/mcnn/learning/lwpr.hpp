@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Locally Weighted Projection Regression (Vijayakumar, D'Souza & Schaal 2005), the granular layer of
-/// the cerebellar circuit (SPEC §5.1), written for mcnn.
+/// the cerebellar circuit (docs/model.md §2), written for mcnn.
 ///
 /// Each output i has its own set of receptive fields k, each a local linear model
 ///   ŷ_k(x) = β0_k + Σ_r β_r,k s_r,k,   s_r,k = u_r,kᵀ z_r,k,   z_1 = x − x̄_k,  z_{r+1} = z_r − s_r p_r

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Configuration of a Locally Weighted Projection Regression model (the granular layer, SPEC §5.1).
+/// Configuration of a Locally Weighted Projection Regression model (the granular layer, docs/model.md §2).
 ///
 /// Names and defaults are those of the reference LWPR library (Klanke, Vijayakumar & Schaal,
 /// "A Library for Locally Weighted Projection Regression", JMLR 9:623–626, 2008), so that settings

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// What the controller senses: the plant's q and q̇ delayed by d control ticks, plus additive noise
-/// (uniform U(−a, a) or Gaussian N(0, a²), seeded) on positions and/or velocities. SPEC §8 case B uses
+/// (uniform U(−a, a) or Gaussian N(0, a²), seeded) on positions and/or velocities. docs/model.md §6.1 case B uses
 /// U(−0.1, 0.1) on the sensed variables.
 
 #include <Eigen/Core>

@@ -15,7 +15,7 @@
 namespace mcnn::plants {
 
 struct TwoLinkArmParameters {
-  double m1 = 1.0, m2 = 0.8;                  ///< link masses [kg] (SPEC §10)
+  double m1 = 1.0, m2 = 0.8;                  ///< link masses [kg] (docs/model.md §7)
   double l1 = 0.3, l2 = 0.25;                 ///< link lengths [m]
   double lc1 = 0.15, lc2 = 0.125;             ///< centre-of-mass distances [m] (uniform rods: l/2)
   double I1 = 0.0075, I2 = 1.0 / 240.0;       ///< inertias about the centres of mass [kg·m²] (uniform rods: m l²/12)

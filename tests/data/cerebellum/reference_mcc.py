@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Independent reference for the circuit tests: SPEC §5.3 implemented directly, in plain Python.
+"""Independent reference for the circuit tests: docs/model.md §3.2 implemented directly, in plain Python.
 
 Writes, for a 2-joint, 2-channel circuit with the granular prediction given from outside and the
 Appendix-B plasticity (the nested-tanh DCN, gains [2, 0.5]), a 50-tick input stream
 (`stream_2x2.csv`, the format `mcnn replay` reads) and every internal signal after each tick
 (`expected_2x2.csv`, the format `mcnn replay` writes). The C++ test compares the two to 1e-12.
-Written from the SPEC text, without looking at the C++ code. Usage: reference_mcc.py OUT_DIR
+Written from docs/model.md, without looking at the C++ code. Usage: reference_mcc.py OUT_DIR
 """
 import math
 import sys
