@@ -7,6 +7,7 @@ Figures: MAE per period with 95 % confidence bands per joint; position tracking,
 import csv
 import html
 import json
+import os
 import sys
 
 import matplotlib
@@ -15,6 +16,22 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+
+
+def columns_schema(folder):
+    """columns.json of a result folder; for folders written before it existed, the four rules' weights."""
+    path = os.path.join(folder, "columns.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)
+    legacy = {"weights": ["w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn"], "channels": 2}
+    circuits = {}
+    run0 = os.path.join(folder, "run_0.csv")
+    header = open(run0).readline().strip().split(",") if os.path.exists(run0) else []
+    for p, role in (("inv", "inverse"), ("fwd", "forward")):
+        if f"{p}_w_iodcn_1_1" in header:
+            circuits[p] = dict(legacy, role=role)
+    return {"circuits": circuits}
 
 def read_run(path):
     with open(path, newline="") as f:
@@ -81,16 +98,20 @@ def run_figures(run, joints, folder):
     plt.close(fig)
     out.append("torques.svg")
 
-    circuits = [p for p in ("inv", "fwd") if f"{p}_w_iodcn_1_1" in run]
+    # The circuits and their weights: from columns.json, written by `mcnn run` from its signal tables.
+    schema = columns_schema(folder)
+    circuits = list(schema["circuits"].items())
     if circuits:
-        fig, axes = plt.subplots(len(circuits), 4, figsize=(14, 2.8 * len(circuits)), constrained_layout=True, squeeze=False)
-        for i, p in enumerate(circuits):
-            for j, w in enumerate(("w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn")):
+        width = max(len(c["weights"]) for _, c in circuits)
+        fig, axes = plt.subplots(len(circuits), width, figsize=(3.5 * width, 2.8 * len(circuits)), constrained_layout=True,
+                                 squeeze=False)
+        for i, (p, circuit) in enumerate(circuits):
+            for j, w in enumerate(circuit["weights"]):
                 ax = axes[i][j]
                 for n in range(1, joints + 1):
-                    for c in (1, 2):
+                    for c in range(1, circuit["channels"] + 1):
                         ax.plot(t, run[f"{p}_{w}_{n}_{c}"], lw=0.7, label=f"joint {n}, ch {c}")
-                ax.set_title(f"{'inverse' if p == 'inv' else 'forward'} {w}")
+                ax.set_title(f"{circuit['role']} {w}")
                 ax.grid(alpha=0.3)
                 ax.set_xlabel("time [s]")
         axes[0][0].legend(fontsize=6)

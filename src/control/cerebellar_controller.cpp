@@ -86,10 +86,7 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   if (!planner_ || planner_->joints() != N) {
     throw std::invalid_argument(fmt::format("controller: the planner must have {} joints", N));
   }
-  for (Eigen::VectorXd* v : {&signals_.q_r, &signals_.qdot_r, &signals_.epsilon, &signals_.e_fb, &signals_.e_tot,
-                             &signals_.tau_fb, &signals_.dtau_c, &signals_.dqdot_c, &signals_.tau_tot}) {
-    *v = Eigen::VectorXd::Zero(N);
-  }
+  for (const ControllerSignals::Signal& f : ControllerSignals::fields()) signals_.*f.member = Eigen::VectorXd::Zero(N);
   qdot_ = Eigen::VectorXd::Zero(N);
   mf_ = Eigen::VectorXd::Zero(2 * N);
   teach_ = Eigen::VectorXd::Zero(N);
@@ -179,22 +176,12 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
 void CerebellarController::reset() {
   pid_.reset();
   network_.reset();
-  for (Eigen::VectorXd* v :
-       {&signals_.q_r, &signals_.qdot_r, &signals_.epsilon, &signals_.e_fb, &signals_.e_tot, &signals_.tau_fb,
-        &signals_.dtau_c, &signals_.dqdot_c, &signals_.tau_tot, &qdot_, &tau_prev_}) {
-    v->setZero();
-  }
+  for (const ControllerSignals::Signal& f : ControllerSignals::fields()) (signals_.*f.member).setZero();
+  qdot_.setZero();
+  tau_prev_.setZero();
   signals_.learning = signals_.correcting = false;
   failure_ = {};
 }
-
-namespace {
-/// The signals in the order of the state file.
-template <class Signals>
-auto signal_vectors(Signals& s) {
-  return std::array{&s.q_r, &s.qdot_r, &s.epsilon, &s.e_fb, &s.e_tot, &s.tau_fb, &s.dtau_c, &s.dqdot_c, &s.tau_tot};
-}
-}  // namespace
 
 std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
@@ -205,7 +192,7 @@ std::string CerebellarController::save_state() const {
   w.vector("tau_prev", tau_prev, N);
   w.vector("qdot", qdot, N);
   ControllerSignals s = signals_;
-  for (Eigen::VectorXd* v : signal_vectors(s)) w.vector("signals", *v, N);
+  for (const ControllerSignals::Signal& f : ControllerSignals::fields()) w.vector("signals", s.*f.member, N);
   w.scalar("learning", s.learning);
   w.scalar("correcting", s.correcting);
   w.scalar("pid", pid);
@@ -231,7 +218,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     r.vector("tau_prev", tau_prev, N);
     r.vector("qdot", qdot, N);
     ControllerSignals s = signals_;
-    for (Eigen::VectorXd* v : signal_vectors(s)) r.vector("signals", *v, N);
+    for (const ControllerSignals::Signal& f : ControllerSignals::fields()) r.vector("signals", s.*f.member, N);
     r.scalar("learning", s.learning);
     r.scalar("correcting", s.correcting);
     r.scalar("pid", pid);

@@ -29,6 +29,46 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+/// columns.json: what the CSV columns are, for readers such as scripts/report.py (names from the
+/// signal tables, so that a new signal or plasticity rule needs no change in the readers).
+std::string columns_schema(int N, const std::vector<std::string>& plant_signals,
+                           const control::CerebellarController& c) {
+  nlohmann::json j;
+  j["joints"] = N;
+  nlohmann::json joint = nlohmann::json::array({"q", "qdot"});
+  for (const control::ControllerSignals::Signal& f : control::ControllerSignals::fields()) {
+    if (f.logged) joint.push_back(std::string(f.column));
+  }
+  j["per_joint"] = joint;
+  nlohmann::json circuits = nlohmann::json::object();
+  for (const auto& [prefix, circuit] : {std::pair{"inv", c.inverse_circuit()}, std::pair{"fwd", c.forward_circuit()}}) {
+    if (!circuit) continue;
+    const cerebellum::CircuitState& st = circuit->state();
+    nlohmann::json cj;
+    cj["role"] = std::string(prefix) == "inv" ? "inverse" : "forward";
+    cj["channels"] = st.io.cols();
+    cj["granular"] = circuit->parameters().granular;
+    cj["unit_name"] = circuit->granular_layer() ? std::string(circuit->granular_layer()->unit_name()) : "units";
+    nlohmann::json weights = nlohmann::json::array(), per_channel = nlohmann::json::array(), per_joint = weights;
+    cerebellum::PlasticityRules::for_each(
+        [&]<class R>(std::type_identity<R>, std::size_t) { weights.push_back(std::string(R::weight)); });
+    for (const auto& col : cerebellum::channel_columns(st, cerebellum::in_experiment, true))
+      per_channel.push_back(std::string(col.name));
+    for (const auto& col : cerebellum::joint_columns(st, cerebellum::in_experiment))
+      per_joint.push_back(std::string(col.name));
+    cj["weights"] = weights;
+    cj["per_channel"] = per_channel;
+    cj["per_joint"] = per_joint;
+    circuits[prefix] = cj;
+  }
+  j["circuits"] = circuits;
+  j["plant"] = plant_signals;
+  j["column_pattern"] =
+      "per joint: <name>_<joint>; per circuit and microcircuit: <circuit>_<name>_<joint>_<channel>; "
+      "per circuit and joint: <circuit>_<name>_<joint>";
+  return j.dump(1) + "\n";
+}
+
 /// The columns of one circuit in the CSV: "inv" or "fwd", its weights per microcircuit and its
 /// per-joint signals marked for experiments (names from the circuit state's table).
 struct CircuitColumns {
@@ -52,8 +92,10 @@ void header(std::string& out, int N, const std::vector<CircuitColumns>& circuits
             const std::vector<std::string>& plant_signals) {
   out += "time";
   for (int n = 1; n <= N; ++n) {
-    for (const char* s : {"q", "qdot", "q_r", "qdot_r", "eps", "e_fb", "tau_fb", "dtau_c", "dqdot_c", "tau_tot"})
-      out += fmt::format(",{}_{}", s, n);
+    out += fmt::format(",q_{0},qdot_{0}", n);  // the plant's state
+    for (const control::ControllerSignals::Signal& f : control::ControllerSignals::fields()) {
+      if (f.logged) out += fmt::format(",{}_{}", f.column, n);
+    }
   }
   for (const CircuitColumns& c : circuits) {
     for (int n = 1; n <= N; ++n) {
@@ -73,9 +115,10 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
   const control::ControllerSignals& s = c.signals();
   out += fmt::format("{:.4f}", t);
   for (int n = 0; n < plant.joints(); ++n) {
-    out += fmt::format(",{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}", plant.q()[n],
-                       plant.qdot()[n], s.q_r[n], s.qdot_r[n], s.epsilon[n], s.e_fb[n], s.tau_fb[n], s.dtau_c[n],
-                       s.dqdot_c[n], s.tau_tot[n]);
+    out += fmt::format(",{:.7g},{:.7g}", plant.q()[n], plant.qdot()[n]);
+    for (const control::ControllerSignals::Signal& f : control::ControllerSignals::fields()) {
+      if (f.logged) out += fmt::format(",{:.7g}", (s.*f.member)[n]);
+    }
   }
   for (const CircuitColumns& cc : circuits) {
     const int C = static_cast<int>(cc.state->io.cols());
@@ -200,6 +243,8 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   }
   const std::vector<CircuitColumns> columns = circuit_columns(controller);  // after a restore: views of the state
   if (write_csv) header(csv, N, columns, signal_names);
+  if (write_csv && index == 0)
+    io::write_file_atomically(out_dir + "/columns.json", columns_schema(N, signal_names, controller));
   Eigen::VectorXd tau(N), command(N);
   const long ticks = std::lround(x.duration / x.dt);
   const long k_stop = std::isfinite(o.until) ? std::min(ticks, std::max(k_start, std::lround(o.until / x.dt))) : ticks;

@@ -23,10 +23,12 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace mcnn::control {
 
@@ -50,16 +52,30 @@ struct ControllerParameters {
 
 /// What the controller computed in its last update (N entries each).
 struct ControllerSignals {
-  Eigen::VectorXd q_r, qdot_r;  ///< reference
-  Eigen::VectorXd epsilon;      ///< ε = q_r − q
-  Eigen::VectorXd e_fb;         ///< e_fb = q̇_r − q̇
-  Eigen::VectorXd e_tot;        ///< e_fb + Δq̇_c (= e_fb without a forward circuit)
-  Eigen::VectorXd tau_fb;       ///< PID torque
-  Eigen::VectorXd dtau_c;       ///< inverse-model correction (0 when not applied)
-  Eigen::VectorXd dqdot_c;      ///< forward-model correction (0 when not applied)
-  Eigen::VectorXd tau_tot;      ///< command
-  bool learning = false;        ///< circuits learned in this tick
-  bool correcting = false;      ///< corrections were applied in this tick
+  Eigen::VectorXd q_r, qdot_r, epsilon, e_fb, e_tot, tau_fb, dtau_c, dqdot_c, tau_tot;
+  bool learning = false;    ///< circuits learned in this tick
+  bool correcting = false;  ///< corrections were applied in this tick
+
+  /// A per-joint signal: its name, the CSV column stem (`<column>_<joint>`), unit, doc, member, and
+  /// whether the experiment CSV logs it.
+  struct Signal {
+    std::string_view name, column, unit, doc;
+    Eigen::VectorXd ControllerSignals::*member;
+    bool logged;
+  };
+  /// Every per-joint signal, declared once (the order of the CSV columns and the state file).
+  static constexpr std::array<Signal, 9> fields() {
+    using S = ControllerSignals;
+    return {{{"q_r", "q_r", "rad", "reference position", &S::q_r, true},
+             {"qdot_r", "qdot_r", "rad/s", "reference velocity", &S::qdot_r, true},
+             {"epsilon", "eps", "rad", "position error ε = q_r − q", &S::epsilon, true},
+             {"e_fb", "e_fb", "rad/s", "velocity error e_fb = q̇_r − q̇", &S::e_fb, true},
+             {"e_tot", "e_tot", "rad/s", "e_fb + Δq̇_c (= e_fb without a forward circuit)", &S::e_tot, false},
+             {"tau_fb", "tau_fb", "N·m", "PID torque", &S::tau_fb, true},
+             {"dtau_c", "dtau_c", "N·m", "inverse-model correction (0 when not applied)", &S::dtau_c, true},
+             {"dqdot_c", "dqdot_c", "rad/s", "forward-model correction (0 when not applied)", &S::dqdot_c, true},
+             {"tau_tot", "tau_tot", "N·m", "command τ_tot", &S::tau_tot, true}}};
+  }
 };
 
 /// Outcome of an update; on a rejection τ is left unchanged.
