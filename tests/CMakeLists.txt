@@ -27,6 +27,7 @@ add_executable(mcnn_unit_tests
   plants/mujoco_plant_test.cpp
   plants/icub_model_test.cpp
   experiments/experiment_test.cpp
+  extending/extending_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(mcnn_unit_tests PRIVATE mcnn::mcnn GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mujoco::mujoco mcnn_warnings)

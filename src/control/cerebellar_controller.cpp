@@ -44,7 +44,10 @@ void ControllerParameters::validate() const {
     }
     c.validate();
   };
-  const ArchitectureWiring& w = wiring(architecture);
+  const ArchitectureWiring& w = effective_wiring();
+  if (w.circuits < 0 || w.circuits > 2 || (w.circuits == 2 && w.circuit[0].role == w.circuit[1].role)) {
+    throw std::invalid_argument("controller: a wiring has at most two circuits, one per role (forward, inverse)");
+  }
   for (int i = 0; i < w.circuits; ++i) {
     const CircuitRole role = w.circuit[static_cast<std::size_t>(i)].role;
     check_circuit(role == CircuitRole::forward ? forward_circuit : inverse_circuit, to_string(role));
@@ -63,7 +66,7 @@ namespace {
 std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameters& p) {
   p.validate();
   std::vector<cerebellum::CircuitParameters> out;
-  const ArchitectureWiring& w = wiring(p.architecture);
+  const ArchitectureWiring& w = p.effective_wiring();
   for (int i = 0; i < w.circuits; ++i) {
     out.push_back(w.circuit[static_cast<std::size_t>(i)].role == CircuitRole::forward ? p.forward_circuit
                                                                                       : p.inverse_circuit);
@@ -79,7 +82,7 @@ constexpr std::int32_t kVersion = 1;
 CerebellarController::CerebellarController(ControllerParameters params, std::shared_ptr<const Planner> planner)
     : params_(std::move(params)),
       planner_(std::move(planner)),
-      wiring_(&wiring(params_.architecture)),
+      wiring_(params_.effective_wiring()),
       pid_((params_.validate(), params_.pid)),
       network_(circuits_of(params_)) {
   const int N = params_.joints();
@@ -97,8 +100,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
-  for (int i = 0; i < wiring_->circuits; ++i) {
-    if (std::strcmp(to_string(wiring_->circuit[static_cast<std::size_t>(i)].role), name) == 0)
+  for (int i = 0; i < wiring_.circuits; ++i) {
+    if (std::strcmp(to_string(wiring_.circuit[static_cast<std::size_t>(i)].role), name) == 0)
       return &network_.circuit(i);
   }
   return nullptr;
@@ -145,8 +148,8 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   s.e_tot = s.e_fb + s.dqdot_c;
   ControllerStatus status = ControllerStatus::ok;
   // The circuits in the order of the wiring table (docs/model.md §5).
-  for (int i = 0; i < wiring_->circuits; ++i) {
-    const CircuitWiring& w = wiring_->circuit[static_cast<std::size_t>(i)];
+  for (int i = 0; i < wiring_.circuits; ++i) {
+    const CircuitWiring& w = wiring_.circuit[static_cast<std::size_t>(i)];
     mf_.head(N) = value(w.mossy[0]);
     mf_.tail(N) = value(w.mossy[1]);
     teach_ = value(w.teach);
@@ -163,7 +166,7 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
     if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c;
   }
-  e_pid_ = value(wiring_->pid_error);
+  e_pid_ = value(wiring_.pid_error);
   pid_.step(e_pid_, period, s.tau_fb);
   s.tau_tot = s.tau_fb + s.dtau_c;
   if (params_.torque_limit.size() != 0)
@@ -238,6 +241,14 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
   }
 }
 
+bool ControllerParameters::uses(CircuitRole role) const noexcept {
+  const ArchitectureWiring& w = effective_wiring();
+  for (int i = 0; i < w.circuits; ++i) {
+    if (w.circuit[static_cast<std::size_t>(i)].role == role) return true;
+  }
+  return false;
+}
+
 std::string controller_parameters_json(const ControllerParameters& p) {
   const auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   nlohmann::json j;
@@ -251,7 +262,17 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["learn_stop"] = time(p.learn_stop);
   j["correct_start"] = time(p.correct_start);
   j["torque_limit"] = vec(p.torque_limit);
-  const ArchitectureWiring& w = wiring(p.architecture);
+  const ArchitectureWiring& w = p.effective_wiring();
+  if (p.custom_wiring) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int i = 0; i < w.circuits; ++i) {
+      const CircuitWiring& c = w.circuit[static_cast<std::size_t>(i)];
+      rows.push_back({to_string(c.role), static_cast<int>(c.mossy[0]), static_cast<int>(c.mossy[1]),
+                      static_cast<int>(c.teach), static_cast<int>(c.errors[0]), static_cast<int>(c.errors[1]),
+                      static_cast<int>(c.output)});
+    }
+    j["custom_wiring"] = {{"circuits", rows}, {"pid_error", static_cast<int>(w.pid_error)}};
+  }
   for (int i = 0; i < w.circuits; ++i) {
     const CircuitRole role = w.circuit[static_cast<std::size_t>(i)].role;
     j[std::string(to_string(role)) + "_circuit"] = nlohmann::json::parse(

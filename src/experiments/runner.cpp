@@ -446,9 +446,9 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   cfg["dt"] = x.dt;
   cfg["period"] = x.period;
   cfg["joints"] = N;
-  if (control::uses_inverse(x.controller.architecture))
+  if (x.controller.uses(control::CircuitRole::inverse))
     cfg["inverse_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.inverse_circuit));
-  if (control::uses_forward(x.controller.architecture))
+  if (x.controller.uses(control::CircuitRole::forward))
     cfg["forward_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.forward_circuit));
   j["config"] = cfg;
   return j.dump(1) + "\n";

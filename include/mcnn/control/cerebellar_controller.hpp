@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -43,9 +44,20 @@ struct ControllerParameters {
   double correct_start = 0.0;                                   ///< [s]
   /// Optional saturation of τ_tot per joint (e.g. effort limits); empty = none.
   Eigen::VectorXd torque_limit;
+  /// A scheme of the user's own instead of the architecture's row of the wiring table
+  /// (docs/extending.md, "A new architecture"); `architecture` then only names it in results.
+  std::optional<ArchitectureWiring> custom_wiring;
+
+  /// The wiring in use: custom_wiring, or wiring(architecture).
+  const ArchitectureWiring& effective_wiring() const noexcept {
+    return custom_wiring ? *custom_wiring : wiring(architecture);
+  }
+  /// Whether the wiring in use has a circuit in that role.
+  bool uses(CircuitRole role) const noexcept;
 
   /// Throws std::invalid_argument naming the problem: joint counts that differ between PID and circuits,
-  /// circuits without 2 channels or 2N inputs, NaN times, a bad torque limit.
+  /// circuits without 2 channels or 2N inputs, NaN times, a bad torque limit, a custom wiring with more
+  /// than two circuits or two in the same role.
   void validate() const;
   int joints() const { return pid.joints(); }
 };
@@ -141,7 +153,7 @@ class CerebellarController {
 
   ControllerParameters params_;
   std::shared_ptr<const Planner> planner_;
-  const ArchitectureWiring* wiring_;
+  ArchitectureWiring wiring_;  // a copy: the controller stays copyable
   Pid pid_;
   cerebellum::Network network_;
   ControllerSignals signals_;
