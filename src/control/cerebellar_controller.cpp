@@ -186,20 +186,33 @@ void CerebellarController::reset() {
   failure_ = {};
 }
 
+namespace {
+/// The controller state file's contents after its configuration, in order (one description for
+/// writing and reading).
+struct ControllerStateRecord {
+  Eigen::VectorXd tau_prev, qdot;
+  ControllerSignals signals;
+  std::string pid, network;
+
+  template <class A>
+  void describe(A& a, int N) {
+    a.vector("tau_prev", tau_prev, N);
+    a.vector("qdot", qdot, N);
+    for (const ControllerSignals::Signal& f : ControllerSignals::fields()) a.vector("signals", signals.*f.member, N);
+    a.scalar("learning", signals.learning);
+    a.scalar("correcting", signals.correcting);
+    a.scalar("pid", pid);
+    a.scalar("network", network);
+  }
+};
+}  // namespace
+
 std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
-  std::string config = controller_parameters_json(params_), pid = pid_.save_state(), network = network_.state_bytes();
+  std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  const int N = params_.joints();
-  Eigen::VectorXd tau_prev = tau_prev_, qdot = qdot_;
-  w.vector("tau_prev", tau_prev, N);
-  w.vector("qdot", qdot, N);
-  ControllerSignals s = signals_;
-  for (const ControllerSignals::Signal& f : ControllerSignals::fields()) w.vector("signals", s.*f.member, N);
-  w.scalar("learning", s.learning);
-  w.scalar("correcting", s.correcting);
-  w.scalar("pid", pid);
-  w.scalar("network", network);
+  ControllerStateRecord record{tau_prev_, qdot_, signals_, pid_.save_state(), network_.state_bytes()};
+  record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
 
@@ -210,31 +223,23 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
   try {
     const std::string payload = io::detail::unseal(bytes, kMagic, kVersion, "controller state");
     io::detail::BinaryReader r(payload.data(), payload.size());
-    std::string config, pid, network;
+    std::string config;
     r.scalar("config", config);
     const std::string mine = controller_parameters_json(params_);
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    const int N = params_.joints();
-    Eigen::VectorXd tau_prev, qdot;
-    r.vector("tau_prev", tau_prev, N);
-    r.vector("qdot", qdot, N);
-    ControllerSignals s = signals_;
-    for (const ControllerSignals::Signal& f : ControllerSignals::fields()) r.vector("signals", s.*f.member, N);
-    r.scalar("learning", s.learning);
-    r.scalar("correcting", s.correcting);
-    r.scalar("pid", pid);
-    r.scalar("network", network);
+    ControllerStateRecord record{tau_prev_, qdot_, signals_, "", ""};
+    record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
     Pid pid_copy = pid_;
-    pid_copy.restore_state(pid, where);
-    network_.load_state_bytes(network, where);  // checks every circuit before it changes any
+    pid_copy.restore_state(record.pid, where);
+    network_.load_state_bytes(record.network, where);  // checks every circuit before it changes any
     pid_ = pid_copy;
-    tau_prev_ = tau_prev;
-    qdot_ = qdot;
-    signals_ = s;
+    tau_prev_ = record.tau_prev;
+    qdot_ = record.qdot;
+    signals_ = record.signals;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());
