@@ -40,6 +40,9 @@ endif()
 add_library(mcnn
   src/learning/lwpr_parameters.cpp
   src/learning/lwpr.cpp
+  src/learning/lwpr_structure.cpp
+  src/learning/lwpr_update.cpp
+  src/learning/lwpr_prediction.cpp
   src/learning/lwpr_serialization.cpp
   src/io/atomic_file.cpp
   src/io/numeric_table.cpp
