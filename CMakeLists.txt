@@ -61,6 +61,7 @@ add_library(mcnn
   src/cerebellum/network.cpp
   src/io/csv_table.cpp
   src/control/planner.cpp
+  src/control/planner_registry.cpp
   src/control/pid.cpp
   src/control/architecture.cpp
   src/control/cerebellar_controller.cpp

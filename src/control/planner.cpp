@@ -1,5 +1,7 @@
 #include "mcnn/control/planner.hpp"
 
+#include <filesystem>
+
 #include "mcnn/io/numeric_table.hpp"
 
 #include <fmt/format.h>
@@ -113,6 +115,46 @@ void TableTrajectoryPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q,
     q[n] = (1.0 - a) * table_(lo, 1 + n) + a * table_(hi, 1 + n);
     qdot[n] = (1.0 - a) * table_(lo, 1 + N + n) + a * table_(hi, 1 + N + n);
   }
+}
+
+std::shared_ptr<const Planner> SinusoidPlanner::from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N,
+                                                          const std::string&) {
+  Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude, offset = amplitude;
+  double f = 0.25;
+  rd.for_each_key(node, "reference", {"type", "amplitude", "frequency", "phase", "offset"},
+                  [&](const std::string& k, const YAML::Node& v) {
+                    if (k == "amplitude") amplitude = rd.vector(v, "reference.amplitude", N);
+                    if (k == "phase") phase = rd.vector(v, "reference.phase", N);
+                    if (k == "offset") offset = rd.vector(v, "reference.offset", N);
+                    if (k == "frequency") f = rd.number(v, "reference.frequency");
+                  });
+  return std::make_shared<SinusoidPlanner>(amplitude, f, phase, offset);
+}
+
+std::shared_ptr<const Planner> MinimumJerkPlanner::from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N,
+                                                             const std::string&) {
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(N), goal = start;
+  double t0 = 0.0, duration = 1.0;
+  rd.for_each_key(node, "reference", {"type", "start", "goal", "t0", "duration"},
+                  [&](const std::string& k, const YAML::Node& v) {
+                    if (k == "start") start = rd.vector(v, "reference.start", N);
+                    if (k == "goal") goal = rd.vector(v, "reference.goal", N);
+                    if (k == "t0") t0 = rd.number(v, "reference.t0");
+                    if (k == "duration") duration = rd.number(v, "reference.duration");
+                  });
+  return std::make_shared<MinimumJerkPlanner>(start, goal, t0, duration);
+}
+
+std::shared_ptr<const Planner> TableTrajectoryPlanner::from_yaml(const io::YamlReader& rd, const YAML::Node& node,
+                                                                 int N, const std::string& dir) {
+  std::string file;
+  rd.for_each_key(node, "reference", {"type", "file"}, [&](const std::string& k, const YAML::Node& v) {
+    if (k == "file") file = rd.scalar<std::string>(v, "reference.file", "a file name");
+  });
+  if (file.empty()) rd.fail(node, "reference.file", "missing: a table reference needs 'file'");
+  const std::filesystem::path path =
+      std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(dir) / file;
+  return std::make_shared<TableTrajectoryPlanner>(TableTrajectoryPlanner::from_file(path.string(), N));
 }
 
 }  // namespace mcnn::control

@@ -4,6 +4,7 @@
 
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/io/yaml_reader.hpp"
+#include "mcnn/control/planner_registry.hpp"
 #include "mcnn/plants/plant_registry.hpp"
 
 #include <fmt/format.h>
@@ -22,68 +23,11 @@ using io::YamlReader;
 void for_each_key(const YamlReader& rd, const YAML::Node& node, const std::string& where,
                   const std::set<std::string>& allowed,
                   const std::function<void(const std::string&, const YAML::Node&)>& f) {
-  if (!node.IsMap()) rd.fail(node, where, "expected a map");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string full = where.empty() ? key : where + "." + key;
-    if (allowed.count(key) == 0)
-      rd.fail(kv.first, full, fmt::format("unknown key (expected one of: {})", fmt::join(allowed, ", ")));
-    f(key, kv.second);
-  }
+  rd.for_each_key(node, where, allowed, f);
 }
 
 Eigen::VectorXd vec(const YamlReader& rd, const YAML::Node& v, const std::string& key, int n) {
   return rd.vector(v, key, n);
-}
-
-std::shared_ptr<const control::Planner> parse_reference(const YamlReader& rd, const YAML::Node& node, int N,
-                                                        const std::string& dir) {
-  if (!node.IsMap() || !node["type"])
-    rd.fail(node, "reference", "expected a map with a 'type' (sinusoid, minimum_jerk, table)");
-  enum class Type { sine, jerk, table };
-  const Type type = rd.choice<Type>(node["type"], "reference.type",
-                                    {{"sinusoid", Type::sine}, {"minimum_jerk", Type::jerk}, {"table", Type::table}});
-  try {
-    if (type == Type::sine) {
-      Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude, offset = amplitude;
-      double f = 0.25;
-      for_each_key(rd, node, "reference", {"type", "amplitude", "frequency", "phase", "offset"},
-                   [&](const std::string& k, const YAML::Node& v) {
-                     if (k == "amplitude") amplitude = vec(rd, v, "reference.amplitude", N);
-                     if (k == "phase") phase = vec(rd, v, "reference.phase", N);
-                     if (k == "offset") offset = vec(rd, v, "reference.offset", N);
-                     if (k == "frequency") f = rd.number(v, "reference.frequency");
-                   });
-      return std::make_shared<control::SinusoidPlanner>(amplitude, f, phase, offset);
-    }
-    if (type == Type::jerk) {
-      Eigen::VectorXd start = Eigen::VectorXd::Zero(N), goal = start;
-      double t0 = 0.0, duration = 1.0;
-      for_each_key(rd, node, "reference", {"type", "start", "goal", "t0", "duration"},
-                   [&](const std::string& k, const YAML::Node& v) {
-                     if (k == "start") start = vec(rd, v, "reference.start", N);
-                     if (k == "goal") goal = vec(rd, v, "reference.goal", N);
-                     if (k == "t0") t0 = rd.number(v, "reference.t0");
-                     if (k == "duration") duration = rd.number(v, "reference.duration");
-                   });
-      return std::make_shared<control::MinimumJerkPlanner>(start, goal, t0, duration);
-    }
-    std::string file;
-    for_each_key(rd, node, "reference", {"type", "file"}, [&](const std::string&, const YAML::Node& v) {
-      file = rd.scalar<std::string>(v, "reference.file", "a file name");
-    });
-    if (file.empty()) rd.fail(node, "reference.file", "missing: a table reference needs 'file'");
-    const std::filesystem::path path =
-        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : std::filesystem::path(dir) / file;
-    return std::make_shared<control::TableTrajectoryPlanner>(
-        control::TableTrajectoryPlanner::from_file(path.string(), N));
-  } catch (const io::ConfigError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    rd.fail(node, "reference", e.what());
-  } catch (const std::runtime_error& e) {
-    rd.fail(node, "reference.file", e.what());
-  }
 }
 
 cerebellum::CircuitParameters parse_circuit(const YamlReader& rd, const YAML::Node& node, int N,
@@ -260,7 +204,7 @@ ExperimentConfig load_experiment(const std::string& path) {
   if (!(x.duration > 0.0)) rd.fail(root["duration"], "duration", "must be > 0");
   if (!(x.dt > 0.0) || x.dt > x.duration) rd.fail(root["dt"], "dt", "must be > 0 and at most the duration");
   if (x.repetitions < 1) rd.fail(root["repetitions"], "repetitions", "must be >= 1");
-  x.reference = parse_reference(rd, root["reference"], x.joints, dir);
+  x.reference = control::planner_from_yaml(rd, root["reference"], x.joints, dir);
   if (!period_given) x.period = x.reference->period() > 0.0 ? x.reference->period() : x.duration;
   if (!(x.period > 0.0)) rd.fail(root["period"], "period", "must be > 0");
   x.controller = parse_controller(rd, root["controller"], x.joints, x.dt);

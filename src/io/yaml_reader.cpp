@@ -1,6 +1,7 @@
 #include "mcnn/io/yaml_reader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <stdexcept>
 
@@ -16,6 +17,19 @@ void YamlReader::fail(const YAML::Node& node, const std::string& key, const std:
   }
   throw ConfigError(where_, line, key, problem,
                     fmt::format("{}:{}: key '{}': {} (got {})", where_, line, key, problem, got));
+}
+
+void YamlReader::for_each_key(const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,
+                              const std::function<void(const std::string&, const YAML::Node&)>& f) const {
+  if (!node.IsMap()) fail(node, where, "expected a map");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string full = where.empty() ? key : where + "." + key;
+    if (allowed.count(key) == 0) {
+      fail(kv.first, full, fmt::format("unknown key (expected one of: {})", fmt::join(allowed, ", ")));
+    }
+    f(key, kv.second);
+  }
 }
 
 Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int size) const {

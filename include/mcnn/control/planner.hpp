@@ -2,8 +2,12 @@
 /// @file
 /// Trajectory planners: the reference q_r(t), q̇_r(t) of every joint (docs/model.md §5).
 
-#include <Eigen/Core>
+#include "mcnn/io/yaml_reader.hpp"
 
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
 #include <string>
 
 namespace mcnn::control {
@@ -23,6 +27,10 @@ class Planner {
 /// q_r,n(t) = offset_n + A_n sin(2π f t + φ_n), q̇_r,n(t) = 2π f A_n cos(2π f t + φ_n) (docs/model.md §5, II.3.1–2).
 class SinusoidPlanner final : public Planner {
  public:
+  /// Reads a `reference: {type, amplitude, frequency, phase, offset}` section for `joints` joints
+  /// (planner_registry.hpp).
+  static std::shared_ptr<const Planner> from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints,
+                                                  const std::string& dir);
   /// One entry per joint in amplitude, phase and offset; f > 0 in Hz shared by all joints.
   /// Throws std::invalid_argument for size mismatches or a non-positive or non-finite frequency.
   SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase, Eigen::VectorXd offset);
@@ -40,6 +48,9 @@ class SinusoidPlanner final : public Planner {
 /// before t0 the reference rests at `start`, after the move at `goal`.
 class MinimumJerkPlanner final : public Planner {
  public:
+  /// Reads a `reference: {type, start, goal, t0, duration}` section for `joints` joints (planner_registry.hpp).
+  static std::shared_ptr<const Planner> from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints,
+                                                  const std::string& dir);
   MinimumJerkPlanner(Eigen::VectorXd start, Eigen::VectorXd goal, double t0, double duration);
   int joints() const noexcept override { return static_cast<int>(start_.size()); }
   void sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept override;
@@ -53,6 +64,9 @@ class MinimumJerkPlanner final : public Planner {
 /// interpolated; held constant (with q̇ = 0) before the first and after the last sample.
 class TableTrajectoryPlanner final : public Planner {
  public:
+  /// Reads a `reference: {type, file (relative to `dir`)}` section for `joints` joints (planner_registry.hpp).
+  static std::shared_ptr<const Planner> from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints,
+                                                  const std::string& dir);
   /// `table` is rows × (1 + 2N). Throws std::invalid_argument for a wrong column count, fewer than two
   /// rows, non-increasing times or non-finite values.
   explicit TableTrajectoryPlanner(const Eigen::MatrixXd& table);

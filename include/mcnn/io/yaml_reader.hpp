@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <initializer_list>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -67,6 +69,11 @@ class YamlReader {
     }
     fail(node, key, "expected " + expected);
   }
+
+  /// Calls `f(key, value)` for every entry of the map `node` (`where` names it, e.g. "reference"),
+  /// failing with "unknown key (expected one of: ...)" on keys not in `allowed`.
+  void for_each_key(const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,
+                    const std::function<void(const std::string&, const YAML::Node&)>& f) const;
 
   /// A number broadcast to `size` entries, or a list of exactly `size` numbers.
   Eigen::VectorXd vector(const YAML::Node& node, const std::string& key, int size) const;
