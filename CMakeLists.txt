@@ -65,6 +65,7 @@ add_library(mcnn
   src/control/pid.cpp
   src/control/architecture.cpp
   src/control/cerebellar_controller.cpp
+  src/control/controller_config_yaml.cpp
   src/control/presets.cpp
   src/plants/rigid_body_plant.cpp
   src/plants/pendulum.cpp

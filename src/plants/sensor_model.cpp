@@ -1,6 +1,7 @@
 #include "mcnn/plants/sensor_model.hpp"
 
 #include "io/binary_archive.hpp"
+#include "mcnn/io/field_yaml.hpp"
 
 #include <fmt/format.h>
 
@@ -124,6 +125,12 @@ void SensorModel::restore_state(const std::string& bytes, const std::string& whe
   } catch (const io::detail::FormatError& e) {
     throw std::runtime_error(fmt::format("cannot restore sensor state '{}': {}", where, e.what()));
   }
+}
+
+SensorParameters SensorParameters::from_yaml(const io::YamlReader& rd, const YAML::Node& section) {
+  SensorParameters p;
+  io::read_fields(rd, section, "sensors.", p);
+  return p;
 }
 
 }  // namespace mcnn::plants

@@ -112,4 +112,51 @@ void TorqueDisturbance::restore_state(const std::string& bytes, const std::strin
   }
 }
 
+TorqueDisturbance TorqueDisturbance::from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N) {
+  TorqueDisturbance d(N);
+  try {
+    rd.for_each_key(
+        node, "disturbance", {"steps", "sinusoids", "random"}, [&](const std::string& k, const YAML::Node& v) {
+          const std::string key = "disturbance." + k;
+          if (k == "random") {
+            Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N);
+            double hold = 0.5;
+            rd.for_each_key(v, key, {"amplitude", "hold"}, [&](const std::string& rk, const YAML::Node& rv) {
+              if (rk == "amplitude") amplitude = rd.vector(rv, key + ".amplitude", N);
+              if (rk == "hold") hold = rd.number(rv, key + ".hold");
+            });
+            d.set_random(amplitude, hold);
+            return;
+          }
+          if (!v.IsSequence()) rd.fail(v, key, "expected a list");
+          for (const auto& item : v) {
+            if (k == "steps") {
+              double t = 0.0;
+              Eigen::VectorXd torque = Eigen::VectorXd::Zero(N);
+              rd.for_each_key(item, key, {"time", "torque"}, [&](const std::string& sk, const YAML::Node& sv) {
+                if (sk == "time") t = rd.number(sv, key + ".time");
+                if (sk == "torque") torque = rd.vector(sv, key + ".torque", N);
+              });
+              d.add_step(t, torque);
+            } else {
+              Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude;
+              double f = 1.0;
+              rd.for_each_key(item, key, {"amplitude", "frequency", "phase"},
+                              [&](const std::string& sk, const YAML::Node& sv) {
+                                if (sk == "amplitude") amplitude = rd.vector(sv, key + ".amplitude", N);
+                                if (sk == "phase") phase = rd.vector(sv, key + ".phase", N);
+                                if (sk == "frequency") f = rd.number(sv, key + ".frequency");
+                              });
+              d.add_sinusoid(amplitude, f, phase);
+            }
+          }
+        });
+  } catch (const io::ConfigError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    rd.fail(node, "disturbance", e.what());
+  }
+  return d;
+}
+
 }  // namespace mcnn::plants

@@ -4,7 +4,11 @@
 /// (uniform U(−a, a) or Gaussian N(0, a²), seeded) on positions and/or velocities. docs/model.md §6.1 case B uses
 /// U(−0.1, 0.1) on the sensed variables.
 
+#include "mcnn/io/field_table.hpp"
+#include "mcnn/io/yaml_reader.hpp"
+
 #include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <random>
@@ -16,9 +20,23 @@ enum class NoiseKind { none, uniform, gaussian };
 
 struct SensorParameters {
   NoiseKind noise = NoiseKind::none;
-  double position_noise = 0.0;  ///< a for positions (half-width, or standard deviation)
-  double velocity_noise = 0.0;  ///< a for velocities
-  int delay = 0;                ///< d ≥ 0 ticks: the controller sees the state of d ticks ago
+  double position_noise = 0.0;
+  double velocity_noise = 0.0;
+  int delay = 0;
+
+  /// The `sensors:` section of an experiment file.
+  static constexpr auto fields() {
+    using P = SensorParameters;
+    using io::field;
+    return std::make_tuple(
+        field("noise", &P::noise, "none, uniform U(−a, a) or gaussian N(0, a²)"),
+        field("position", &P::position_noise, "a for positions (half-width, or standard deviation)", "rad",
+              io::non_negative),
+        field("velocity", &P::velocity_noise, "a for velocities", "rad/s", io::non_negative),
+        field("delay", &P::delay, "d: the controller sees the state of d ticks ago", "ticks", io::Bounds{0.0, 1e6}));
+  }
+  /// Reads a `sensors:` section (io::ConfigError naming the key).
+  static SensorParameters from_yaml(const io::YamlReader& rd, const YAML::Node& section);
 };
 
 class SensorModel {
@@ -48,3 +66,11 @@ class SensorModel {
 };
 
 }  // namespace mcnn::plants
+
+template <>
+struct mcnn::io::EnumNames<mcnn::plants::NoiseKind> {
+  static constexpr std::array<std::pair<std::string_view, plants::NoiseKind>, 3> values{
+      {{"none", plants::NoiseKind::none},
+       {"uniform", plants::NoiseKind::uniform},
+       {"gaussian", plants::NoiseKind::gaussian}}};
+};

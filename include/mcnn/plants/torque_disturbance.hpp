@@ -4,7 +4,10 @@
 /// (value from time t0 on), sinusoids (A sin(2π f t + φ)) and a seeded random torque (uniform in
 /// ±amplitude, redrawn every `hold` seconds), each with one value per joint.
 
+#include "mcnn/io/yaml_reader.hpp"
+
 #include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <random>
@@ -16,6 +19,9 @@ namespace mcnn::plants {
 class TorqueDisturbance {
  public:
   explicit TorqueDisturbance(int joints);
+  /// Reads a `disturbance: {steps: [{time, torque}], sinusoids: [{amplitude, frequency, phase}],
+  /// random: {amplitude, hold}}` section for `joints` joints (io::ConfigError naming the key).
+  static TorqueDisturbance from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints);
   /// τ_ext += value from time t0 on.
   void add_step(double t0, Eigen::VectorXd value);
   /// τ_ext += amplitude ⊙ sin(2π frequency t + phase).

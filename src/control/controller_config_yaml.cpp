@@ -1,0 +1,87 @@
+#include "mcnn/control/controller_config_yaml.hpp"
+
+#include "mcnn/cerebellum/circuit_config_yaml.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+#include <utility>
+
+namespace mcnn::control {
+
+namespace {
+
+/// A circuit section of the controller: circuit keys, with joints, channels and inputs implied.
+cerebellum::CircuitParameters parse_circuit(const io::YamlReader& rd, const YAML::Node& node, int N,
+                                            const std::string& key) {
+  if (!node.IsNull() && !node.IsMap()) rd.fail(node, key, "expected a map of circuit keys");
+  // A shallow copy that links the file's key and value nodes, so messages keep their line numbers.
+  YAML::Node copy(YAML::NodeType::Map);
+  if (node.IsMap()) {
+    for (const auto& kv : node) copy.force_insert(kv.first, kv.second);
+  }
+  for (const auto& [k, value] : {std::pair{"joints", N}, std::pair{"channels", 2}, std::pair{"inputs", 2 * N}}) {
+    if (copy[k] && rd.integer(copy[k], key + "." + k) != value) {
+      rd.fail(copy[k], key + "." + k, fmt::format("must be {} here (implied by the plant)", value));
+    }
+    copy[k] = value;
+  }
+  return cerebellum::circuit_parameters_from_yaml(copy, rd.where(), key + ".");
+}
+
+}  // namespace
+
+ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N,
+                                                     double dt) {
+  ControllerParameters c;
+  c.pid.dt = dt;
+  c.pid.kp = c.pid.ki = c.pid.kd = Eigen::VectorXd::Zero(N);
+  c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, "controller.inverse");
+  c.forward_circuit = c.inverse_circuit;
+  bool have_pid = false;
+  rd.for_each_key(
+      node, "controller",
+      {"architecture", "pid", "learn_start", "correct_start", "learn_stop", "torque_limit", "inverse", "forward"},
+      [&](const std::string& k, const YAML::Node& v) {
+        const std::string key = "controller." + k;
+        if (k == "architecture") {
+          c.architecture = rd.choice<Architecture>(v, key,
+                                                   {{"I", Architecture::feedback_only},
+                                                    {"II", Architecture::inverse},
+                                                    {"III", Architecture::forward},
+                                                    {"IV", Architecture::tandem}});
+        } else if (k == "pid") {
+          have_pid = true;
+          rd.for_each_key(v, key, {"kp", "ki", "kd", "window", "limit"},
+                          [&](const std::string& pk, const YAML::Node& pv) {
+                            const std::string pkey = key + "." + pk;
+                            if (pk == "window")
+                              c.pid.window = rd.integer(pv, pkey);
+                            else
+                              (pk == "kp"   ? c.pid.kp
+                               : pk == "ki" ? c.pid.ki
+                               : pk == "kd" ? c.pid.kd
+                                            : c.pid.limit) = rd.vector(pv, pkey, N);
+                          });
+        } else if (k == "learn_start") {
+          c.learn_start = rd.number(v, key);
+        } else if (k == "correct_start") {
+          c.correct_start = rd.number(v, key);
+        } else if (k == "learn_stop") {
+          c.learn_stop = rd.number(v, key);
+        } else if (k == "torque_limit") {
+          c.torque_limit = rd.vector(v, key, N);
+        } else {
+          (k == "inverse" ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, key);
+        }
+      });
+  if (!have_pid) rd.fail(node, "controller.pid", "missing: the PID gains kp, ki, kd are required");
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    rd.fail(node, "controller", e.what());
+  }
+  return c;
+}
+
+}  // namespace mcnn::control
