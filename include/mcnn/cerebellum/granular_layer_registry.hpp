@@ -19,7 +19,8 @@ namespace mcnn::cerebellum {
 /// params.granular_settings (a JSON object). Throws std::invalid_argument naming a bad setting.
 using GranularLayerFactory = std::function<std::unique_ptr<GranularLayer>(const CircuitParameters& params)>;
 
-/// Registers `factory` under `name` (set-up time; thread-safe). Throws std::invalid_argument if the
+/// Registers `factory` under `name` (set-up time; thread-safe). `doc` is a one-line description
+/// for the caller's own listings; the registry keeps only the factory. Throws std::invalid_argument if the
 /// name is taken or is "external".
 void register_granular_layer(const std::string& name, const std::string& doc, GranularLayerFactory factory);
 
