@@ -14,6 +14,7 @@ option(MCNN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MCNN_BUILD_TESTS "Build the unit tests" ON)
 option(MCNN_BUILD_BENCH "Build the benchmarks" ON)
 option(MCNN_BUILD_APPS "Build the mcnn command-line program" ON)
+option(MCNN_BUILD_PYTHON "Build the Python package (needs pybind11-dev and python3-dev)" ON)
 
 include(GNUInstallDirs)
 
@@ -92,6 +93,13 @@ target_compile_definitions(mcnn PRIVATE MCNN_VERSION="${PROJECT_VERSION}")
 # We never read errno after maths calls; without this, every sqrt() carries a branch to the errno path.
 target_compile_options(mcnn PRIVATE -fno-math-errno)
 
+if(MCNN_BUILD_PYTHON)
+  # Debian's interpreter (with numpy, pytest) unless one is given: another python3 first on PATH may lack them.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  add_subdirectory(python)
+endif()
 if(MCNN_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps)

@@ -138,3 +138,18 @@ if(TARGET mcnn_example_icub)
   set_tests_properties(example.icub_own_loop PROPERTIES
     PASS_REGULAR_EXPRESSION "archIV_caseA: last-trial MAE \\[rad\\] prosup 0\\.0[0-4][0-9]*, yaw 0\\.0[0-4][0-9]*, pitch [0-9.]+; ball dropped")
 endif()
+
+# The Python package (python/): pytest on the build tree's package, one ctest entry per file.
+if(MCNN_PYTHON_BUILT)
+  set(MCNN_PYTEST_ENV "PYTHONPATH=${MCNN_PYTHON_DIR}" "MCNN_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET mcnn_cli)
+    list(APPEND MCNN_PYTEST_ENV "MCNN_CLI=$<TARGET_FILE:mcnn_cli>")
+  endif()
+  file(GLOB MCNN_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${MCNN_PYTEST_FILES})
+    get_filename_component(stem ${file} NAME_WE)
+    string(REPLACE "test_" "" stem ${stem})
+    add_test(NAME python.${stem} COMMAND ${MCNN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(python.${stem} PROPERTIES ENVIRONMENT "${MCNN_PYTEST_ENV}")
+  endforeach()
+endif()

@@ -17,17 +17,23 @@ namespace mcnn::experiments {
 
 ExperimentConfig load_experiment(const std::string& path) {
   const ExperimentDocument doc = read_experiment_document(path);
-  const YAML::Node& root = doc.root;
-  const std::string& where = doc.where;
-  const std::string& resolved = doc.text;
-  const io::YamlReader rd(where);
-  ExperimentConfig x;
+  ExperimentConfig x = experiment_from_yaml(doc.root, doc.where, std::filesystem::path(path).parent_path().string());
   x.source = path;
-  x.resolved_yaml = resolved;
+  x.resolved_yaml = doc.text;
+  return x;
+}
+
+ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string& where, const std::string& dir) {
+  const io::YamlReader rd(where);
+  if (!root.IsMap()) rd.fail(root, "", "an experiment must be a map of keys");
+  ExperimentConfig x;
+  x.source = where;
+  YAML::Emitter emitter;
+  emitter << root;
+  x.resolved_yaml = std::string(emitter.c_str()) + "\n";
   for (const char* required : {"plant", "reference", "controller"}) {
     if (!root[required]) rd.fail(root, required, "missing required key");
   }
-  const std::string dir = std::filesystem::path(path).parent_path().string();
   const plants::PlantFactory plant = plants::plant_from_yaml(rd, root["plant"], dir);
   x.make_plant = plant.make;
   x.joints = plant.joints;

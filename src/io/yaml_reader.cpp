@@ -15,8 +15,9 @@ void YamlReader::fail(const YAML::Node& node, const std::string& key, const std:
   } catch (...) {
     got = "?";
   }
-  throw ConfigError(where_, line, key, problem,
-                    fmt::format("{}:{}: key '{}': {} (got {})", where_, line, key, problem, got));
+  // Nodes built in memory (e.g. from a Python dict) have no line: "WHERE: key ...".
+  const std::string place = line > 0 ? fmt::format("{}:{}", where_, line) : where_;
+  throw ConfigError(where_, line, key, problem, fmt::format("{}: key '{}': {} (got {})", place, key, problem, got));
 }
 
 void YamlReader::for_each_key(const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,

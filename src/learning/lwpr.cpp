@@ -53,6 +53,23 @@ Lwpr& Lwpr::operator=(Lwpr&& other) noexcept = default;
 Lwpr lwpr_from_state(std::unique_ptr<LwprState> state) { return Lwpr(std::move(state)); }
 
 const LwprParameters& Lwpr::parameters() const noexcept { return state_->params; }
+void Lwpr::set_parameters(LwprParameters params) {
+  params.validate();
+  if (params.n_in != n_in() || params.n_out != n_out())
+    throw std::invalid_argument(fmt::format("LWPR settings for {} -> {} dimensions given to a {} -> {} model",
+                                            params.n_in, params.n_out, n_in(), n_out()));
+  if (state_->n_data == 0) {
+    state_ = std::make_unique<LwprState>(std::move(params));
+    return;
+  }
+  if (params.diag_only != state_->params.diag_only)
+    throw std::invalid_argument("diag_only cannot change once the model has data (the metric storage depends on it)");
+  Eigen::MatrixXd init_M = params.init_D.llt().matrixU();
+  for (auto& of : state_->outputs) state_->allocate_slots(of, params.capacity);
+  state_->init_M = std::move(init_M);
+  state_->params = std::move(params);
+}
+
 int Lwpr::n_in() const noexcept { return state_->params.n_in; }
 int Lwpr::n_out() const noexcept { return state_->params.n_out; }
 std::int64_t Lwpr::n_data() const noexcept { return state_->n_data; }

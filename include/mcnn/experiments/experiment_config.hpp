@@ -33,6 +33,8 @@
 #include "mcnn/plants/sensor_model.hpp"
 #include "mcnn/plants/torque_disturbance.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -62,5 +64,11 @@ struct ExperimentConfig {
 /// Reads and validates an experiment file. Throws std::invalid_argument / std::runtime_error naming
 /// the file, line and key.
 ExperimentConfig load_experiment(const std::string& path);
+
+/// Reads and validates an experiment document already in memory (e.g. built from a Python dict):
+/// `where` names it in messages and becomes `source`, relative file names start from `dir`, and
+/// `resolved_yaml` is the document emitted as YAML. `extends` is not resolved here (it is a key of
+/// files; an unknown key in a document). Throws like `load_experiment`.
+ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string& where, const std::string& dir);
 
 }  // namespace mcnn::experiments

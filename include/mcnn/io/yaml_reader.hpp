@@ -35,7 +35,7 @@ class YamlReader {
  public:
   explicit YamlReader(std::string where) : where_(std::move(where)) {}
 
-  /// Throws ConfigError "WHERE:LINE: key 'KEY': PROBLEM (got NODE)".
+  /// Throws ConfigError "WHERE:LINE: key 'KEY': PROBLEM (got NODE)" (":LINE" left out for a node without one).
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& problem) const;
 
   /// A scalar convertible to T (double, int, bool, std::string); `what` describes it for the message.

@@ -71,8 +71,14 @@ class Lwpr {
   Lwpr(Lwpr&& other) noexcept;
   Lwpr& operator=(Lwpr&& other) noexcept;
 
-  /// The configuration the model was built with.
+  /// The configuration in use.
   const LwprParameters& parameters() const noexcept;
+  /// Replaces the settings while keeping what was learned, as the reference library's setters do: they
+  /// take effect from the next update (init_D, init_alpha and init_lambda for fields created from
+  /// then on). n_in and n_out must stay, and so must diag_only once the model has data (the metric
+  /// storage depends on it); norm_in / norm_out changed after training rescale what the fields mean,
+  /// as in the reference. Validates first: on std::invalid_argument the model is unchanged. Not real-time.
+  void set_parameters(LwprParameters params);
   int n_in() const noexcept;
   int n_out() const noexcept;
 

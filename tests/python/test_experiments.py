@@ -1,0 +1,79 @@
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from mcnn.experiments import Environment, run_experiment
+from yaml_free_loader import arm2_short
+
+
+def test_run_experiment_equals_the_cli(tmp_path, source_dir):
+    cli = os.environ.get("MCNN_CLI")
+    if not cli:
+        pytest.skip("MCNN_CLI not set (run through ctest)")
+    experiment = tmp_path / "arm2.json"  # JSON is YAML: the same document for both
+    experiment.write_text(json.dumps(arm2_short(source_dir)))
+    subprocess.run([cli, "run", str(experiment), "--out", str(tmp_path / "cli"), "--jobs", "2", "--no-report"]
+                   if "--no-report" in subprocess.run([cli, "run", "--help"], capture_output=True, text=True).stdout
+                   else [cli, "run", str(experiment), "--out", str(tmp_path / "cli"), "--jobs", "2"],
+                   check=True, capture_output=True)
+    cli_summary = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    py = run_experiment(str(experiment), jobs=2, out=str(tmp_path / "py"))
+    assert py["mae"] == cli_summary["mae"]  # bit for bit
+    assert (tmp_path / "py" / "run_0.csv").read_text() == (tmp_path / "cli" / "run_0.csv").read_text()
+    from_dict = run_experiment(arm2_short(source_dir), jobs=1)
+    assert from_dict["mae"] == cli_summary["mae"]
+    assert from_dict["mae_per_repetition"].shape == (2, 2, 2) and from_dict["completed"].all()
+    assert from_dict["mae_per_repetition"][1, 0, 1] == cli_summary["mae"][0][1][1]
+
+
+def test_run_experiment_overrides_and_errors(source_dir):
+    s = run_experiment(arm2_short(source_dir, duration=4.0), reps=3, seed=5, jobs=1)
+    assert s["mae_per_repetition"].shape == (3, 2, 1)
+    assert [r["seed"] for r in s["repetitions"]] == [5, 6, 7]
+    bad = arm2_short(source_dir)
+    bad["controller"]["inverse"]["output_gain"] = -1
+    with pytest.raises(ValueError, match="controller.inverse.output_gain"):
+        run_experiment(bad)
+    with pytest.raises(ValueError, match="reps must be >= 1"):
+        run_experiment(arm2_short(source_dir), reps=0)
+    with pytest.raises(OSError, match="cannot open"):
+        run_experiment("/nonexistent/experiment.yaml")
+
+
+def test_environment_follows_gymnasium_conventions(source_dir):
+    env = Environment(arm2_short(source_dir, duration=1.0))
+    obs, info = env.reset(seed=1)
+    assert obs.shape == env.observation_shape == (8,) and env.action_shape == (2,)
+    assert env.max_episode_steps == 50 and info["t"] == 0.0
+    total, steps, truncated = 0.0, 0, False
+    while not truncated:
+        obs, reward, terminated, truncated, info = env.step(np.zeros(2))
+        assert not terminated and reward <= 0.0
+        total += reward
+        steps += 1
+    assert steps == 50 and info["t"] == pytest.approx(1.0)
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.zeros(2))
+    again, _ = env.reset(seed=1)
+    first, *_ = env.step(np.zeros(2))
+    env.reset(seed=1)
+    assert np.array_equal(env.step(np.zeros(2))[0], first)  # same seed, same episode
+    with pytest.raises(ValueError, match=r"action must have shape \(2,\)"):
+        env.step(np.zeros(3))
+
+
+def test_environment_with_the_controller_improves_on_no_control(source_dir):
+    def episode(controller):
+        env = Environment(arm2_short(source_dir, duration=4.0), controller=controller)
+        env.reset(seed=1)
+        total, done = 0.0, False
+        while not done:
+            _, r, term, trunc, _ = env.step(np.zeros(2))
+            total += r
+            done = term or trunc
+        return total
+
+    assert episode(True) > 2 * episode(False)  # rewards are negative: the PID's is much closer to 0
