@@ -321,6 +321,42 @@ numpy view of the C++ state (no copy): circuit.x_dcn, circuit.w_iodcn, ... (see 
   circuit.def(py::init([](py::handle config) { return Circuit(circuit_parameters_from(config)); }), py::arg("config"))
       .def("tick", &tick, py::arg("mf"), py::arg("teach"), py::arg("errors"), py::arg("x_pf") = py::none(),
            "One tick; returns output_gain ⊙ x_dcn (N,). ValueError for wrong shapes or NaN (state unchanged).")
+      .def(
+          "tick_many",
+          [](Circuit& c, py::handle MF, py::handle TEACH, py::handle ERRORS) {
+            const CircuitParameters& p = c.parameters();
+            const auto mf = as_doubles(MF, "mf");
+            const auto teach = as_doubles(TEACH, "teach");
+            const auto errors = as_doubles(ERRORS, "errors");
+            if (mf.ndim() != 2 || mf.shape(1) != p.inputs || teach.ndim() != 2 || teach.shape(1) != p.joints ||
+                errors.ndim() != 3 || errors.shape(1) != p.joints || errors.shape(2) != p.channels ||
+                teach.shape(0) != mf.shape(0) || errors.shape(0) != mf.shape(0))
+              throw py::value_error(fmt::format("tick_many needs mf (T, {}), teach (T, {}) and errors (T, {}, {})",
+                                                p.inputs, p.joints, p.joints, p.channels));
+            const py::ssize_t T = mf.shape(0);
+            py::array_t<double> out({T, static_cast<py::ssize_t>(p.joints)});
+            Eigen::MatrixXd e(p.joints, p.channels);
+            cerebellum::CircuitStatus bad = cerebellum::CircuitStatus::ok;
+            py::ssize_t bad_row = -1;
+            {
+              py::gil_scoped_release release;
+              for (py::ssize_t k = 0; k < T && bad_row < 0; ++k) {
+                for (int n = 0; n < p.joints; ++n)
+                  for (int ch = 0; ch < p.channels; ++ch)
+                    e(n, ch) = errors.data()[(k * p.joints + n) * p.channels + ch];
+                Eigen::Map<Eigen::VectorXd> o(out.mutable_data() + k * p.joints, p.joints);
+                const auto s = c.tick(Eigen::Map<const Eigen::VectorXd>(mf.data() + k * p.inputs, p.inputs),
+                                      Eigen::Map<const Eigen::VectorXd>(teach.data() + k * p.joints, p.joints), e, o);
+                if (!cerebellum::succeeded(s)) bad = s, bad_row = k;
+              }
+            }
+            if (bad_row >= 0)
+              throw py::value_error(fmt::format("Circuit.tick_many: row {}: {} (rows before it were ticked)", bad_row,
+                                                cerebellum::describe(bad)));
+            return out;
+          },
+          py::arg("mf"), py::arg("teach"), py::arg("errors"),
+          "tick() for every row: mf (T, D), teach (T, N), errors (T, N, C) -> outputs (T, N); GIL released.")
       .def("reset", &Circuit::reset, "Back to the untrained state (weights and signals zero).")
       .def_property("learning", &Circuit::learning, &Circuit::set_learning, "run-time learning gate")
       .def_property_readonly(

@@ -166,6 +166,29 @@ left unchanged. Each call runs the real-time C++ code without copying a float64 
           },
           py::arg("X"), py::arg("Y"), "update() on every row of X (rows × n_in) and Y (rows × n_out), GIL released.")
       .def(
+          "predict_many",
+          [](const Lwpr& l, py::handle X, double cutoff) {
+            const auto xa = as_doubles(X, "X");
+            if (xa.ndim() != 2 || xa.shape(1) != l.n_in())
+              throw py::value_error(fmt::format("X must have shape (rows, {})", l.n_in()));
+            const Eigen::Index rows = xa.shape(0);
+            py::array_t<double> Y({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(l.n_out())});
+            double* y = Y.mutable_data();
+            LwprStatus bad = LwprStatus::ok;
+            {
+              py::gil_scoped_release release;
+              for (Eigen::Index r = 0; r < rows; ++r) {
+                Eigen::Map<Eigen::VectorXd> yr(y + r * l.n_out(), l.n_out());
+                const LwprStatus s =
+                    l.predict(Eigen::Map<const Eigen::VectorXd>(xa.data() + r * l.n_in(), l.n_in()), yr, cutoff);
+                if (!learning::succeeded(s)) bad = s;
+              }
+            }
+            check(bad, "predict_many");
+            return Y;
+          },
+          py::arg("X"), py::arg("cutoff") = 0.001, "predict() of every row of X (rows × n_in), GIL released.")
+      .def(
           "num_rfs",
           [](const Lwpr& l) {
             std::vector<int> n;
