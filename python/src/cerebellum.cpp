@@ -181,7 +181,9 @@ CircuitParameters parameters_from_state(const py::dict& d) {
     const std::string k = kv.first.cast<std::string>();
     if (k == "plasticity") {
       for (auto rule : kv.second.cast<py::dict>())
-        for (auto f : rule.second.cast<py::dict>()) self.attr("set_plasticity")(rule.first, f.first, f.second);
+        for (auto f : rule.second.cast<py::dict>())
+          set_plasticity(self.cast<CircuitParameters&>(), rule.first.cast<std::string>(), f.first.cast<std::string>(),
+                         f.second);
     } else if (k != "joints" && k != "channels" && k != "inputs") {
       self.attr(kv.first) = kv.second;
     }
@@ -266,8 +268,9 @@ authors' granular LWPR. CircuitParameters(config): a dict or YAML file with the 
           "None, or (lo, hi): every weight is clipped to [lo, hi] after each change")
       .def_property("range_io", &get_range_io, &set_range_io,
                     "error range per joint and channel, N × C × 2 ([lo, hi] sets all): e[n][c] → io = Nsym(e; range)")
-      .def("plasticity", &get_plasticity, py::arg("rule"), py::arg("parameter"),
-           "The N × C values of a plasticity parameter, e.g. plasticity('io_dcn', 'mtp').")
+      .def("get_plasticity", &get_plasticity, py::arg("rule"), py::arg("parameter"),
+           "The N × C values of a plasticity parameter, e.g. get_plasticity('io_dcn', 'mtp') (also "
+           "p.plasticity.io_dcn.mtp).")
       .def("set_plasticity", &set_plasticity, py::arg("rule"), py::arg("parameter"), py::arg("value"),
            "Sets a plasticity parameter: a number for every microcircuit, or an N × C array.")
       .def_static(

@@ -137,7 +137,15 @@ Built-in planners come from mcnn.control.planner(config, joints).)doc")
             if (const auto* py_planner = dynamic_cast<const PythonPlanner*>(&p)) py_planner->raise_pending();
             return py::make_tuple(q, qd);
           },
-          py::arg("t"), "(q_r(t), q̇_r(t)), one entry per joint.");
+          py::arg("t"), "(q_r(t), q̇_r(t)), one entry per joint.")
+      .def("__reduce__", [](py::object self) {
+        const auto& p = self.cast<const control::Planner&>();
+        if (!dynamic_cast<const PythonPlanner*>(&p))
+          throw py::type_error("a built-in planner is pickled through its configuration: keep the reference's dict");
+        py::object state = py::hasattr(self, "__dict__") ? self.attr("__dict__") : py::dict();
+        return py::make_tuple(py::module_::import("mcnn.control").attr("_restore_planner"),
+                              py::make_tuple(py::type::of(self), p.joints(), p.period(), state));
+      });
 
   m.def("planner", &planner_from, py::arg("config"), py::arg("joints"), R"doc(
 A built-in planner from a `reference:` section (a dict or YAML file), e.g.

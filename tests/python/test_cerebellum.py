@@ -51,19 +51,27 @@ def test_parameters_by_attribute_and_from_dict():
                            "range_io": [-0.2, 0.2], "plasticity": {"io_dcn": {"mtp": 2e-4}}})
     assert np.array_equal(p.output_gain, [5, 3])
     assert np.array_equal(p.range_io[1, 1], [-0.2, 0.2])
-    assert np.array_equal(p.plasticity("io_dcn", "mtp"), np.full((2, 2), 2e-4))
-    p.set_plasticity("pf_pc", "alpha", [[1, 2], [3, 4]])
-    assert p.plasticity("pf_pc", "alpha")[1, 0] == 3
+    assert np.array_equal(p.plasticity.io_dcn.mtp, np.full((2, 2), 2e-4))
+    p.plasticity.pf_pc.alpha = [[1, 2], [3, 4]]
+    assert p.get_plasticity("pf_pc", "alpha")[1, 0] == 3 and p.plasticity.pf_pc.alpha[0, 1] == 2
+    p.plasticity.mf_dcn.ltp = 3e-4
+    assert np.array_equal(p.plasticity.mf_dcn.ltp, np.full((2, 2), 3e-4))
+    with pytest.raises(ValueError, match="entries must be finite and >= 0"):
+        p.plasticity.io_dcn.mtd = [[1, -1], [1, 1]]
+    with pytest.raises(AttributeError, match="no parameter 'mtp'"):
+        p.plasticity.pf_pc.mtp
     p.lwpr.w_gen = 0.3  # nested tables are attributes too (a reference, not a copy)
     assert p.lwpr.w_gen == 0.3
     with pytest.raises(ValueError, match="output_gain"):
         p.output_gain = [1.0, -1.0]
     with pytest.raises(ValueError, match="no plasticity rule 'pf'"):
-        p.plasticity("pf", "ltp")
+        p.get_plasticity("pf", "ltp")
+    with pytest.raises(AttributeError, match="no plasticity rule 'pf'"):
+        p.plasticity.pf
     with pytest.raises(ValueError, match="controller|key"):
         CircuitParameters({"joints": 2, "channels": 2, "inputs": 4, "output_gian": 5})
     q = pickle.loads(pickle.dumps(p))
-    assert q.to_json() == p.to_json()
+    assert q.to_json() == p.to_json() and q.plasticity.pf_pc.alpha[1, 0] == 3
 
 
 def test_bad_tick_input_raises_and_changes_nothing():

@@ -98,3 +98,26 @@ def test_errors_are_python_exceptions():
 def mcnn_source():
     from conftest import SOURCE
     return SOURCE
+
+
+class Scaled(Planner):
+    """A Python planner with state of its own, for pickling."""
+
+    def __init__(self, gain):
+        super().__init__(joints=2, period=4.0)
+        self.gain = gain
+
+    def sample(self, t):
+        q, qd = Sine().sample(t)
+        return self.gain * q, self.gain * qd
+
+
+def test_a_controller_with_a_python_planner_pickles():
+    c = CerebellarController(PID, Scaled(0.5), 2, 0.02)
+    closed_loop(c, 50)
+    d = pickle.loads(pickle.dumps(c))
+    q, qd = np.array([-0.5, 0.2]), np.zeros(2)
+    assert np.array_equal(d.update(1.0, 0.02, q, qd), c.update(1.0, 0.02, q, qd))
+    assert np.array_equal(d.q_r, 0.5 * Sine().sample(1.0)[0])
+    with pytest.raises(TypeError, match="built-in planner"):
+        pickle.dumps(mcnn.control.planner(SINE, 2))
