@@ -33,5 +33,12 @@ foreach(src ${MCNN_PYTHON_SOURCES})
 endforeach()
 add_custom_target(mcnn_python_files ALL DEPENDS ${copied})
 add_dependencies(mcnn_python mcnn_python_files)
+# Type stubs from the built module (signatures and docstrings); an instrumented build cannot be imported
+# by a plain interpreter, so the sanitizer build skips them.
+if(NOT MCNN_SANITIZE)
+  add_custom_command(TARGET mcnn_python POST_BUILD
+                     COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/generate_stubs.py ${MCNN_PYTHON_DIR}
+                     COMMENT "Type stubs of the mcnn package")
+endif()
 set(MCNN_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 set(MCNN_PYTHON_BUILT ON PARENT_SCOPE)
