@@ -145,6 +145,18 @@ if(MCNN_PYTHON_BUILT)
   if(TARGET mcnn_cli)
     list(APPEND MCNN_PYTEST_ENV "MCNN_CLI=$<TARGET_FILE:mcnn_cli>")
   endif()
+  if(MCNN_SANITIZE)
+    # An instrumented extension in a plain interpreter: the sanitizer runtime is preloaded, and leak
+    # detection is off (the interpreter itself keeps memory until exit). The tests that need the stubs
+    # or run the examples skip themselves (MCNN_SANITIZED).
+    # libstdc++ is preloaded too, so that ASan's interceptor of __cxa_throw finds the real one.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE MCNN_LIBASAN
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE MCNN_LIBSTDCXX
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND MCNN_PYTEST_ENV "LD_PRELOAD=${MCNN_LIBASAN} ${MCNN_LIBSTDCXX}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+         "MCNN_SANITIZED=1")
+  endif()
   file(GLOB MCNN_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(file ${MCNN_PYTEST_FILES})
     get_filename_component(stem ${file} NAME_WE)

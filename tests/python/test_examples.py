@@ -6,6 +6,9 @@ import sys
 
 import pytest
 
+pytestmark = pytest.mark.skipif(os.environ.get("MCNN_SANITIZED") == "1",
+                                reason="sanitizer build: no stubs, examples too slow under instrumentation")
+
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples" / "python"
 
 

@@ -1,10 +1,14 @@
 """The generated type stubs exist, parse, and name every public class and function with its docs."""
 import ast
+import os
 import pathlib
 
 import pytest
 
 import mcnn
+
+pytestmark = pytest.mark.skipif(os.environ.get("MCNN_SANITIZED") == "1",
+                                reason="sanitizer build: no stubs, examples too slow under instrumentation")
 
 MODULES = ("learning", "cerebellum", "control", "plants", "experiments")
 
