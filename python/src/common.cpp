@@ -63,8 +63,9 @@ YAML::Node to_yaml(py::handle value, const std::string& key) {
     for (const auto item : value) seq.push_back(to_yaml(item, fmt::format("{}[{}]", key, i++)));
     return seq;
   }
-  throw py::type_error(fmt::format("{}: a {} has no form in a configuration (use numbers, strings, lists or dicts)", at,
-                                   type_name(value)));
+  throw py::type_error(
+      fmt::format("{}: a value of type {} has no form in a configuration (use numbers, strings, lists or dicts)", at,
+                  type_name(value)));
 }
 
 py::object from_yaml(const YAML::Node& node) {

@@ -2,6 +2,7 @@
 // `plant:` section given as a dict or YAML file.
 #include "bindings.hpp"
 
+#include "mcnn/io/atomic_file.hpp"
 #include "mcnn/plants/plant_registry.hpp"
 
 #include <fmt/format.h>
@@ -110,6 +111,13 @@ read-only numpy views of the state, updated in place by step.)doc")
           "restore_state",
           [](PlantHandle& h, const py::bytes& b) { h.plant->restore_state(std::string(b), "<bytes>"); },
           py::arg("data"), "Inverse of save_state: stepping then continues bit for bit.")
+      .def(
+          "save",
+          [](const PlantHandle& h, const std::string& path) { io::write_file_atomically(path, h.plant->save_state()); },
+          py::arg("path"), "save_state() written to a file atomically.")
+      .def(
+          "load", [](PlantHandle& h, const std::string& path) { h.plant->restore_state(io::read_file(path), path); },
+          py::arg("path"), "restore_state() from a file written by save (OSError for another plant's or damaged data).")
       .def(py::pickle([](const PlantHandle& h) { return py::make_tuple(h.config, to_bytes(h.plant->save_state())); },
                       [](const py::tuple& t) {
                         auto h = plant_from_pickle(t[0]);

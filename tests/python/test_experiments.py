@@ -77,3 +77,24 @@ def test_environment_with_the_controller_improves_on_no_control(source_dir):
         return total
 
     assert episode(True) > 2 * episode(False)  # rewards are negative: the PID's is much closer to 0
+
+
+def test_run_experiment_releases_the_gil(source_dir):
+    import threading
+    count = [0]
+    done = threading.Event()
+
+    def spin():
+        while not done.is_set():
+            count[0] += 1
+
+    t = threading.Thread(target=spin)
+    t.start()
+    try:
+        before = count[0]
+        run_experiment(arm2_short(source_dir, duration=40.0), reps=2, jobs=1)
+        during = count[0] - before
+    finally:
+        done.set()
+        t.join()
+    assert during > 10000  # the Python thread kept running while C++ simulated

@@ -121,3 +121,25 @@ def test_changing_settings_keeps_the_learned_fields():
 def test_help_shows_the_docs():
     text = Lwpr.__doc__ + Lwpr.update.__doc__
     assert "receptive fields" in text and "online learning step" in text
+
+
+def test_wrong_types_in_dicts_and_files_are_clear_errors(tmp_path):
+    with pytest.raises(mcnn.ConfigError, match="w_gen"):
+        LwprParameters(2, 1, {"w_gen": None})
+    with pytest.raises(mcnn.ConfigError, match="init_D"):
+        LwprParameters(2, 1, {"init_D": {"a": 1}})
+    with pytest.raises(TypeError, match="key 'w_gen': a value of type object has no form"):
+        LwprParameters(2, 1, {"w_gen": object()})
+    with pytest.raises(TypeError, match="keys must be strings"):
+        LwprParameters(2, 1, {1: 0.2})
+    with pytest.raises(mcnn.ConfigError, match="unknown key"):
+        LwprParameters(2, 1, {"w_gem": 0.2})
+    f = open(tmp_path / "s.yaml", "w")
+    f.close()
+    with pytest.raises(TypeError, match="dict or the path"):
+        LwprParameters(2, 1, f)  # a (closed) file object is not a path
+    with pytest.raises(TypeError):
+        Lwpr.load(f)
+    settings = {"init_D": np.float32(3.0), "norm_in": np.array([1.0, 2.0])}  # numpy values convert exactly
+    p = LwprParameters(2, 1, settings)
+    assert np.array_equal(p.init_D, 3 * np.eye(2)) and np.array_equal(p.norm_in, [1.0, 2.0])

@@ -71,3 +71,18 @@ def test_bad_input():
         TwoLinkArm(m1=-1.0)
     with pytest.raises(TypeError, match="dict or the path"):
         Plant(42)
+
+
+def test_state_files(tmp_path):
+    p = TwoLinkArm()
+    p.step([0.2, 0.0], 0.3)
+    p.save(str(tmp_path / "arm.state"))
+    q = TwoLinkArm()
+    q.load(str(tmp_path / "arm.state"))
+    assert np.array_equal(p.q, q.q) and q.time == p.time
+    with pytest.raises(OSError):
+        Pendulum().load(str(tmp_path / "arm.state"))  # another plant's state
+    (tmp_path / "cut.state").write_bytes((tmp_path / "arm.state").read_bytes()[:-3])
+    with pytest.raises(OSError):
+        q.load(str(tmp_path / "cut.state"))
+    assert np.array_equal(p.q, q.q)  # unchanged by the failed load
