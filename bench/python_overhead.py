@@ -75,6 +75,48 @@ def circuit_rounds(rounds, T=20000, N=3):
     return {k: statistics.median(v) for k, v in rows.items()}
 
 
+class PySine(mcnn.control.Planner):
+    """examples/arm2_IV.yaml's reference written in Python."""
+
+    def __init__(self):
+        super().__init__(joints=2, period=4.0)
+        self.w, self.a, self.o = 2 * np.pi * 0.25, np.array([0.4, 0.5]), np.array([-1.0, 0.5])
+
+    def sample(self, t):
+        return self.o + self.a * np.sin(self.w * t), self.w * self.a * np.cos(self.w * t)
+
+
+def loop_rounds(rounds, ticks=5000):
+    """Per-tick cost of a closed loop written in Python: controller.update + plant.step (2-link arm, IV),
+    with the file's C++ reference and with the same reference as a Python Planner; Environment.step."""
+    experiment = str(ROOT / "examples" / "arm2_IV.yaml")
+    controller_config = {"architecture": "IV", "pid": {"kp": [2.9, 2.3], "ki": [1.94, 1.9], "kd": [0.005, 0.0001]},
+                         "learn_start": 20, "correct_start": 28,
+                         "inverse": {"range_io": [-0.2, 0.2], "range_signal": [-10, 10], "output_gain": 5},
+                         "forward": {"range_io": [-0.2, 0.2], "range_signal": [-1, 1], "output_gain": 3}}
+    rows = {"update c++ ref": [], "update py ref": [], "plant.step": [], "env.step": []}
+    for _ in range(rounds):
+        for key, controller in (("update c++ ref", mcnn.control.CerebellarController.from_experiment(experiment)),
+                                ("update py ref", mcnn.control.CerebellarController(controller_config, PySine(), 2, 0.02))):
+            plant = mcnn.plants.TwoLinkArm()
+            q, qd = plant.q, plant.qdot
+            t_update = 0.0
+            for k in range(ticks):
+                t0 = time.perf_counter()
+                tau = controller.update(k * 0.02, 0.02, q, qd)
+                t_update += time.perf_counter() - t0
+                plant.step(tau, 0.02)
+            rows[key].append(t_update / ticks * 1e6)
+        plant = mcnn.plants.TwoLinkArm(substep=0.001)
+        tau = np.zeros(2)
+        rows["plant.step"].append(per_call(lambda: [plant.step(tau, 0.02) for _ in range(ticks)], ticks))
+        env = mcnn.experiments.Environment(experiment, controller=True)
+        env.reset(seed=1)
+        zero = np.zeros(2)
+        rows["env.step"].append(per_call(lambda: [env.step(zero) for _ in range(ticks)], ticks))
+    return {k: statistics.median(v) for k, v in rows.items()}
+
+
 def run_rounds(rounds, cli, reps=4):
     experiment = ROOT / "examples" / "arm2_IV.yaml"
     py, c = [], []
@@ -105,6 +147,13 @@ def main():
                          ("Lwpr.predict", lw["predict py"], lw["predict c++"]),
                          ("Circuit.tick (N = 3, C = 2, D = 6, LWPR)", ci["tick py"], ci["tick c++"])):
         print(f"| {name} | {py:.2f} | {cc:.2f} | {py - cc:.2f} |")
+    lo = loop_rounds(args.rounds)
+    print("\n| a closed loop in Python, per 20-ms tick (2-link arm, architecture IV) | µs |")
+    print("|---|---|")
+    print(f"| controller.update, the file's (C++) reference | {lo['update c++ ref']:.2f} |")
+    print(f"| controller.update, the same reference as a Python Planner | {lo['update py ref']:.2f} |")
+    print(f"| plant.step (RK4, 20 substeps of 1 ms) | {lo['plant.step']:.2f} |")
+    print(f"| Environment.step (controller + plant + sensors, action added) | {lo['env.step']:.2f} |")
     if os.path.exists(args.cli):
         py, c = run_rounds(args.rounds, args.cli)
         print(f"\nrun_experiment(examples/arm2_IV.yaml, reps=4, jobs=1): {py:.3f} s; "

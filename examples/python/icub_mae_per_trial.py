@@ -33,6 +33,7 @@ def main():
     trials = np.arange(1, mean.shape[1] + 1)
     for j, name in enumerate(names):
         ax.plot(trials, mean[j], marker="o", ms=3, label=name)
+    ax.set_xticks(trials[::2])
     ax.set_xlabel("trial (4 s)")
     ax.set_ylabel("MAE [rad]")
     ax.set_yscale("log")
