@@ -223,6 +223,13 @@ tau_fb, dtau_c, ..., tau_tot) are read-only numpy views of the C++ state.)doc");
           "forward_circuit", [](const Controller& self) { return self.controller.forward_circuit(); },
           py::return_value_policy::reference_internal,
           "the forward circuit (None without one); do not tick it yourself")
+      .def_property_readonly(
+          "parameters",
+          [](const Controller& self) {
+            return py::module_::import("json").attr("loads")(
+                control::controller_parameters_json(self.controller.parameters()));
+          },
+          "The configuration in use, fully resolved (architecture, PID, times, circuits), as a dict.")
       .def(
           "parameters_json",
           [](const Controller& self) { return control::controller_parameters_json(self.controller.parameters()); },
@@ -255,6 +262,9 @@ tau_fb, dtau_c, ..., tau_tot) are read-only numpy views of the C++ state.)doc");
             out->controller.restore_state(t[4].cast<std::string>(), "<pickle>");
             return out;
           }));
+  py::list signal_names;
+  for (const auto& s : control::ControllerSignals::fields()) signal_names.append(std::string(s.name));
+  c.attr("_signals") = py::tuple(signal_names);
   for (const auto& s : control::ControllerSignals::fields()) {
     const std::string name(s.name), doc = fmt::format("{} [{}] of the last update (read-only view)", s.doc, s.unit);
     const auto member = s.member;

@@ -28,7 +28,8 @@ experiments::ExperimentConfig experiment_from(py::handle source) {
 /// every 50 ms to let Python handle signals: Ctrl-C stops the run (repetitions not finished are
 /// dropped, as in `mcnn run`) and is raised as KeyboardInterrupt once the summary is written.
 experiments::ExperimentResult run_interruptibly(const experiments::ExperimentConfig& x, const std::string& out,
-                                                experiments::RunOptions options) {
+                                                experiments::RunOptions options,
+                                                std::optional<py::error_already_set>* callback_error) {
   std::atomic<bool> stop{false};
   options.stop = &stop;
   experiments::ExperimentResult result;
@@ -58,6 +59,7 @@ experiments::ExperimentResult run_interruptibly(const experiments::ExperimentCon
           interrupt.emplace();
           stop = true;
         }
+        if (callback_error && *callback_error) stop = true;
       }
       lock.lock();
     }
@@ -66,13 +68,34 @@ experiments::ExperimentResult run_interruptibly(const experiments::ExperimentCon
   }
   if (error) std::rethrow_exception(error);
   if (interrupt) throw std::move(*interrupt);
+  if (callback_error && *callback_error) {
+    py::error_already_set e = std::move(**callback_error);
+    callback_error->reset();
+    throw e;
+  }
   return result;
 }
 
 py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint64_t> seed, std::optional<int> jobs,
-             py::object out, bool csv) {
+             py::object out, bool csv, py::object progress) {
   const experiments::ExperimentConfig x = experiment_from(source);
   experiments::RunOptions o;
+  // progress(done, total) after each repetition, from the worker thread that finished it, with the
+  // GIL; an exception it raises stops the run and is raised again after it.
+  std::shared_ptr<std::optional<py::error_already_set>> progress_error =
+      std::make_shared<std::optional<py::error_already_set>>();
+  if (!progress.is_none()) {
+    if (!PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable as progress(done, total)");
+    o.progress = [progress, progress_error](int done, int total) {
+      py::gil_scoped_acquire gil;
+      if (*progress_error) return;
+      try {
+        progress(done, total);
+      } catch (py::error_already_set& e) {
+        progress_error->emplace(std::move(e));
+      }
+    };
+  }
   if (reps) {
     if (*reps < 1) throw py::value_error(fmt::format("reps must be >= 1 (got {})", *reps));
     o.repetitions = *reps;
@@ -94,7 +117,7 @@ py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint
   }
   experiments::ExperimentResult r;
   try {
-    r = run_interruptibly(x, dir, o);
+    r = run_interruptibly(x, dir, o, progress_error.get());
   } catch (...) {
     if (!tmp.is_none()) py::module_::import("shutil").attr("rmtree")(tmp, py::arg("ignore_errors") = true);
     throw;
@@ -238,13 +261,15 @@ void bind_experiments(py::module_& root) {
       root.def_submodule("experiments", "Experiments: the runner of `mcnn run` and a Gymnasium-style environment.");
 
   m.def("run_experiment", &run, py::arg("experiment"), py::arg("reps") = py::none(), py::arg("seed") = py::none(),
-        py::arg("jobs") = py::none(), py::arg("out") = py::none(), py::arg("csv") = true, R"doc(
+        py::arg("jobs") = py::none(), py::arg("out") = py::none(), py::arg("csv") = true,
+        py::arg("progress") = py::none(), R"doc(
 Runs an experiment (a YAML file, or a dict with the keys of one) as `mcnn run` does and returns its
 summary.json as a dict, plus per-repetition numpy arrays: mae_per_repetition [repetition, joint,
 period] (rad), completed, wall_s_per_repetition. reps, seed and jobs override the file (jobs 0: all
 cores). With `out` the files of `mcnn run` (summary.json, columns.json, run_<i>.csv unless csv=False)
-are written there; without it nothing is kept. C++ runs without the GIL; Ctrl-C stops the run and
-raises KeyboardInterrupt.)doc");
+are written there; without it nothing is kept. progress(done, total) is called after each
+repetition. C++ runs without the GIL; Ctrl-C (or an exception from progress) stops the run and is
+raised after it.)doc");
 
   py::class_<Environment>(m, "Environment", R"doc(
 A Gymnasium-style environment over an experiment's plant, reference, sensors and disturbance

@@ -1,5 +1,6 @@
 import json
 import os
+import pathlib
 import subprocess
 
 import numpy as np
@@ -98,3 +99,42 @@ def test_run_experiment_releases_the_gil(source_dir):
         done.set()
         t.join()
     assert during > 10000  # the Python thread kept running while C++ simulated
+
+
+def test_progress_is_reported_and_its_exceptions_stop_the_run(source_dir):
+    seen = []
+    run_experiment(arm2_short(source_dir, duration=4.0), reps=3, jobs=2, progress=lambda d, t: seen.append((d, t)))
+    assert sorted(seen) == [(1, 3), (2, 3), (3, 3)]
+
+    def fail(done, total):
+        raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        run_experiment(arm2_short(source_dir, duration=4.0), reps=3, jobs=1, progress=fail)
+    with pytest.raises(TypeError, match="callable"):
+        run_experiment(arm2_short(source_dir), progress=3)
+
+
+def test_ctrl_c_stops_a_run_and_raises_keyboard_interrupt(tmp_path, source_dir):
+    import signal
+    import sys
+    import time
+    script = tmp_path / "long.py"
+    script.write_text(
+        "import json, sys\n"
+        f"sys.path.insert(0, {str(pathlib.Path(__file__).parent)!r})\n"
+        "from yaml_free_loader import arm2_short\n"
+        "from mcnn.experiments import run_experiment\n"
+        f"x = arm2_short({str(source_dir)!r}, duration=20000.0, repetitions=2)\n"
+        "print('started', flush=True)\n"
+        f"run_experiment(x, jobs=2, out={str(tmp_path / 'out')!r}, csv=False)\n")
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         env=dict(os.environ))
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    t0 = time.time()
+    _, err = p.communicate(timeout=60)
+    assert time.time() - t0 < 10 and p.returncode != 0 and "KeyboardInterrupt" in err
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["interrupted"] is True
