@@ -165,3 +165,15 @@ if(MCNN_PYTHON_BUILT)
     set_tests_properties(python.${stem} PROPERTIES ENVIRONMENT "${MCNN_PYTEST_ENV}")
   endforeach()
 endif()
+
+# Report scripts start without a shell: any character in --out is passed as it is (issue: reliability).
+if(MCNN_BUILD_APPS)
+  set(MCNN_QUOTED_OUT "${CMAKE_CURRENT_BINARY_DIR}/Bob's results")
+  add_test(NAME cli.run_out_with_a_quote COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/arm2_short.yaml
+                                         --reps 1 --out "${MCNN_QUOTED_OUT}")
+  set_tests_properties(cli.run_out_with_a_quote PROPERTIES PASS_REGULAR_EXPRESSION "report: .*Bob's results/report.html")
+  set(MCNN_INJECTED_OUT "${CMAKE_CURRENT_BINARY_DIR}/inj'; touch ${CMAKE_CURRENT_BINARY_DIR}/PWNED; echo '")
+  add_test(NAME cli.run_out_is_not_a_shell_command
+           COMMAND sh -c "rm -f \"$1/PWNED\" && \"$2\" run \"$1/arm2_short.yaml\" --reps 1 --out \"$3\" && test ! -e \"$1/PWNED\""
+                   sh ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:mcnn_cli> "${MCNN_INJECTED_OUT}")
+endif()

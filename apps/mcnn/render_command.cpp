@@ -78,7 +78,7 @@ int render(const RenderOptions& o) {
   if (!error.empty()) throw std::runtime_error(error);
   fmt::print("{} frames of {} ({} x {}, {} per simulated second) in {}\n", count, x.name, o.width, o.height, o.fps,
              frames);
-  if (run_python_script("frames_to_animation.py", {frames, fmt::format("{}", o.fps)}) == 0) {
+  if (run_python_script("frames_to_animation.py", {frames, fmt::format("{}", o.fps)}).ok()) {
     fmt::print("animation: {}/scene.gif, frames as PNG in {}\n", o.out, frames);
   } else {
     fmt::print("frames are PPM images; scripts/frames_to_animation.py (python3-pil) turns them into PNG and a GIF\n");

@@ -108,12 +108,13 @@ int reproduce(const ReproduceOptions& o) {
   }
   fmt::print("{} experiments in {:.1f} s of wall time; results in {}\n", list.size(), wall, o.out);
   if (o.no_report) return 0;
-  if (run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset}) == 0) {
-    fmt::print("report: {}/report/report.md\n", o.out);
-  } else {
-    fmt::print(
-        "no report: scripts/reproduction_report.py needs python3 with matplotlib (scripts/install-deps --plots)\n");
+  const ScriptResult report = run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset});
+  if (!report.ok()) {
+    fmt::print(stderr, "mcnn: no report: {} (the report needs python3 with matplotlib: scripts/install-deps --plots)\n",
+               report.problem);
+    return 1;
   }
+  fmt::print("report: {}/report/report.md\n", o.out);
   return 0;
 }
 

@@ -66,10 +66,13 @@ int run(const RunCommandOptions& o) {
   }
   if (paused) return 0;
   if (!o.no_report && completed > 0) {
-    if (run_python_script("report.py", {o.out}) == 0) {
+    const ScriptResult report = run_python_script("report.py", {o.out});
+    if (report.ok()) {
       fmt::print("report: {}/report.html\n", o.out);
     } else {
-      fmt::print("no report: scripts/report.py needs python3 with matplotlib (scripts/install-deps --plots)\n");
+      fmt::print(stderr, "mcnn: no report: {} (the report needs python3 with matplotlib: scripts/install-deps --plots)\n",
+                 report.problem);
+      return 1;
     }
   }
   return r.interrupted ? 130 : 0;

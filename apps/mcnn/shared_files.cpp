@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
+#include <spawn.h>
+#include <unistd.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 namespace mcnn::apps {
@@ -25,13 +30,41 @@ std::string find_example(const std::string& relative) {
                         std::string(MCNN_INSTALLED_DATA_DIR "/examples/") + relative);
 }
 
-int run_python_script(const std::string& name, const std::vector<std::string>& args) {
-  const std::string script = find_script(name);
-  if (script.empty()) return -1;
+ScriptResult run_python_script(const std::string& name, const std::vector<std::string>& args) {
+  ScriptResult r;
+  r.script = find_script(name);
+  if (r.script.empty()) {
+    r.problem = fmt::format("scripts/{} not found", name);
+    return r;
+  }
   const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string cmd = fmt::format("'{}' '{}'", python, script);
-  for (const std::string& a : args) cmd += fmt::format(" '{}'", a);
-  return std::system(cmd.c_str());
+  // An argument vector, no shell: any character in a path is passed through as it is.
+  std::vector<std::string> argv_strings{python, r.script};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_strings) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (err != 0) {
+    r.problem = fmt::format("cannot start {}: {}", python, std::strerror(err));
+    return r;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      r.problem = fmt::format("waiting for {}: {}", r.script, std::strerror(errno));
+      return r;
+    }
+  }
+  if (WIFEXITED(status)) {
+    r.exit_code = WEXITSTATUS(status);
+    if (r.exit_code != 0) r.problem = fmt::format("{} exited with status {} (its error is above)", r.script, r.exit_code);
+  } else {
+    r.exit_code = 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    r.problem = fmt::format("{} was stopped by a signal", r.script);
+  }
+  return r;
 }
 
 }  // namespace mcnn::apps

@@ -13,8 +13,17 @@ std::string find_script(const std::string& name);
 /// The path of examples/<relative> (source tree first, then share/mcnn/examples); empty if neither exists.
 std::string find_example(const std::string& relative);
 
-/// Runs `python3 SCRIPT ARGS...` (the system Python, which has Debian's matplotlib); returns its
-/// exit status, or −1 when the script is not found.
-int run_python_script(const std::string& name, const std::vector<std::string>& args);
+/// How a script run went: `ok()` when it ran and exited 0; otherwise `problem` says why (not found,
+/// python3 missing, its exit status or signal — the script's own error went to stderr).
+struct ScriptResult {
+  std::string script;  ///< the path found ("" when not found)
+  int exit_code = -1;  ///< its exit status (128 + signal when killed); −1 when it did not run
+  std::string problem;
+  bool ok() const { return exit_code == 0; }
+};
+
+/// Runs `python3 SCRIPT ARGS...` (the system Python, which has Debian's matplotlib) as a child process
+/// with an argument vector — no shell, so any path is safe — inheriting stdout and stderr.
+ScriptResult run_python_script(const std::string& name, const std::vector<std::string>& args);
 
 }  // namespace mcnn::apps
