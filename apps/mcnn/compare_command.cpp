@@ -31,8 +31,8 @@ std::function<int()> add_compare_command(CLI::App& app) {
     args.insert(args.end(), o->folders.begin(), o->folders.end());
     const ScriptResult r = run_python_script("compare.py", args);
     if (!r.ok())
-      throw std::runtime_error(
-          fmt::format("compare failed: {} (it needs python3 with matplotlib: scripts/install-deps --plots)", r.problem));
+      throw std::runtime_error(fmt::format(
+          "compare failed: {} (it needs python3 with matplotlib: scripts/install-deps --plots)", r.problem));
     return 0;
   };
 }

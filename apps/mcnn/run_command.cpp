@@ -70,7 +70,8 @@ int run(const RunCommandOptions& o) {
     if (report.ok()) {
       fmt::print("report: {}/report.html\n", o.out);
     } else {
-      fmt::print(stderr, "mcnn: no report: {} (the report needs python3 with matplotlib: scripts/install-deps --plots)\n",
+      fmt::print(stderr,
+                 "mcnn: no report: {} (the report needs python3 with matplotlib: scripts/install-deps --plots)\n",
                  report.problem);
       return 1;
     }

@@ -59,7 +59,8 @@ ScriptResult run_python_script(const std::string& name, const std::vector<std::s
   }
   if (WIFEXITED(status)) {
     r.exit_code = WEXITSTATUS(status);
-    if (r.exit_code != 0) r.problem = fmt::format("{} exited with status {} (its error is above)", r.script, r.exit_code);
+    if (r.exit_code != 0)
+      r.problem = fmt::format("{} exited with status {} (its error is above)", r.script, r.exit_code);
   } else {
     r.exit_code = 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     r.problem = fmt::format("{} was stopped by a signal", r.script);

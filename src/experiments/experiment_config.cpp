@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -52,12 +53,21 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
                       x.seed = static_cast<std::uint64_t>(rd.scalar<long long>(v, k, "a non-negative integer"));
                     if (k == "divergence_limit") x.divergence_limit = rd.number(v, k);
                   });
-  if (!(x.duration > 0.0)) rd.fail(root["duration"], "duration", "must be > 0");
+  if (!(x.duration > 0.0) || !(x.duration <= kMaxDuration))
+    rd.fail(root["duration"], "duration", fmt::format("must be > 0 and at most {:g} s", kMaxDuration));
   if (!(x.dt > 0.0) || x.dt > x.duration) rd.fail(root["dt"], "dt", "must be > 0 and at most the duration");
-  if (x.repetitions < 1) rd.fail(root["repetitions"], "repetitions", "must be >= 1");
+  if (!(x.duration / x.dt <= kMaxTicks))
+    rd.fail(root["dt"], "dt",
+            fmt::format("gives {:.3g} ticks over the duration (at most {:g})", x.duration / x.dt, kMaxTicks));
+  if (x.repetitions < 1 || x.repetitions > kMaxRepetitions)
+    rd.fail(root["repetitions"], "repetitions", fmt::format("must be in [1, {}]", kMaxRepetitions));
   x.reference = control::planner_from_yaml(rd, root["reference"], x.joints, dir);
   if (!period_given) x.period = x.reference->period() > 0.0 ? x.reference->period() : x.duration;
-  if (!(x.period > 0.0)) rd.fail(root["period"], "period", "must be > 0");
+  if (!(x.period > 0.0) || !std::isfinite(x.period)) rd.fail(root["period"], "period", "must be finite and > 0");
+  if (!(x.duration / x.period <= kMaxPeriods))
+    rd.fail(
+        root["period"], "period",
+        fmt::format("gives {:.3g} MAE periods over the duration (at most {:g})", x.duration / x.period, kMaxPeriods));
   x.controller = control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt);
   x.sensors = root["sensors"] ? plants::SensorParameters::from_yaml(rd, root["sensors"]) : plants::SensorParameters{};
   const plants::TorqueDisturbance disturbance =

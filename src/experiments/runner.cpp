@@ -335,6 +335,14 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
     if (!folder.empty()) std::filesystem::create_directories(folder);
   }
   const int reps = o.repetitions > 0 ? o.repetitions : x.repetitions;
+  if (!(x.duration > 0.0 && x.dt > 0.0 && x.period > 0.0 && x.duration / x.dt <= kMaxTicks &&
+        x.duration / x.period <= kMaxPeriods))
+    throw std::invalid_argument(
+        fmt::format("experiment sizes out of range: duration {} s, dt {} s, period {} s "
+                    "(at most {:g} ticks and {:g} periods)",
+                    x.duration, x.dt, x.period, kMaxTicks, kMaxPeriods));
+  if (reps > kMaxRepetitions)
+    throw std::invalid_argument(fmt::format("{} repetitions asked for; at most {}", reps, kMaxRepetitions));
   const std::uint64_t seed = o.seed.value_or(x.seed);
   const int jobs = std::max(
       1, std::min(reps, o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));

@@ -17,7 +17,8 @@ void YamlReader::fail(const YAML::Node& node, const std::string& key, const std:
   }
   // Nodes built in memory (e.g. from a Python dict) have no line: "WHERE: key ...".
   const std::string place = line > 0 ? fmt::format("{}:{}", where_, line) : where_;
-  throw ConfigError(where_, line, key, problem, fmt::format("{}: key '{}': {} (got {})", place, key, problem, got));
+  const std::string at = key.empty() ? "" : fmt::format(" key '{}':", key);
+  throw ConfigError(where_, line, key, problem, fmt::format("{}:{} {} (got {})", place, at, problem, got));
 }
 
 void YamlReader::for_each_key(const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,

@@ -187,6 +187,27 @@ TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_TRUE(has(error_of(temp("does_not_exist.yaml")), "cannot open"));
 }
 
+TEST(ExperimentConfig, SizesOutOfRangeAreRefusedAtTheirKey) {
+  // period 1e-9 once overflowed the period count (a crash); .inf and 1e300 ran 0 ticks "successfully".
+  const auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
+  std::string e = error_of(variant("s1.yaml", 1, {{"period: 4", "period: 1e-9"}}));
+  EXPECT_TRUE(has(e, "key 'period': gives 1e+09 MAE periods over the duration (at most 1e+06)")) << e;
+  e = error_of(variant("s2.yaml", 1, {{"duration: 1.000000", "duration: .inf"}}));
+  EXPECT_TRUE(has(e, "key 'duration': must be > 0 and at most 1e+09 s")) << e;
+  e = error_of(variant("s3.yaml", 1, {{"duration: 1.000000", "duration: 1e300"}}));
+  EXPECT_TRUE(has(e, "key 'duration': must be > 0 and at most 1e+09 s")) << e;
+  e = error_of(variant("s4.yaml", 1, {{"dt: 0.02", "dt: 1e-13"}}));
+  EXPECT_TRUE(has(e, "key 'dt': gives 1e+13 ticks over the duration (at most 1e+12)")) << e;
+  e = error_of(variant("s5.yaml", 1, {{"repetitions: 10", "repetitions: 50000000"}}));
+  EXPECT_TRUE(has(e, "key 'repetitions': must be in [1, 100000]")) << e;
+  e = error_of(variant("s6.yaml", 1, {{"period: 4", "period: .nan"}}));
+  EXPECT_TRUE(has(e, "key 'period': must be finite and > 0")) << e;
+  experiments::ExperimentConfig x = experiments::load_experiment(variant("s7.yaml", 1, {}));
+  experiments::RunOptions o;
+  o.repetitions = 200000;  // --reps beyond the limit
+  EXPECT_THROW((void)experiments::run_experiment(x, temp("s7_out"), o), std::invalid_argument);
+}
+
 TEST(ExperimentConfig, MujocoPlantRunsFromAnExperimentFile) {
   io::write_file_atomically(temp("pendulum.xml"), R"(<mujoco><option timestep="0.001" integrator="RK4"/><worldbody>
     <body name="link"><joint name="swing" type="hinge" axis="0 1 0" damping="0.05" armature="0.05"/>

@@ -42,6 +42,13 @@
 
 namespace mcnn::experiments {
 
+/// Limits on the sizes an experiment may ask for, checked when it is read (errors name the key): the
+/// runner's tick and period counts and its per-repetition arrays stay far inside their integer types.
+inline constexpr double kMaxDuration = 1e9;     ///< [s]
+inline constexpr double kMaxTicks = 1e12;       ///< duration / dt
+inline constexpr double kMaxPeriods = 1e6;      ///< duration / period: MAE values per joint and repetition
+inline constexpr int kMaxRepetitions = 100000;  ///< repetitions (each writes its own files)
+
 struct ExperimentConfig {
   std::string name = "experiment";
   std::string source;         ///< the file it was read from
