@@ -213,8 +213,10 @@ class LWPR:
                 lines.append('    </rf>')
             lines.append('  </sub>')
         lines.append('</lwpr>')
-        path = os.fspath(filename)
-        folder = os.path.dirname(os.path.abspath(path))
+        path = os.path.realpath(os.fspath(filename))  # a symbolic link is written through to its target
+        if os.path.exists(path) and not os.path.isfile(path):
+            raise IOError(f"File cannot be opened for writing: '{filename}' exists and is not a regular file")
+        folder = os.path.dirname(path)
         try:
             fd, tmp = tempfile.mkstemp(dir=folder, prefix=".lwpr-", suffix=".tmp")
             with os.fdopen(fd, "w") as f:

@@ -14,7 +14,41 @@
 
 namespace mcnn::io {
 
-void write_file_atomically(const std::string& path, std::string_view content) {
+namespace {
+
+/// The file a write to `path` replaces: `path` itself, or for a symbolic link (a chain of them) the
+/// regular file it points to, so that the link survives and its target gets the content. Throws
+/// std::runtime_error when that file exists and is not a regular file: replacing a device, FIFO,
+/// socket or directory by a regular file would destroy it.
+std::string write_target(const std::string& path) {
+  std::string target = path;
+  struct stat st {};
+  for (int depth = 0; ::lstat(target.c_str(), &st) == 0 && S_ISLNK(st.st_mode); ++depth) {
+    if (depth == 40)
+      throw std::runtime_error(fmt::format("cannot write '{}': too many levels of symbolic links", path));
+    std::string link(4096, '\0');
+    const ssize_t n = ::readlink(target.c_str(), link.data(), link.size());
+    if (n < 0) throw std::runtime_error(fmt::format("cannot write '{}' (readlink): {}", path, std::strerror(errno)));
+    link.resize(static_cast<std::size_t>(n));
+    if (!link.empty() && link[0] != '/') {
+      const std::size_t slash = target.rfind('/');
+      if (slash != std::string::npos) link = target.substr(0, slash + 1) + link;
+    }
+    target = link;
+  }
+  if (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw std::runtime_error(
+        fmt::format("cannot write '{}': it exists and is not a regular file (a directory, device, FIFO or socket); "
+                    "refusing to replace it",
+                    path));
+  }
+  return target;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& requested_path, std::string_view content) {
+  const std::string path = write_target(requested_path);
   std::string tmp = path + ".tmp.XXXXXX";
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) {

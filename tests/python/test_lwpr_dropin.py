@@ -91,3 +91,14 @@ def test_write_binary_and_read_back(tmp_path):
     assert np.array_equal(n.predict(x), m.predict(x)) and np.array_equal(n.num_rfs, m.num_rfs)
     with pytest.raises(IOError):
         LWPR(str(tmp_path / "missing.bin"))
+
+
+def test_write_xml_refuses_what_is_not_a_regular_file(tmp_path):
+    m = LWPR(1, 1)
+    os.mkfifo(tmp_path / "fifo")
+    with pytest.raises(IOError, match="not a regular file"):
+        m.write_XML(str(tmp_path / "fifo"))
+    (tmp_path / "real.xml").write_text("old")
+    os.symlink("real.xml", tmp_path / "link.xml")
+    m.write_XML(str(tmp_path / "link.xml"))
+    assert os.path.islink(tmp_path / "link.xml") and "<lwpr" in (tmp_path / "real.xml").read_text()
