@@ -9,11 +9,17 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 }  // namespace
 
+namespace {
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};  // Ctrl-C, kill, a closed terminal
+}  // namespace
+
 InterruptScope::InterruptScope() {
   g_interrupted.store(false);
-  std::signal(SIGINT, on_interrupt);
+  for (const int s : kStopSignals) std::signal(s, on_interrupt);
 }
-InterruptScope::~InterruptScope() { std::signal(SIGINT, SIG_DFL); }
+InterruptScope::~InterruptScope() {
+  for (const int s : kStopSignals) std::signal(s, SIG_DFL);
+}
 const std::atomic<bool>& InterruptScope::flag() { return g_interrupted; }
 
 }  // namespace mcnn::apps

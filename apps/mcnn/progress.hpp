@@ -29,7 +29,8 @@ inline std::function<void(int, int)> progress_printer(std::string label = {}) {
   };
 }
 
-/// While it lives, SIGINT (Ctrl-C) sets `flag()` instead of killing the program.
+/// While it lives, SIGINT (Ctrl-C), SIGTERM and SIGHUP set `flag()` instead of killing the program: the
+/// runner then stops, writes the summary of what finished and removes its temporaries.
 class InterruptScope {
  public:
   InterruptScope();

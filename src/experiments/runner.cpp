@@ -354,8 +354,11 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   std::atomic<int> next{0}, done{0};
   std::mutex progress_mutex;
   const auto t0 = Clock::now();
+  std::vector<char> started(static_cast<std::size_t>(reps), 0);
   const auto worker = [&] {
     for (int i = next++; i < reps; i = next++) {
+      if (o.stop && o.stop->load(std::memory_order_relaxed)) break;  // the rest never start
+      started[static_cast<std::size_t>(i)] = 1;
       try {
         result.repetitions[static_cast<std::size_t>(i)] =
             run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
@@ -378,6 +381,15 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   worker();
   for (auto& t : threads) t.join();
   result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  // Only repetitions that started are reported: a stop with many pending ones neither runs nor lists them.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < started.size(); ++i) {
+    if (!started[i]) continue;
+    if (kept != i) result.repetitions[kept] = std::move(result.repetitions[i]);
+    ++kept;
+  }
+  if (kept < result.repetitions.size()) result.interrupted = true;
+  result.repetitions.resize(kept);
   double simulated = 0.0;
   for (const auto& r : result.repetitions) {
     if (r.completed) simulated += x.duration;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -304,6 +306,26 @@ TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
   const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("div") + "/summary.json"));
   EXPECT_TRUE(j["repetitions"][0]["diverged"].get<bool>());
   EXPECT_EQ(j["mae"][0][0].size(), 0u) << "diverged repetitions are not averaged";
+}
+
+TEST(Runner, AStopWithManyPendingRepetitionsNeitherRunsNorReportsThem) {
+  // Ctrl-C at --reps 1000000 took 49 s and reported every unstarted repetition as done.
+  const experiments::ExperimentConfig x = experiments::load_experiment(variant("many.yaml", 1));
+  std::atomic<bool> stop{true};
+  experiments::RunOptions o;
+  o.repetitions = 100000;
+  o.jobs = 2;
+  o.stop = &stop;
+  int progress_calls = 0;
+  o.progress = [&](int, int) { ++progress_calls; };
+  const auto t0 = std::chrono::steady_clock::now();
+  const experiments::ExperimentResult r = experiments::run_experiment(x, temp("many_out"), o);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_TRUE(r.repetitions.empty());
+  EXPECT_EQ(progress_calls, 0);
+  const std::string summary = io::read_file(temp("many_out") + "/summary.json");
+  EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary.substr(0, 200);
 }
 
 TEST(Runner, AnInterruptedRunKeepsOnlyCompleteFiles) {
