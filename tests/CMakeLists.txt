@@ -177,3 +177,14 @@ if(MCNN_BUILD_APPS)
            COMMAND sh -c "rm -f \"$1/PWNED\" && \"$2\" run \"$1/arm2_short.yaml\" --reps 1 --out \"$3\" && test ! -e \"$1/PWNED\""
                    sh ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:mcnn_cli> "${MCNN_INJECTED_OUT}")
 endif()
+if(MCNN_BUILD_APPS)
+  add_test(NAME cli.run_takes_the_largest_seed COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/arm2_short.yaml --reps 1
+                                                --seed 18446744073709551615 --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/seed_out)
+  set_tests_properties(cli.run_takes_the_largest_seed PROPERTIES PASS_REGULAR_EXPRESSION "1 of 1 repetitions completed")
+  add_test(NAME cli.run_rejects_a_negative_seed COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/arm2_short.yaml
+                                                 --seed -1 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.run_rejects_a_negative_seed PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli.run_rejects_a_seed_above_2_64 COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/arm2_short.yaml
+                                                 --seed 18446744073709551616 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.run_rejects_a_seed_above_2_64 PROPERTIES PASS_REGULAR_EXPRESSION "expected a seed")
+endif()

@@ -5,6 +5,8 @@
 #include "mcnn/experiments/experiment_config.hpp"
 #include "mcnn/experiments/runner.hpp"
 
+#include "mcnn/io/seed.hpp"
+
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -22,7 +24,7 @@ namespace {
 struct RunCommandOptions {
   std::string experiment, out;
   int reps = 0, jobs = 0;
-  long long seed = -1;
+  std::string seed;  ///< "" = as in the file
   bool no_report = false;
   double until = std::numeric_limits<double>::infinity();
   std::string save_state, resume;
@@ -33,7 +35,7 @@ int run(const RunCommandOptions& o) {
   experiments::RunOptions ro;
   ro.repetitions = o.reps;
   ro.jobs = o.jobs;
-  if (o.seed >= 0) ro.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.seed.empty()) ro.seed = *io::parse_seed(o.seed);  // checked by the option
   ro.until = o.until;
   ro.save_state = o.save_state;
   ro.resume = o.resume;
@@ -88,7 +90,13 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_option("experiment", o->experiment, "Experiment file (YAML)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--reps", o->reps, "Repetitions (default: as in the file)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Base seed (default: as in the file)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Base seed, 0 ... 2^64-1 (default: as in the file)")
+      ->check(CLI::Validator(
+          [](const std::string& s) {
+            return io::parse_seed(s) ? std::string()
+                                     : fmt::format("expected a seed: an integer in [0, {}] (got {})", io::kMaxSeed, s);
+          },
+          "SEED"));
   cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-report", o->no_report, "Do not write report.html");
   cmd->add_option("--until", o->until, "Stop every repetition at this time [s] (with --save-state: a checkpoint)")

@@ -2,6 +2,7 @@
 
 #include "experiments/experiment_document.hpp"
 
+#include "mcnn/io/seed.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/control/controller_config_yaml.hpp"
 #include "mcnn/control/planner_registry.hpp"
@@ -49,8 +50,11 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
                     if (k == "dt") x.dt = rd.number(v, k);
                     if (k == "period") x.period = rd.number(v, k), period_given = true;
                     if (k == "repetitions") x.repetitions = rd.integer(v, k);
-                    if (k == "seed")
-                      x.seed = static_cast<std::uint64_t>(rd.scalar<long long>(v, k, "a non-negative integer"));
+                    if (k == "seed") {
+                      const auto seed = io::parse_seed(rd.scalar<std::string>(v, k, "a seed"));
+                      if (!seed) rd.fail(v, k, fmt::format("expected a seed: an integer in [0, {}]", io::kMaxSeed));
+                      x.seed = *seed;
+                    }
                     if (k == "divergence_limit") x.divergence_limit = rd.number(v, k);
                   });
   if (!(x.duration > 0.0) || !(x.duration <= kMaxDuration))

@@ -204,6 +204,15 @@ TEST(ExperimentConfig, SizesOutOfRangeAreRefusedAtTheirKey) {
   EXPECT_TRUE(has(e, "key 'repetitions': must be in [1, 100000]")) << e;
   e = error_of(variant("s6.yaml", 1, {{"period: 4", "period: .nan"}}));
   EXPECT_TRUE(has(e, "key 'period': must be finite and > 0")) << e;
+  // Seeds: 0 ... 2^64-1 exactly; -1 wrapped to 2^64-1 and larger values were clamped.
+  e = error_of(variant("s8.yaml", 1, {{"seed: 1", "seed: -1"}}));
+  EXPECT_TRUE(has(e, "key 'seed': expected a seed: an integer in [0, 18446744073709551615] (got -1)")) << e;
+  e = error_of(variant("s9.yaml", 1, {{"seed: 1", "seed: 18446744073709551616"}}));
+  EXPECT_TRUE(has(e, "key 'seed': expected a seed")) << e;
+  e = error_of(variant("s10.yaml", 1, {{"seed: 1", "seed: 1e3"}}));
+  EXPECT_TRUE(has(e, "key 'seed': expected a seed")) << e;
+  EXPECT_EQ(experiments::load_experiment(variant("s11.yaml", 1, {{"seed: 1", "seed: 18446744073709551615"}})).seed,
+            UINT64_MAX);
   experiments::ExperimentConfig x = experiments::load_experiment(variant("s7.yaml", 1, {}));
   experiments::RunOptions o;
   o.repetitions = 200000;  // --reps beyond the limit
