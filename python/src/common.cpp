@@ -104,13 +104,7 @@ ConfigSource config_source(py::handle source, const char* what) {
     c.path = py::str(os.attr("fspath")(source)).cast<std::string>();
     c.where = c.path;
     c.dir = std::filesystem::path(c.path).parent_path().string();
-    try {
-      c.root = YAML::LoadFile(c.path);
-    } catch (const YAML::BadFile&) {
-      throw std::runtime_error(fmt::format("{}: cannot open", c.path));  // OSError
-    } catch (const YAML::Exception& e) {
-      throw std::invalid_argument(fmt::format("{}:{}: YAML syntax error: {}", c.path, e.mark.line + 1, e.msg));
-    }
+    c.root = io::load_config_file(c.path);
     return c;
   }
   if (!py::isinstance(source, py::module_::import("collections.abc").attr("Mapping")))

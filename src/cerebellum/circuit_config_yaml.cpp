@@ -2,6 +2,7 @@
 
 #include "mcnn/cerebellum/granular_layer_registry.hpp"
 #include "mcnn/io/field_yaml.hpp"
+#include "mcnn/io/yaml_reader.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -222,14 +223,7 @@ CircuitParameters circuit_parameters_from_yaml(const YAML::Node& root, const std
 }
 
 CircuitParameters load_circuit_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(fmt::format("{}: cannot open", path));
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(fmt::format("{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.msg));
-  }
+  const YAML::Node root = io::load_config_file(path);
   return circuit_parameters_from_yaml(root, path);
 }
 

@@ -18,21 +18,9 @@ namespace {
 
 using io::YamlReader;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const std::string& path) { return io::read_config_text(path); }
 
-YAML::Node parse_text(const std::string& text, const std::string& path) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(fmt::format("{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.msg));
-  }
-}
+YAML::Node parse_text(const std::string& text, const std::string& path) { return io::parse_config(text, path); }
 
 /// Merges `over` into `base` in place: maps merge key by key, anything else replaces. Nodes of `over`
 /// are linked, not copied, so they keep their line numbers for error messages.

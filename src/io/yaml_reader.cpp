@@ -3,9 +3,79 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace mcnn::io {
+
+std::string read_config_text(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw std::runtime_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+  if (!S_ISREG(st.st_mode))
+    throw std::invalid_argument(
+        fmt::format("{}: not a regular file (a directory, device or FIFO): not a configuration", path));
+  if (static_cast<std::size_t>(st.st_size) > kMaxConfigBytes)
+    throw std::invalid_argument(fmt::format("{}: {} bytes; configuration files are limited to {} MiB", path, st.st_size,
+                                            kMaxConfigBytes >> 20));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+  std::string text;
+  text.resize(static_cast<std::size_t>(st.st_size));
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", path));
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw std::invalid_argument(fmt::format("{}: a NUL byte at offset {}: not a text file", path, nul));
+  return text;
+}
+
+namespace {
+/// Throws ConfigError at the second occurrence of a key in any map below `node`.
+void check_unique_keys(const YAML::Node& node, const std::string& where, const std::string& prefix) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+      const std::string full = prefix.empty() ? key : prefix + "." + key;
+      if (!seen.insert(key).second) {
+        const int line = kv.first.Mark().line + 1;
+        throw ConfigError(where, line, full, "appears twice in the same map",
+                          fmt::format("{}:{}: key '{}': appears twice in the same map", where, line, full));
+      }
+      check_unique_keys(kv.second, where, full);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) check_unique_keys(node[i], where, fmt::format("{}[{}]", prefix, i));
+  }
+}
+}  // namespace
+
+YAML::Node parse_config(const std::string& text, const std::string& where) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(where, e.mark.line + 1, "", "YAML syntax error: " + e.msg,
+                      fmt::format("{}:{}: YAML syntax error: {}", where, e.mark.line + 1, e.msg));
+  }
+  if (docs.size() > 1) {
+    const int line = docs[1].Mark().line + 1;
+    throw ConfigError(where, line, "", "a second YAML document",
+                      fmt::format("{}:{}: a second YAML document: a configuration file holds one", where, line));
+  }
+  if (docs.empty()) return YAML::Node(YAML::NodeType::Null);
+  check_unique_keys(docs[0], where, "");
+  return docs[0];
+}
+
+YAML::Node load_config_file(const std::string& path) { return parse_config(read_config_text(path), path); }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& key, const std::string& problem) const {
   const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;

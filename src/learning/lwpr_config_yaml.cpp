@@ -1,6 +1,7 @@
 #include "mcnn/learning/lwpr_config_yaml.hpp"
 
 #include "mcnn/io/field_yaml.hpp"
+#include "mcnn/io/yaml_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -28,14 +29,7 @@ void apply_lwpr_yaml(const YAML::Node& node, LwprParameters& p, const std::strin
 }
 
 LwprConfigFile load_lwpr_config_file(const std::string& path, int n_in, int n_out) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(fmt::format("{}: cannot open", path));
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(fmt::format("{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.msg));
-  }
+  const YAML::Node root = io::load_config_file(path);
   LwprConfigFile cfg;
   cfg.params = LwprParameters::defaults(n_in, n_out);
   apply_lwpr_yaml(root, cfg.params, path, {"epochs"});

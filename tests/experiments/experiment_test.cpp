@@ -219,6 +219,26 @@ TEST(ExperimentConfig, SizesOutOfRangeAreRefusedAtTheirKey) {
   EXPECT_THROW((void)experiments::run_experiment(x, temp("s7_out"), o), std::invalid_argument);
 }
 
+TEST(ExperimentConfig, DuplicateKeysSecondDocumentsAndNonTextAreErrors) {
+  const auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
+  // yaml-cpp keeps one of two equal keys silently; a second document was ignored.
+  std::string e = error_of(variant("d1.yaml", 1, {{"gravity: 9.81", "gravity: 9.81\n  m1: 2.0"}}));
+  EXPECT_TRUE(has(e, "d1.yaml:") && has(e, "key 'plant.m1': appears twice in the same map")) << e;
+  e = error_of(variant("d2.yaml", 1, {{"seed: 1", "seed: 1\n---\nseed: 2"}}));
+  EXPECT_TRUE(has(e, "a second YAML document")) << e;
+  io::write_file_atomically(temp("nul.yaml"), std::string("name: x\0\n", 9));
+  e = error_of(temp("nul.yaml"));
+  EXPECT_TRUE(has(e, "nul.yaml: a NUL byte at offset 7: not a text file")) << e;
+  std::filesystem::create_directories(temp("a_folder.yaml"));
+  e = error_of(temp("a_folder.yaml"));
+  EXPECT_TRUE(has(e, "a_folder.yaml: not a regular file")) << e;
+  e = error_of("/dev/zero");
+  EXPECT_TRUE(has(e, "/dev/zero: not a regular file")) << e;
+  io::write_file_atomically(temp("huge.yaml"), "name: x\n" + std::string(17u << 20, '#'));
+  e = error_of(temp("huge.yaml"));
+  EXPECT_TRUE(has(e, "configuration files are limited to 16 MiB")) << e;
+}
+
 TEST(ExperimentConfig, MujocoPlantRunsFromAnExperimentFile) {
   io::write_file_atomically(temp("pendulum.xml"), R"(<mujoco><option timestep="0.001" integrator="RK4"/><worldbody>
     <body name="link"><joint name="swing" type="hinge" axis="0 1 0" damping="0.05" armature="0.05"/>
@@ -303,7 +323,8 @@ TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
                                                      {{"kp: [2.9, 2.3]", "kp: [0, 0]"},
                                                       {"seed: 1", "seed: 1\ndivergence_limit: 3"},
                                                       {"ki: [1.94, 1.9]", "ki: [0, 0]"},
-                                                      {"q0: [-1.0, 0.5]", "q0: [1.4, 0.5]\n  gravity: 200"}}));
+                                                      {"q0: [-1.0, 0.5]", "q0: [1.4, 0.5]"},
+                                                      {"gravity: 9.81", "gravity: 200"}}));
   RunOptions o;
   o.repetitions = 2;
   const ExperimentResult r = run_experiment(x, temp("div"), o);

@@ -30,6 +30,22 @@ struct ConfigError : std::invalid_argument {
   std::string message;  ///< the problem, e.g. "must be in (0, 1)"
 };
 
+/// Configuration files are limited to this size.
+inline constexpr std::size_t kMaxConfigBytes = 16u << 20;  // 16 MiB
+
+/// The text of a configuration file: std::runtime_error "PATH: cannot open: REASON" when it cannot be
+/// read; std::invalid_argument naming the file when it is not a regular file (a directory, device,
+/// FIFO), larger than kMaxConfigBytes, or not text (a NUL byte, with its offset).
+std::string read_config_text(const std::string& path);
+
+/// One YAML document parsed strictly; `where` names it in messages. ConfigError "WHERE:LINE: ..." for
+/// a syntax error, a second document (---), or a key that appears twice in one map (yaml-cpp would
+/// keep one of them silently). An empty text is a null node.
+YAML::Node parse_config(const std::string& text, const std::string& where);
+
+/// read_config_text + parse_config.
+YAML::Node load_config_file(const std::string& path);
+
 /// Reads values from nodes of one YAML document; `where` (usually the file name) prefixes messages.
 class YamlReader {
  public:
