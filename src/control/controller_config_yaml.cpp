@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <string>
 #include <utility>
 
@@ -55,13 +57,21 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
           rd.for_each_key(v, key, {"kp", "ki", "kd", "window", "limit"},
                           [&](const std::string& pk, const YAML::Node& pv) {
                             const std::string pkey = key + "." + pk;
-                            if (pk == "window")
-                              c.pid.window = rd.integer(pv, pkey);
-                            else
+                            if (pk == "window") {
+                              // The window holds N × W doubles: bounded before anything is allocated.
+                              const double w = rd.number(pv, pkey);
+                              if (!(w >= 2.0 && w <= kMaxPidWindow) || w != std::floor(w))
+                                rd.fail(pv, pkey,
+                                        fmt::format("must be an integer in [2, {}] ({:.3g} samples for {} joints "
+                                                    "would need {:.3g} MB)",
+                                                    kMaxPidWindow, w, N, w * N * 8.0 / 1e6));
+                              c.pid.window = static_cast<int>(w);
+                            } else {
                               (pk == "kp"   ? c.pid.kp
                                : pk == "ki" ? c.pid.ki
                                : pk == "kd" ? c.pid.kd
                                             : c.pid.limit) = rd.vector(pv, pkey, N);
+                            }
                           });
         } else if (k == "learn_start") {
           c.learn_start = rd.number(v, key);

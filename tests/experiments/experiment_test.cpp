@@ -204,6 +204,11 @@ TEST(ExperimentConfig, SizesOutOfRangeAreRefusedAtTheirKey) {
   EXPECT_TRUE(has(e, "key 'repetitions': must be in [1, 100000]")) << e;
   e = error_of(variant("s6.yaml", 1, {{"period: 4", "period: .nan"}}));
   EXPECT_TRUE(has(e, "key 'period': must be finite and > 0")) << e;
+  e = error_of(variant("s12.yaml", 1, {{"window: 10", "window: 1000000000"}}));
+  EXPECT_TRUE(has(e,
+                  "key 'controller.pid.window': must be an integer in [2, 100000] (1e+09 samples for 2 joints "
+                  "would need 1.6e+04 MB)"))
+      << e;
   // Seeds: 0 ... 2^64-1 exactly; -1 wrapped to 2^64-1 and larger values were clamped.
   e = error_of(variant("s8.yaml", 1, {{"seed: 1", "seed: -1"}}));
   EXPECT_TRUE(has(e, "key 'seed': expected a seed: an integer in [0, 18446744073709551615] (got -1)")) << e;

@@ -11,6 +11,9 @@
 
 namespace mcnn::control {
 
+/// The largest PID integral window a file may ask for [samples] (its memory is N × W doubles).
+inline constexpr int kMaxPidWindow = 100000;
+
 /// Reads the section for N joints and the control period dt (io::ConfigError naming the key, e.g.
 /// "controller.inverse.output_gain").
 ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N,
