@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace mcnn::experiments {
@@ -242,6 +243,11 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
                                  sensors, disturbance);
   }
   const std::vector<CircuitColumns> columns = circuit_columns(controller);  // after a restore: views of the state
+  // The CSV is streamed to a temporary file in pieces of ~1 MB (memory flat in the duration) and
+  // renamed into place when the repetition ends; an interrupted one leaves nothing behind.
+  std::optional<io::AtomicFileWriter> csv_file;
+  if (write_csv) csv_file.emplace(fmt::format("{}/run_{}.csv", out_dir, index));
+  constexpr std::size_t kCsvChunk = 1u << 20;
   if (write_csv) header(csv, N, columns, signal_names);
   if (write_csv && index == 0)
     io::write_file_atomically(out_dir + "/columns.json", columns_schema(N, signal_names, controller));
@@ -277,6 +283,10 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     if (write_csv) {
       plant->signals(plant_signals);
       row(csv, t, *plant, controller, columns, plant_signals);
+      if (csv.size() >= kCsvChunk) {
+        csv_file->write(csv);
+        csv.clear();
+      }
     }
     command = tau + disturbance.at(t);
     plant->step(command, x.dt);
@@ -314,7 +324,10 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
   r.completed = !stopped && !r.diverged && !paused;
   // Interrupted repetitions leave no file; diverged ones keep theirs (up to the divergence) for diagnosis.
-  if (write_csv && !stopped) io::write_file_atomically(fmt::format("{}/run_{}.csv", out_dir, index), csv);
+  if (write_csv && !stopped) {
+    csv_file->write(csv);
+    csv_file->commit();
+  }
   r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return r;
 }

@@ -47,43 +47,65 @@ std::string write_target(const std::string& path) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& requested_path, std::string_view content) {
-  const std::string path = write_target(requested_path);
-  std::string tmp = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) {
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(write_target(path)), tmp_(path_ + ".tmp.XXXXXX") {
+  fd_ = ::mkstemp(tmp_.data());
+  if (fd_ < 0)
     throw std::runtime_error(
-        fmt::format("cannot create a temporary file next to '{}': {}", path, std::strerror(errno)));
+        fmt::format("cannot create a temporary file next to '{}': {}", path_, std::strerror(errno)));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(tmp_.c_str());
   }
-  const auto fail = [&](const char* what) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot write '{}' ({}): {}", path, what, std::strerror(err)));
-  };
-  const char* data = content.data();
-  std::size_t left = content.size();
+}
+
+void AtomicFileWriter::fail(const char* what) {
+  const int err = errno;
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  throw std::runtime_error(fmt::format("cannot write '{}' ({}): {}", path_, what, std::strerror(err)));
+}
+
+void AtomicFileWriter::write(std::string_view data) {
+  if (fd_ < 0) throw std::logic_error(fmt::format("'{}': written after commit or failure", path_));
+  const char* p = data.data();
+  std::size_t left = data.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
+    const ssize_t n = ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
       fail("write");
     }
-    data += n;
+    p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fchmod(fd, 0644) != 0) fail("chmod");
-  if (::fsync(fd) != 0) fail("fsync");
+}
+
+void AtomicFileWriter::commit() {
+  if (fd_ < 0) throw std::logic_error(fmt::format("'{}': committed twice or after a failure", path_));
+  if (::fchmod(fd_, 0644) != 0) fail("chmod");
+  if (::fsync(fd_) != 0) fail("fsync");
+  const int fd = fd_;
+  fd_ = -1;
   if (::close(fd) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot write '{}' (close): {}", path, std::strerror(err)));
+    ::unlink(tmp_.c_str());
+    throw std::runtime_error(fmt::format("cannot write '{}' (close): {}", path_, std::strerror(err)));
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot write '{}' (rename): {}", path, std::strerror(err)));
+    ::unlink(tmp_.c_str());
+    throw std::runtime_error(fmt::format("cannot write '{}' (rename): {}", path_, std::strerror(err)));
   }
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  AtomicFileWriter out(path);
+  out.write(content);
+  out.commit();
 }
 
 std::string read_file(const std::string& path) {
