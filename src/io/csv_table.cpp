@@ -1,5 +1,8 @@
 #include "mcnn/io/csv_table.hpp"
 
+#include "io/text_lines.hpp"
+#include "mcnn/io/printable.hpp"
+
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -47,7 +50,7 @@ CsvTable read_csv_table(const std::string& path) {
   std::vector<double> values;
   std::string line;
   std::size_t line_no = 0, rows = 0;
-  while (std::getline(in, line)) {
+  while (read_text_line(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
     auto fields = split(line);
@@ -57,7 +60,8 @@ CsvTable read_csv_table(const std::string& path) {
         if (fields[c].empty())
           throw std::runtime_error(fmt::format("{}:{}: column {}: empty column name", path, line_no, c + 1));
         if (!seen.insert(fields[c]).second) {
-          throw std::runtime_error(fmt::format("{}:{}: duplicate column name '{}'", path, line_no, fields[c]));
+          throw std::runtime_error(
+              fmt::format("{}:{}: duplicate column name '{}'", path, line_no, printable(fields[c])));
         }
       }
       t.names = std::move(fields);
@@ -72,12 +76,12 @@ CsvTable read_csv_table(const std::string& path) {
       char* end = nullptr;
       const double v = std::strtod(f.c_str(), &end);
       if (f.empty() || end != f.c_str() + f.size()) {
-        throw std::runtime_error(
-            fmt::format("{}:{}: column {} ('{}'): '{}' is not a number", path, line_no, c + 1, t.names[c], f));
+        throw std::runtime_error(fmt::format("{}:{}: column {} ('{}'): '{}' is not a number", path, line_no, c + 1,
+                                             printable(t.names[c]), printable(f)));
       }
       if (!std::isfinite(v)) {
-        throw std::runtime_error(
-            fmt::format("{}:{}: column {} ('{}'): '{}' is not a finite number", path, line_no, c + 1, t.names[c], f));
+        throw std::runtime_error(fmt::format("{}:{}: column {} ('{}'): '{}' is not a finite number", path, line_no,
+                                             c + 1, printable(t.names[c]), printable(f)));
       }
       values.push_back(v);
     }

@@ -1,5 +1,8 @@
 #include "mcnn/io/numeric_table.hpp"
 
+#include "io/text_lines.hpp"
+#include "mcnn/io/printable.hpp"
+
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -54,7 +57,7 @@ NumericTable read_numeric_table(const std::string& path) {
   std::vector<double> values;
   std::size_t cols = 0, rows = 0, line_no = 0;
   std::string line;
-  while (std::getline(in, line)) {
+  while (read_text_line(in, line)) {
     ++line_no;
     std::size_t first = 0;
     while (first < line.size() && is_blank(line[first])) ++first;
@@ -72,10 +75,12 @@ NumericTable read_numeric_table(const std::string& path) {
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
       if (end != f.c_str() + f.size()) {
-        throw std::runtime_error(fmt::format("{}:{}: column {}: '{}' is not a number", path, line_no, c + 1, f));
+        throw std::runtime_error(
+            fmt::format("{}:{}: column {}: '{}' is not a number", path, line_no, c + 1, printable(f)));
       }
       if (!std::isfinite(v)) {
-        throw std::runtime_error(fmt::format("{}:{}: column {}: '{}' is not a finite number", path, line_no, c + 1, f));
+        throw std::runtime_error(
+            fmt::format("{}:{}: column {}: '{}' is not a finite number", path, line_no, c + 1, printable(f)));
       }
       values.push_back(v);
     }

@@ -1,5 +1,7 @@
 #include "mcnn/io/yaml_reader.hpp"
 
+#include "mcnn/io/printable.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -87,7 +89,8 @@ void YamlReader::fail(const YAML::Node& node, const std::string& key, const std:
   }
   // Nodes built in memory (e.g. from a Python dict) have no line: "WHERE: key ...".
   const std::string place = line > 0 ? fmt::format("{}:{}", where_, line) : where_;
-  const std::string at = key.empty() ? "" : fmt::format(" key '{}':", key);
+  got = printable(got);
+  const std::string at = key.empty() ? "" : fmt::format(" key '{}':", printable(key));
   throw ConfigError(where_, line, key, problem, fmt::format("{}:{} {} (got {})", place, at, problem, got));
 }
 

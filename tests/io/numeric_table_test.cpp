@@ -43,5 +43,20 @@ TEST(NumericTable, ErrorsNameLineAndColumn) {
   EXPECT_THROW((void)read_numeric_table("/nonexistent/file.txt"), std::runtime_error);
 }
 
+TEST(NumericTable, EveryLineEndingSeparatesRows) {
+  // CR-only files (old Mac) were read as one row.
+  for (const std::string& text : {std::string("1 2\n3 4\n5 6\n"), std::string("1 2\r\n3 4\r\n5 6\r\n"),
+                                  std::string("1 2\r3 4\r5 6"), std::string("1 2\r\n3 4\r5 6\n")}) {
+    const auto t = read_numeric_table(write("mcnn_table_eol.txt", text));
+    ASSERT_EQ(t.data.rows(), 3);
+    EXPECT_EQ(t.data(2, 1), 6.0);
+  }
+  EXPECT_EQ(error_of("1 2\r3 x\r"), "2: column 2: 'x' is not a number");
+}
+
+TEST(NumericTable, ControlBytesInMessagesAreEscaped) {
+  EXPECT_EQ(error_of("1 \x1b[31mred 3\n"), "1: column 2: '\\x1b[31mred' is not a number");
+}
+
 }  // namespace
 }  // namespace mcnn::io
