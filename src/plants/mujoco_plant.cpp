@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 
 namespace mcnn::plants {
@@ -54,7 +55,9 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     return id;
   };
   if (p.joints.empty()) fail("no controlled joints given");
+  std::set<std::string> controlled, held;
   for (const std::string& name : p.joints) {
+    if (!controlled.insert(name).second) fail(fmt::format("joint '{}' is listed twice in joints", name));
     const int id = joint(name);
     qpos_adr_.push_back(model_->jnt_qposadr[id]);
     dof_adr_.push_back(model_->jnt_dofadr[id]);
@@ -64,6 +67,7 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     fail(fmt::format("effort_limit needs {} entries > 0, or none", p.joints.size()));
   }
   for (const auto& h : p.held) {
+    if (!held.insert(h.joint).second) fail(fmt::format("joint '{}' is listed twice in held", h.joint));
     const int id = joint(h.joint);
     if (!(h.effort > 0.0)) fail(fmt::format("held joint '{}': effort must be > 0 (got {})", h.joint, h.effort));
     held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start, h.initial,

@@ -43,6 +43,17 @@ void RigidBodyPlant::schedule_change(double t, const std::string& name, double v
   }
   if (!std::isfinite(t) || !std::isfinite(value))
     throw std::invalid_argument("plant: change time and value must be finite");
+  // The changed parameters must be physical too (a negative mass diverged silently).
+  const double original = *target;
+  *target = value;
+  try {
+    check_parameters();
+  } catch (const std::invalid_argument& e) {
+    *target = original;
+    throw std::invalid_argument(
+        fmt::format("plant: the change of '{}' to {} at t = {} s: {}", name, value, t, e.what()));
+  }
+  *target = original;
   changes_.push_back({t, target, value, *target});
   std::stable_sort(changes_.begin(), changes_.end(), [](const Change& a, const Change& b) { return a.t < b.t; });
 }

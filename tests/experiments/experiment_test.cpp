@@ -204,6 +204,9 @@ TEST(ExperimentConfig, SizesOutOfRangeAreRefusedAtTheirKey) {
   EXPECT_TRUE(has(e, "key 'repetitions': must be in [1, 100000]")) << e;
   e = error_of(variant("s6.yaml", 1, {{"period: 4", "period: .nan"}}));
   EXPECT_TRUE(has(e, "key 'period': must be finite and > 0")) << e;
+  e = error_of(variant(
+      "s13.yaml", 1, {{"type: two_link_arm", "type: two_link_arm\n  changes: [{time: 1, parameter: m1, value: -1}]"}}));
+  EXPECT_TRUE(has(e, "the change of 'm1' to -1 at t = 1 s: plant.m1 must be finite and > 0 (got -1)")) << e;
   e = error_of(variant("s12.yaml", 1, {{"window: 10", "window: 1000000000"}}));
   EXPECT_TRUE(has(e,
                   "key 'controller.pid.window': must be an integer in [2, 100000] (1e+09 samples for 2 joints "

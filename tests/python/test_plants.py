@@ -86,3 +86,9 @@ def test_state_files(tmp_path):
     with pytest.raises(OSError):
         q.load(str(tmp_path / "cut.state"))
     assert np.array_equal(p.q, q.q)  # unchanged by the failed load
+
+
+def test_a_mujoco_joint_controlled_twice_is_an_error(source_dir):
+    model = source_dir / "models" / "icub_right_arm_tray.xml"
+    with pytest.raises(mcnn.ConfigError, match="joint 'r_wrist_yaw' is listed twice in joints"):
+        mcnn.plants.MujocoPlant(model, joints=["r_wrist_yaw", "r_wrist_yaw"])

@@ -54,6 +54,7 @@ class JointChain final : public RigidBodyPlant {
   void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
                     Eigen::VectorXd& qddot) const noexcept override;
   double* parameter(const std::string& name) override;
+  void check_parameters() const override { io::check_bounds(p_, "plant."); }
 
  private:
   JointChainParameters p_;

@@ -56,6 +56,9 @@ class RigidBodyPlant : public Plant {
                             const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::VectorXd& qddot) const noexcept = 0;
   /// The address of a parameter by name, or nullptr (used once, when scheduling).
   virtual double* parameter(const std::string& name) = 0;
+  /// Throws std::invalid_argument naming the parameter when the current parameters are out of their
+  /// bounds (plants with a field table: io::check_bounds); used to refuse a non-physical scheduled change.
+  virtual void check_parameters() const {}
   /// Called after a scheduled change (e.g. to recompute derived quantities).
   virtual void parameters_changed() noexcept {}
 

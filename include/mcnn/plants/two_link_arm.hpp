@@ -73,6 +73,7 @@ class TwoLinkArm final : public RigidBodyPlant {
   void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau,
                     Eigen::VectorXd& qddot) const noexcept override;
   double* parameter(const std::string& name) override;
+  void check_parameters() const override { io::check_bounds(p_, "plant."); }
   void parameters_changed() noexcept override;
 
  private:
