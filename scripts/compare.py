@@ -15,8 +15,16 @@ def main(out, folders):
     os.makedirs(out, exist_ok=True)
     summaries = []
     for d in folders:
-        with open(f"{d}/summary.json") as f:
-            summaries.append(json.load(f))
+        path = f"{d}/summary.json"
+        try:
+            with open(path) as f:
+                s = json.load(f)
+            s["config"]["architecture"], s["mae_mean"], s["mae_ci95"]  # the keys the comparison needs
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            # one line, no traceback: a truncated, foreign or unreadable summary
+            what = f"missing key {e}" if isinstance(e, KeyError) else str(e)
+            sys.exit(f"compare: {path}: not a complete summary of `mcnn run` ({what})")
+        summaries.append(s)
     labels = [f"{s['config']['architecture']} ({os.path.basename(os.path.normpath(d))})" for s, d in zip(summaries, folders)]
     report.mae_figure(summaries, labels, f"{out}/mae.svg")
     joints = len(summaries[0]["mae_mean"])

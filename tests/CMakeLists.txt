@@ -188,3 +188,17 @@ if(MCNN_BUILD_APPS)
                                                  --seed 18446744073709551616 --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.run_rejects_a_seed_above_2_64 PROPERTIES PASS_REGULAR_EXPRESSION "expected a seed")
 endif()
+if(MCNN_BUILD_APPS)
+  add_test(NAME cli.reproduce_rejects_studies_for_appendix_b
+           COMMAND mcnn_cli reproduce appendix-b --studies --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.reproduce_rejects_studies_for_appendix_b PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--studies applies to appendix-c only")
+  # compare on a truncated summary: one line naming the file, no Python traceback
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/truncated_run)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/truncated_run/summary.json "{\"periods\": [0, 4], \"mae\": [[")
+  add_test(NAME cli.compare_reports_a_truncated_summary_in_one_line
+           COMMAND mcnn_cli compare ${CMAKE_CURRENT_BINARY_DIR}/truncated_run --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.compare_reports_a_truncated_summary_in_one_line PROPERTIES
+                       PASS_REGULAR_EXPRESSION "compare: .*truncated_run/summary.json: not a complete summary"
+                       FAIL_REGULAR_EXPRESSION "Traceback")
+endif()

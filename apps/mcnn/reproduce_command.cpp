@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -74,6 +75,8 @@ int reproduce(const ReproduceOptions& o) {
   if (preset.empty())
     throw std::invalid_argument(
         fmt::format("reproduce: no preset '{}' (expected quarter_ranges or thesis_ranges)", o.preset));
+  if (o.studies && o.appendix != "appendix-c")
+    throw std::invalid_argument("reproduce: --studies applies to appendix-c only (appendix-b has no studies)");
   const std::vector<Experiment> list = o.appendix == "appendix-b" ? appendix_b() : appendix_c(o.studies);
   std::filesystem::create_directories(o.out);
   const InterruptScope interrupt;
@@ -102,7 +105,11 @@ int reproduce(const ReproduceOptions& o) {
     fmt::print("{}: {} repetitions in {:.1f} s ({:.0f}x real time per thread)\n", e.name, r.repetitions.size(),
                r.wall_s, r.realtime_factor);
     if (r.interrupted) {
-      fmt::print("interrupted: {} and the experiments before it are complete\n", dir);
+      const int total = o.reps > 0 ? o.reps : x.repetitions;
+      const auto completed = std::count_if(r.repetitions.begin(), r.repetitions.end(),
+                                           [](const experiments::RepetitionResult& rep) { return rep.completed; });
+      fmt::print("interrupted: {} has {} of {} repetitions complete{}\n", dir, completed, total,
+                 &e == &list.front() ? "" : "; the experiments before it are complete");
       return 130;
     }
   }
