@@ -30,9 +30,7 @@ std::function<int()> add_compare_command(CLI::App& app) {
     std::vector<std::string> args{o->out};
     args.insert(args.end(), o->folders.begin(), o->folders.end());
     const ScriptResult r = run_python_script("compare.py", args);
-    if (!r.ok())
-      throw std::runtime_error(fmt::format(
-          "compare failed: {} (it needs python3 with matplotlib: scripts/install-deps --plots)", r.problem));
+    if (!r.ok()) throw std::runtime_error(fmt::format("compare failed: {}", r.problem));
     return 0;
   };
 }

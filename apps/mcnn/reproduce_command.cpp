@@ -117,8 +117,7 @@ int reproduce(const ReproduceOptions& o) {
   if (o.no_report) return 0;
   const ScriptResult report = run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset});
   if (!report.ok()) {
-    fmt::print(stderr, "mcnn: no report: {} (the report needs python3 with matplotlib: scripts/install-deps --plots)\n",
-               report.problem);
+    fmt::print(stderr, "mcnn: no report: {}\n", report.problem);
     return 1;
   }
   fmt::print("report: {}/report/report.md\n", o.out);

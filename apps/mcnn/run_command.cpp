@@ -72,9 +72,7 @@ int run(const RunCommandOptions& o) {
     if (report.ok()) {
       fmt::print("report: {}/report.html\n", o.out);
     } else {
-      fmt::print(stderr,
-                 "mcnn: no report: {} (the report needs python3 with matplotlib: scripts/install-deps --plots)\n",
-                 report.problem);
+      fmt::print(stderr, "mcnn: no report: {}\n", report.problem);
       return 1;
     }
   }

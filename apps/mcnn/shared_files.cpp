@@ -47,7 +47,9 @@ ScriptResult run_python_script(const std::string& name, const std::vector<std::s
   pid_t pid = 0;
   const int err = posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
   if (err != 0) {
-    r.problem = fmt::format("cannot start {}: {}", python, std::strerror(err));
+    r.problem =
+        fmt::format("cannot start {}: {} (the reports need python3 with matplotlib: scripts/install-deps --plots)",
+                    python, std::strerror(err));
     return r;
   }
   int status = 0;
