@@ -202,3 +202,10 @@ if(MCNN_BUILD_APPS)
                        PASS_REGULAR_EXPRESSION "compare: .*truncated_run/summary.json: not a complete summary"
                        FAIL_REGULAR_EXPRESSION "Traceback")
 endif()
+if(MCNN_BUILD_APPS)
+  add_test(NAME cli.replay_refuses_to_overwrite_its_input
+           COMMAND mcnn_cli replay --config ${CEREB}/circuit_2x2_external.yaml --input ${CEREB}/stream_2x2.csv
+                   --output ${CEREB}/stream_2x2.csv)
+  set_tests_properties(cli.replay_refuses_to_overwrite_its_input PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--output: .* is also the input")
+endif()

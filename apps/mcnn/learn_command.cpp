@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "shared_files.hpp"
 
 #include "mcnn/io/column_selection.hpp"
 #include "mcnn/io/numeric_table.hpp"
@@ -50,6 +51,7 @@ void check(learning::LwprStatus s, std::int64_t row) {
 
 int run_learn(const LearnOptions& o) {
   using Clock = std::chrono::steady_clock;
+  if (!o.save.empty()) refuse_output_over_input("--save", o.save, {o.train, o.test, o.config});
   const io::NumericTable train = io::read_numeric_table(o.train);
   const auto in_cols = io::parse_column_selection(o.inputs, static_cast<int>(train.data.cols()));
   const auto out_cols = io::parse_column_selection(o.outputs, static_cast<int>(train.data.cols()));
@@ -113,7 +115,7 @@ int run_learn(const LearnOptions& o) {
   }
   std::vector<int> rfs;
   for (int i = 0; i < n_out; ++i) rfs.push_back(model.num_receptive_fields(i));
-  if (!o.save.empty()) model.save(o.save);
+  if (!o.save.empty()) model.save(o.save);  // checked against the inputs before training (below)
 
   const double update_us = updates > 0 ? 1e6 * update_s / static_cast<double>(updates) : 0.0;
   out["online_nmse"] = std::vector<double>(online_nmse.data(), online_nmse.data() + n_out);

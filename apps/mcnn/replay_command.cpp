@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "shared_files.hpp"
 
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/cerebellum/replay.hpp"
@@ -25,6 +26,7 @@ std::function<int()> add_replay_command(CLI::App& app) {
   cmd->add_option("--output", o->output, "Output CSV: dcn1..dcnN and <signal>_<n>_<c> per tick")->required();
   return [o] {
     const cerebellum::CircuitParameters p = cerebellum::load_circuit_config(o->config);
+    refuse_output_over_input("--output", o->output, {o->input, o->config});
     const long ticks = cerebellum::replay_stream(p, o->input, o->output);
     fmt::print("replayed {} ticks of '{}' through a {}-joint, {}-channel circuit; wrote '{}'\n", ticks, o->input,
                p.joints, p.channels, o->output);

@@ -30,6 +30,20 @@ std::string find_example(const std::string& relative) {
                         std::string(MCNN_INSTALLED_DATA_DIR "/examples/") + relative);
 }
 
+void refuse_output_over_input(const std::string& option, const std::string& output,
+                              const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  const auto out = std::filesystem::weakly_canonical(output, ec);
+  if (ec) return;  // an output the file system cannot resolve is reported when it is written
+  for (const std::string& in : inputs) {
+    if (in.empty()) continue;
+    const auto p = std::filesystem::weakly_canonical(in, ec);
+    if (!ec && p == out)
+      throw std::invalid_argument(
+          fmt::format("{}: '{}' is also the input '{}'; refusing to overwrite it", option, output, in));
+  }
+}
+
 ScriptResult run_python_script(const std::string& name, const std::vector<std::string>& args) {
   ScriptResult r;
   r.script = find_script(name);

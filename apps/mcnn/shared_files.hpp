@@ -13,6 +13,11 @@ std::string find_script(const std::string& name);
 /// The path of examples/<relative> (source tree first, then share/mcnn/examples); empty if neither exists.
 std::string find_example(const std::string& relative);
 
+/// Throws std::invalid_argument "OPTION: 'PATH' is also the input 'INPUT'" when the output path names
+/// the same file as one of the inputs (so that writing it would destroy what is being read).
+void refuse_output_over_input(const std::string& option, const std::string& output,
+                              const std::vector<std::string>& inputs);
+
 /// How a script run went: `ok()` when it ran and exited 0; otherwise `problem` says why (not found,
 /// python3 missing, its exit status or signal — the script's own error went to stderr).
 struct ScriptResult {
