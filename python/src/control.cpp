@@ -77,8 +77,9 @@ struct Controller {
   std::shared_ptr<control::Planner> planner;
   py::object reference;          // the reference's dict (for pickling) or the Python planner object itself
   py::object controller_config;  // the controller section as a dict (for pickling)
-  int joints = 0;
-  double dt = 0.0;
+  /// N and the configured period pid.dt, read from the controller's parameters (not stored twice).
+  int joints() const { return controller.parameters().joints(); }
+  double dt() const { return controller.parameters().pid.dt; }
 
   void raise_planner_error() const {
     if (const auto* p = dynamic_cast<const PythonPlanner*>(planner.get())) p->raise_pending();
@@ -102,8 +103,6 @@ std::unique_ptr<Controller> make_controller(py::handle controller, py::handle re
   ControllerParameters p = control::controller_parameters_from_yaml(rd, c.root, joints, dt);
   auto out = std::make_unique<Controller>(std::move(p), planner, ref_config);
   out->controller_config = from_yaml(c.root);
-  out->joints = joints;
-  out->dt = dt;
   return out;
 }
 
@@ -175,15 +174,13 @@ tau_fb, dtau_c, ..., tau_tot) are read-only numpy views of the C++ state.)doc");
             auto out = std::make_unique<Controller>(
                 x.controller, std::const_pointer_cast<control::Planner>(x.reference), from_yaml(doc["reference"]));
             out->controller_config = from_yaml(doc["controller"]);
-            out->joints = x.joints;
-            out->dt = x.dt;
             return out;
           },
           py::arg("experiment"), "The controller and reference of an experiment (a file or a dict).")
       .def(
           "update",
           [](Controller& self, double t, double dt, py::handle q, py::handle qdot) {
-            const int N = self.joints;
+            const int N = self.joints();
             const auto qa = vector_arg(q, N, "q");
             const auto va = vector_arg(qdot, N, "qdot");
             py::array_t<double> tau(N);
@@ -203,9 +200,9 @@ tau_fb, dtau_c, ..., tau_tot) are read-only numpy views of the C++ state.)doc");
           "One control period of length dt [s] at time t with the measured q, q̇ (N,): returns τ_tot (N,).")
       .def(
           "reset", [](Controller& self) { self.controller.reset(); }, "Back to the state after construction.")
-      .def_property_readonly("joints", [](const Controller& self) { return self.joints; })
+      .def_property_readonly("joints", [](const Controller& self) { return self.joints(); })
       .def_property_readonly(
-          "dt", [](const Controller& self) { return self.dt; }, "the configured control period [s]")
+          "dt", [](const Controller& self) { return self.dt(); }, "the configured control period [s]")
       .def_property_readonly(
           "architecture",
           [](const Controller& self) { return control::to_string(self.controller.parameters().architecture); })
@@ -254,7 +251,7 @@ tau_fb, dtau_c, ..., tau_tot) are read-only numpy views of the C++ state.)doc");
           py::arg("path"), "restore_state() from a file written by save.")
       .def(py::pickle(
           [](const Controller& self) {
-            return py::make_tuple(self.controller_config, self.reference, self.joints, self.dt,
+            return py::make_tuple(self.controller_config, self.reference, self.joints(), self.dt(),
                                   to_bytes(self.controller.save_state()));
           },
           [](const py::tuple& t) {

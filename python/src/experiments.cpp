@@ -153,13 +153,12 @@ py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint
 /// action is the joint torque (added to the experiment's own controller's τ_tot when `controller`).
 class Environment {
  public:
-  Environment(py::handle source, bool with_controller)
-      : x_(experiment_from(source)), with_controller_(with_controller) {
+  Environment(py::handle source, bool with_controller) : x_(experiment_from(source)) {
     const int N = x_.joints;
     plant_ = x_.make_plant();
     sensors_.emplace(N, x_.sensors);
     disturbance_.emplace(x_.make_disturbance());
-    if (with_controller_) controller_.emplace(x_.controller, x_.reference);
+    if (with_controller) controller_.emplace(x_.controller, x_.reference);
     ticks_ = static_cast<long>(std::floor(x_.duration / x_.dt + 0.5));
     q_r_.setZero(N), qdot_r_.setZero(N), tau_.setZero(N), command_.setZero(N);
     reset_state(x_.seed);
@@ -244,7 +243,6 @@ class Environment {
   }
 
   experiments::ExperimentConfig x_;
-  bool with_controller_;
   std::unique_ptr<plants::Plant> plant_;
   std::optional<plants::SensorModel> sensors_;
   std::optional<plants::TorqueDisturbance> disturbance_;
