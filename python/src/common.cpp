@@ -84,9 +84,12 @@ py::object from_yaml(const YAML::Node& node) {
       const std::string s = node.Scalar();
       if (node.Tag() != "!") {  // unquoted: a number or a bool if it reads as one
         long long i;
+        unsigned long long u;  // seeds reach 2^64 - 1
         double d;
         bool b;
         if (YAML::convert<long long>::decode(node, i)) return py::int_(i);
+        if (s.find_first_of(".eE") == std::string::npos && YAML::convert<unsigned long long>::decode(node, u))
+          return py::int_(u);
         if (YAML::convert<double>::decode(node, d)) return py::float_(d);
         if (YAML::convert<bool>::decode(node, b)) return py::bool_(b);
       }

@@ -269,6 +269,39 @@ are written there; without it nothing is kept. progress(done, total) is called a
 repetition. C++ runs without the GIL; Ctrl-C (or an exception from progress) stops the run and is
 raised after it.)doc");
 
+  m.def(
+      "resolve",
+      [](py::handle path) {
+        const std::string file = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+        return from_yaml(experiments::resolve_experiment_file(file));
+      },
+      py::arg("path"), R"doc(
+The experiment file as one dict: its `extends:` chain merged as `mcnn run` reads it, with its file
+names (plant.model, reference.file) made absolute, so that the dict can be edited and passed to
+run_experiment from any directory. Not validated (check() does that); raises ConfigError for YAML
+errors and OSError for a file that cannot be read.)doc");
+
+  m.def(
+      "check",
+      [](py::handle source) {
+        const experiments::ExperimentConfig x = experiment_from(source);
+        py::dict d;
+        d["name"] = x.name;
+        d["joints"] = x.joints;
+        d["duration"] = x.duration;
+        d["dt"] = x.dt;
+        d["period"] = x.period;
+        d["repetitions"] = x.repetitions;
+        d["seed"] = x.seed;
+        d["architecture"] = control::to_string(x.controller.architecture);
+        return d;
+      },
+      py::arg("experiment"), R"doc(
+Reads and validates an experiment (a YAML file or a dict) without running it, as run_experiment
+would: raises ConfigError naming the key (file and line for a file) of the first problem. Returns
+what the experiment implies: name, joints, duration, dt, period, repetitions, seed and
+architecture.)doc");
+
   py::class_<Environment>(m, "Environment", R"doc(
 A Gymnasium-style environment over an experiment's plant, reference, sensors and disturbance
 (Gymnasium itself is not needed): Environment(experiment, controller=False).

@@ -25,6 +25,12 @@ ExperimentConfig load_experiment(const std::string& path) {
   return x;
 }
 
+YAML::Node resolve_experiment_file(const std::string& path) {
+  const ExperimentDocument doc = read_experiment_document(path);
+  make_file_names_absolute(doc.root, path);
+  return doc.root;
+}
+
 ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string& where, const std::string& dir) {
   const io::YamlReader rd(where);
   if (!root.IsMap()) rd.fail(root, "", "an experiment must be a map of keys");

@@ -55,14 +55,7 @@ YAML::Node resolve_extends(const std::string& path, std::vector<std::string> anc
   if (std::find(chain.begin(), chain.end(), path) == chain.end()) chain.push_back(path);
   YAML::Node doc = parse_text(read_text(path), path);
   // File names inside an extended file are relative to that file: make them absolute before merging.
-  for (const auto& [section, key] : {std::pair{"plant", "model"}, std::pair{"reference", "file"}}) {
-    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar())
-      continue;
-    const std::filesystem::path file = doc[section][key].as<std::string>();
-    if (file.is_relative())
-      doc[section][key] =
-          std::filesystem::absolute(std::filesystem::path(path).parent_path() / file).lexically_normal().string();
-  }
+  make_file_names_absolute(doc, path);
   const YAML::Node base_name = doc.IsMap() ? doc["extends"] : YAML::Node();
   if (!base_name) return doc;
   const YamlReader rd(path);
@@ -96,6 +89,17 @@ YAML::Node resolve_extends(const std::string& path, std::vector<std::string> anc
 }
 
 }  // namespace
+
+void make_file_names_absolute(YAML::Node doc, const std::string& path) {
+  for (const auto& [section, key] : {std::pair{"plant", "model"}, std::pair{"reference", "file"}}) {
+    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar())
+      continue;
+    const std::filesystem::path file = doc[section][key].as<std::string>();
+    if (file.is_relative())
+      doc[section][key] =
+          std::filesystem::absolute(std::filesystem::path(path).parent_path() / file).lexically_normal().string();
+  }
+}
 
 ExperimentDocument read_experiment_document(const std::string& path) {
   ExperimentDocument doc;

@@ -17,6 +17,9 @@ struct ExperimentDocument {
   std::string text;   ///< the file as given, or the resolved document emitted as YAML
 };
 
+/// Makes the file names of `doc` (plant.model, reference.file), relative to the file `path`, absolute.
+void make_file_names_absolute(YAML::Node doc, const std::string& path);
+
 /// Reads `path`; throws std::runtime_error (cannot open) or std::invalid_argument naming file and line.
 ExperimentDocument read_experiment_document(const std::string& path);
 

@@ -72,6 +72,12 @@ struct ExperimentConfig {
 /// the file, line and key.
 ExperimentConfig load_experiment(const std::string& path);
 
+/// The experiment file `path` as the one document `load_experiment` reads: its `extends:` chain
+/// merged, with its file names (plant.model, reference.file) made absolute, so that the document can
+/// be edited and read back with `experiment_from_yaml` from any directory (parameter studies do).
+/// Not validated. Throws like `load_experiment`.
+YAML::Node resolve_experiment_file(const std::string& path);
+
 /// Reads and validates an experiment document already in memory (e.g. built from a Python dict):
 /// `where` names it in messages and becomes `source`, relative file names start from `dir`, and
 /// `resolved_yaml` is the document emitted as YAML. `extends` is not resolved here (it is a key of

@@ -1,0 +1,417 @@
+"""Tuning with Optuna: ``python3 -m mcnn.tune TUNE.yaml --out DIR [--storage URL] [--trials N] [--workers N]``.
+
+A tuning file (every key; paths relative to it; see examples/studies/tune_icub.yaml)::
+
+    name: tune_icub                  # the Optuna study name (default: the file's name)
+    experiments: [icub_thesis_ranges.yaml]   # the objective's experiment files
+    seeds: [1, 2]                    # or repetitions: R (seeds: each file's seed + 0 … R−1)
+    held_out: [../icub/appendix_c/archIV_caseB.yaml]   # optional: checked with the best setting only
+    set: {duration: 80}              # optional: dotted settings applied to every run
+    space:                           # dotted parameters: float / log-float / int / categorical
+      controller.inverse.plasticity.io_dcn.mtp: {low: 1.0e-5, high: 1.0e-3, log: true}
+      controller.inverse.range_io: {low: 0.1, high: 1.5, log: true, scale: true}   # multiplies
+      controller.pid.window: {low: 5, high: 20}                                   # int bounds: int
+      controller.inverse.dcn: {choices: [nested_tanh, plain_sum]}
+    sampler: {type: tpe, seed: 1}    # tpe (default), cmaes or random; startup_trials (default 10)
+    pruner: {type: median, startup_trials: 5}   # or none
+
+The objective of a trial is the mean over experiments × seeds of the final-period MAE summed over
+the joints [rad]. Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N processes,
+default the cores, or --scheduler ADDRESS); this process alone talks to the storage (ask and tell),
+so SQLite works for one tuner and PostgreSQL (--storage postgresql://…) lets tuners on several
+machines share one study. Pruning: after each evaluation, in order, the running mean is reported and
+the median pruner may stop the trial; a run that diverges prunes its trial at once, recorded with
+the trial attribute diverged = true. Interrupting (Ctrl-C) marks the running trials failed; running
+the same command again continues the study until it has --trials finished (complete or pruned)
+trials. Outputs in DIR: best.yaml (the best setting as a preset for `extends:`), report.md (history,
+importances, slices, the held-out check), trials.csv.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import math
+import os
+import pathlib
+import sys
+import time
+
+from . import experiments
+from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, read_fixed, run_one, with_setting,
+                    write_text_atomically)
+from .sweep import read_distribution
+
+__all__ = ["Tuning", "load_tuning", "tune", "main"]
+
+
+class Tuning:
+    """A tuning file read and checked (StudyError naming file, line and key)."""
+
+    def __init__(self, path):
+        self.file = f = StudyFile(path)
+        f.check_keys((), {"name", "experiments", "seeds", "repetitions", "held_out", "set", "space", "sampler",
+                          "pruner", "trials"})
+        self.name = f.get(("name",), str, default=pathlib.Path(f.path).stem)
+        self.experiments = f.experiment_files()
+        self.held_out = f.experiment_files(("held_out",), required=False)
+        self.fixed = read_fixed(f)
+        seeds = f.get(("seeds",), list, default=None)
+        reps = f.get(("repetitions",), int, default=None)
+        if seeds is not None and reps is not None:
+            f.fail(("repetitions",), "give seeds or repetitions, not both")
+        if seeds is not None:
+            if not seeds or not all(isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2 ** 64 for s in seeds):
+                f.fail(("seeds",), "expected a non-empty list of seeds (integers in [0, 2^64 - 1])")
+        elif reps is not None and not 1 <= reps <= 1000:
+            f.fail(("repetitions",), f"must be in [1, 1000], got {reps}")
+        self.trials = f.get(("trials",), int, default=20)
+        space = f.get(("space",), dict, required=True)
+        if not space:
+            f.fail(("space",), "expected at least one parameter")
+        self.space, self.parameters = {}, []
+        for name, spec in space.items():
+            at = ("space", name)
+            d = read_distribution(f, at, spec)
+            if d["type"] == "categorical" and not all(
+                    c is None or isinstance(c, (bool, int, float, str)) for c in d["choices"]):
+                f.fail(at + ("choices",), "choices must be numbers, strings, true/false or null")
+            self.space[name] = d
+            self.parameters.append(Parameter(name, f.where(at), d.get("scale", False)))
+        self.sampler = self._options(("sampler",), {"type": "tpe", "seed": 1, "startup_trials": 10},
+                                     {"tpe", "cmaes", "random"})
+        self.pruner = self._options(("pruner",), {"type": "median", "startup_trials": 5, "warmup_steps": 0},
+                                    {"median", "none"})
+        # The bases, and every parameter checked on each at its low bound / first choice and its high
+        # bound / last choice, before any run.
+        self.bases = {}
+        for file, at in self.experiments + self.held_out:
+            try:
+                self.bases[file] = experiments.resolve(file)
+            except (ValueError, OSError) as e:
+                f.fail(at, f"cannot read the experiment: {e}")
+        for ends in (0, -1):
+            setting = {n: (d["choices"][ends] if d["type"] == "categorical" else d["low" if ends == 0 else "high"])
+                       for n, d in self.space.items()}
+            for file in self.bases:
+                with_setting(self.bases[file], self.parameters, setting, self.fixed)
+        self.seeds = {}
+        for file in self.bases:
+            first = experiments.check(with_setting(self.bases[file], [], {}, self.fixed))["seed"]
+            self.seeds[file] = list(seeds) if seeds is not None else [(first + i) % 2 ** 64 for i in range(reps or 1)]
+
+    def _options(self, keys, defaults, types):
+        f = self.file
+        value = f.get(keys, (str, dict), default={})
+        if isinstance(value, str):
+            value = {"type": value}
+        out = dict(defaults)
+        for k, v in value.items():
+            if k not in defaults:
+                f.fail(keys + (k,), f"unknown key (known: {', '.join(defaults)})")
+            out[k] = v
+        if out["type"] not in types:
+            f.fail(keys + ("type",), f"unknown type {out['type']!r} (known: {', '.join(sorted(types))})")
+        for k in out:
+            if k != "type" and not (isinstance(out[k], int) and not isinstance(out[k], bool) and out[k] >= 0):
+                f.fail(keys + (k,), f"expected an integer >= 0, got {out[k]!r}")
+        return out
+
+    def distributions(self):
+        """The Optuna distributions of the space."""
+        import optuna.distributions as od
+        out = {}
+        for name, d in self.space.items():
+            if d["type"] == "categorical":
+                out[name] = od.CategoricalDistribution(d["choices"])
+            elif d["type"] == "int":
+                out[name] = od.IntDistribution(int(d["low"]), int(d["high"]), log=bool(d.get("log", False)),
+                                               step=int(d.get("step", 1)))
+            else:
+                out[name] = od.FloatDistribution(float(d["low"]), float(d["high"]), log=bool(d.get("log", False)),
+                                                 step=float(d["step"]) if "step" in d else None)
+        return out
+
+    def evaluations(self, setting, files=None):
+        """[(file, seed, document)] of a setting over `files` (default: the objective's experiments)."""
+        out = []
+        for file in files or [f for f, _ in self.experiments]:
+            doc = with_setting(self.bases[file], self.parameters, setting, self.fixed)
+            out.extend((file, s, doc) for s in self.seeds[file])
+        return out
+
+
+def load_tuning(path):
+    return Tuning(path)
+
+
+def _sampler(t):
+    import optuna
+    s = t.sampler
+    if s["type"] == "cmaes":
+        return optuna.samplers.CmaEsSampler(seed=s["seed"], n_startup_trials=s["startup_trials"])
+    if s["type"] == "random":
+        return optuna.samplers.RandomSampler(seed=s["seed"])
+    return optuna.samplers.TPESampler(seed=s["seed"], n_startup_trials=s["startup_trials"])
+
+
+def _pruner(t):
+    import optuna
+    if t.pruner["type"] == "none":
+        return optuna.pruners.NopPruner()
+    return optuna.pruners.MedianPruner(n_startup_trials=t.pruner["startup_trials"],
+                                       n_warmup_steps=t.pruner["warmup_steps"])
+
+
+def open_study(t, storage):
+    """The Optuna study of `t` in `storage` (created, or loaded to continue). StudyError if the
+    storage cannot be reached."""
+    import optuna
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    try:
+        return optuna.create_study(study_name=t.name, storage=storage, load_if_exists=True, direction="minimize",
+                                   sampler=_sampler(t), pruner=_pruner(t))
+    except Exception as e:  # SQLAlchemy's OperationalError, ArgumentError, ImportError of a driver, …
+        text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise StudyError(f"cannot open the study storage {_redacted(storage)}: {type(e).__name__}: {text}") from None
+
+
+def _redacted(url):
+    import re
+    return re.sub(r"//([^:/@]+):[^@]*@", r"//\1:***@", url)
+
+
+def _finished(study):
+    from optuna.trial import TrialState
+    return len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED)))
+
+
+def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=print):
+    """Runs trials until the study has `trials` (default: the file's) finished ones; then writes the
+    outputs. Returns the study."""
+    import optuna
+    from dask.distributed import wait
+    from optuna.trial import TrialState
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    storage = storage or f"sqlite:///{(out / 'study.db').resolve()}"
+    target = trials if trials is not None else t.trials
+    study = open_study(t, storage)
+    distributions = t.distributions()
+    log(f"mcnn.tune {t.name}: {_finished(study)} of {target} trials finished in {_redacted(storage)}")
+    client, cluster, dashboard = dask_client(scheduler, workers)
+    active = {}  # future -> (trial, index)
+    slots = {}   # trial number -> {"trial", "n", "results": {index: record}, "futures", "reported"}
+    try:
+        n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+        log(f"Dask: {n_workers} worker(s) at {client.scheduler.address}"
+            + (f"; dashboard {dashboard}" if dashboard else "; no dashboard (it needs bokeh)"))
+        per_trial = len(t.evaluations({n: _low(d) for n, d in t.space.items()}))
+        parallel = max(1, math.ceil(n_workers / per_trial))
+        while True:
+            while len(slots) < parallel and _finished(study) + len(slots) < target:
+                trial = study.ask(distributions)
+                evals = t.evaluations(trial.params)
+                trial.set_user_attr("evaluations", [[os.path.relpath(f, t.file.dir), s] for f, s, _ in evals])
+                slot = {"trial": trial, "n": len(evals), "results": {}, "futures": [], "reported": 0}
+                for i, (_, seed, doc) in enumerate(evals):
+                    fut = client.submit(run_one, doc, seed, pure=False)
+                    active[fut] = (trial.number, i)
+                    slot["futures"].append(fut)
+                slots[trial.number] = slot
+            if not slots:
+                break
+            done, _ = wait(list(active), return_when="FIRST_COMPLETED")
+            for fut in done:
+                number, i = active.pop(fut)
+                slot = slots.get(number)
+                if slot is None or fut.cancelled():
+                    continue
+                try:
+                    slot["results"][i] = fut.result()
+                except Exception as e:
+                    log(f"trial {number}: an evaluation failed: {type(e).__name__}: {e}")
+                    _close(study, slots.pop(number), TrialState.FAIL, active)
+                    continue
+                _advance(study, slots, number, active, log)
+    except KeyboardInterrupt:
+        for number in list(slots):
+            _close(study, slots.pop(number), TrialState.FAIL, active)
+        log("mcnn.tune: interrupted; the running trials are marked failed, a re-run continues the study")
+        raise
+    finally:
+        for fut in list(active):
+            fut.cancel()
+    try:
+        write_outputs(t, study, out, client, log)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return study
+
+
+def _low(d):
+    return d["choices"][0] if d["type"] == "categorical" else d["low"]
+
+
+def _close(study, slot, state, active, value=None):
+    for fut in slot["futures"]:
+        if fut in active:
+            active.pop(fut)
+            fut.cancel()
+    study.tell(slot["trial"], value if state.name == "COMPLETE" else None, state=state)
+
+
+def _advance(study, slots, number, active, log):
+    """Reports the evaluations of trial `number` finished in order; prunes or completes it."""
+    from optuna.trial import TrialState
+    slot = slots[number]
+    trial = slot["trial"]
+    while slot["reported"] in slot["results"]:
+        k = slot["reported"]
+        record = slot["results"][k]
+        slot["reported"] += 1
+        if record["diverged"] or not math.isfinite(final_mae(record)):
+            trial.set_user_attr("diverged", True)
+            trial.set_user_attr("diverged_message", record.get("message", ""))
+            log(f"trial {number}: diverged ({record.get('message', '')}); pruned")
+            _close(study, slots.pop(number), TrialState.PRUNED, active)
+            return
+        values = [final_mae(slot["results"][j]) for j in range(slot["reported"])]
+        mean = sum(values) / len(values)
+        trial.report(mean, step=k)
+        if slot["reported"] < slot["n"] and trial.should_prune():
+            trial.set_user_attr("diverged", False)
+            _close(study, slots.pop(number), TrialState.PRUNED, active)
+            return
+    if slot["reported"] == slot["n"]:
+        trial.set_user_attr("diverged", False)
+        trial.set_user_attr("final_mae", [final_mae(slot["results"][j]) for j in range(slot["n"])])
+        _close(study, slots.pop(number), TrialState.COMPLETE, active, mean)
+
+
+def preset_of(t, setting):
+    """The best setting as an experiment preset (nested keys for `extends:`): for each parameter,
+    the whole value of its key (after its indices or scale are applied) in the first experiment."""
+    doc = with_setting(t.bases[t.experiments[0][0]], t.parameters, setting, t.fixed)
+    preset = {}
+    for p in t.parameters:
+        keys = [k for k in p.tokens if not isinstance(k, int)]
+        value, node = doc, preset
+        for k in keys:
+            value = value[k]
+        for k in keys[:-1]:
+            node = node.setdefault(k, {})
+        node[keys[-1]] = value
+    return preset
+
+
+def _evaluate(t, client, setting, files):
+    """Mean Σ final MAE per file (and over them) of `setting` (None: the base experiments)."""
+    params = t.parameters if setting is not None else []
+    jobs = []
+    for file in files:
+        doc = with_setting(t.bases[file], params, setting or {}, t.fixed)
+        for s in t.seeds[file]:
+            jobs.append((file, client.submit(run_one, doc, s, pure=False)))
+    per_file = {}
+    for file, fut in jobs:
+        per_file.setdefault(file, []).append(final_mae(fut.result()))
+    return {f: sum(v) / len(v) for f, v in per_file.items()}
+
+
+def write_outputs(t, study, out, client, log):
+    """best.yaml, trials.csv and report.md (with the held-out check) of the study so far."""
+    import yaml
+    from optuna.trial import TrialState
+    from . import _study_plots as plots
+    trials = study.get_trials(deepcopy=False)
+    complete = [tr for tr in trials if tr.state == TrialState.COMPLETE]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    names = list(t.space)
+    w.writerow(["number", "state", "value", "diverged", *names])
+    for tr in trials:
+        w.writerow([tr.number, tr.state.name, "" if tr.value is None else repr(tr.value),
+                    int(bool(tr.user_attrs.get("diverged", False))), *[tr.params.get(n, "") for n in names]])
+    write_text_atomically(out / "trials.csv", buf.getvalue())
+    lines = [f"# Tuning {t.name}", "",
+             f"Study `{t.name}`: {len(trials)} trials ({len(complete)} complete, "
+             f"{sum(tr.state == TrialState.PRUNED for tr in trials)} pruned, of which "
+             f"{sum(bool(tr.user_attrs.get('diverged')) for tr in trials)} diverged; "
+             f"{sum(tr.state == TrialState.FAIL for tr in trials)} failed). Objective: mean over "
+             f"{', '.join(os.path.relpath(f, t.file.dir) for f, _ in t.experiments)} × seeds of the final-period MAE "
+             f"summed over the joints [rad]; sampler {t.sampler['type']}, pruner {t.pruner['type']}.", ""]
+    if not complete:
+        lines.append("No complete trial yet.")
+        write_text_atomically(out / "report.md", "\n".join(lines) + "\n")
+        return
+    best = study.best_trial
+    preset = preset_of(t, best.params)
+    header = (f"# Best setting of the mcnn.tune study {t.name} (trial {best.number}, objective {best.value:.6g} rad)\n"
+              f"# from {t.file.path}; use it with extends: [EXPERIMENT.yaml, best.yaml]\n")
+    write_text_atomically(out / "best.yaml", header + yaml.safe_dump(preset, sort_keys=False, default_flow_style=None))
+    figures = out / "figures"
+    values = [tr.value if tr.state == TrialState.COMPLETE else
+              (tr.intermediate_values[max(tr.intermediate_values)] if tr.intermediate_values else None)
+              for tr in trials]
+    plots.history(values, [tr.state.name for tr in trials], figures / "history.png", f"study {t.name}")
+    lines += ["![optimisation history](figures/history.png)", ""]
+    if len(complete) >= 2:
+        try:
+            import optuna
+            imp = optuna.importance.get_param_importances(study)
+            plots.bars(list(imp), list(imp.values()), figures / "importances.png", "importance (fANOVA)")
+            lines += ["![parameter importances](figures/importances.png)", ""]
+        except Exception as e:  # too few distinct trials, or scikit-learn missing
+            lines += [f"(No parameter importances: {type(e).__name__}: {e})", ""]
+    plots.slices([tr.params for tr in complete], [tr.value for tr in complete], figures / "slices.png",
+                 [n for n, d in t.space.items() if d.get("log")])
+    lines += ["![slices](figures/slices.png)", "", "## Best setting", "",
+              f"Trial {best.number}: objective **{best.value:.6g} rad**.", "", "| parameter | value |", "|---|---|"]
+    lines += [f"| `{k}` | {v:.6g} |" if isinstance(v, float) else f"| `{k}` | {v} |" for k, v in best.params.items()]
+    lines += ["", "As a preset (`best.yaml`):", "", "```yaml",
+              yaml.safe_dump(preset, sort_keys=False, default_flow_style=None).rstrip(), "```",
+              "", "## Check on the objective's and the held-out experiments", "",
+              "Mean Σ final-period MAE [rad] over the seeds, base experiment against the best setting.", "",
+              "| experiment | in the objective | base | best | change |", "|---|---|---|---|---|"]
+    files = [f for f, _ in t.experiments] + [f for f, _ in t.held_out]
+    base = _evaluate(t, client, None, files)
+    tuned = _evaluate(t, client, best.params, files)
+    for f in files:
+        change = (tuned[f] / base[f] - 1) * 100 if math.isfinite(base[f]) and base[f] > 0 else float("nan")
+        lines.append(f"| {os.path.relpath(f, t.file.dir)} | {'yes' if any(f == g for g, _ in t.experiments) else 'no'} "
+                     f"| {base[f]:.5g} | {tuned[f]:.5g} | {change:+.1f} % |")
+    write_text_atomically(out / "report.md", "\n".join(lines) + "\n")
+    log(f"best: trial {best.number}, objective {best.value:.6g} rad; wrote {out / 'best.yaml'}, {out / 'report.md'}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m mcnn.tune", description=__doc__.split("\n\n")[0])
+    ap.add_argument("tuning", help="the tuning file (YAML)")
+    ap.add_argument("--out", required=True, help="output folder (holds the default SQLite study)")
+    ap.add_argument("--storage", help="Optuna storage URL (default sqlite:///OUT/study.db), e.g. postgresql://…")
+    ap.add_argument("--trials", type=int, help="finished trials the study should have (default: the file's)")
+    ap.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://host:8786")
+    ap.add_argument("--workers", type=int, help="processes of the local Dask cluster (default: the cores)")
+    args = ap.parse_args(argv)
+    for name in ("trials", "workers"):
+        v = getattr(args, name)
+        if v is not None and v < 1:
+            ap.error(f"--{name} must be >= 1 (got {v})")
+    try:
+        t = load_tuning(args.tuning)
+        t0 = time.monotonic()
+        tune(t, args.out, args.storage, args.trials, args.scheduler, args.workers)
+        print(f"mcnn.tune: {time.monotonic() - t0:.1f} s", file=sys.stderr)
+    except StudyError as e:
+        print(f"mcnn.tune: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
