@@ -113,7 +113,9 @@ class StudyFile:
         """The value at `keys` checked to be of `kind` (a type or tuple of types); `default` if absent."""
         node = self.data
         for k in keys:
-            if not isinstance(node, dict) or k not in node:
+            present = (isinstance(node, dict) and k in node) or (isinstance(node, list) and isinstance(k, int)
+                                                                  and 0 <= k < len(node))
+            if not present:
                 if required:
                     self.fail(keys, "missing required key")
                 return default
