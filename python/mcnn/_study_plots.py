@@ -14,6 +14,15 @@ def _plt():
     return plt
 
 
+def _save(plt, fig, path):
+    fig.tight_layout()
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def mean_ci(values):
     """(mean, 95 % half-width, n) of the finite values; (inf, 0, 0) if there are none."""
     v = [x for x in values if math.isfinite(x)]
@@ -58,11 +67,15 @@ def mae_against(rows, name, path):
     ax.set_xlabel(name)
     ax.set_ylabel("Σ final-period MAE [rad]")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, path)
+
+
+def full_grid(rows, a, b):
+    """Whether parameters a and b take every combination of their values (≥ 2 each) in `rows`."""
+    va = {_key(r[a]) for r in rows if r[a] != ""}
+    vb = {_key(r[b]) for r in rows if r[b] != ""}
+    pairs = {(_key(r[a]), _key(r[b])) for r in rows if r[a] != "" and r[b] != ""}
+    return len(va) >= 2 and len(vb) >= 2 and len(pairs) == len(va) * len(vb)
 
 
 def heat_map(rows, a, b, path):
@@ -78,23 +91,27 @@ def heat_map(rows, a, b, path):
         grid = [[mean_ci([r["final_mae_sum"] for r in rows if r["experiment"] == experiment and _key(r[a]) == x
                           and _key(r[b]) == y])[0] for x in va] for y in vb]
         finite = [g for row in grid for g in row if math.isfinite(g)]
+        from matplotlib.colors import LogNorm
+        norm = LogNorm() if finite and min(finite) > 0 and max(finite) / min(finite) > 10 else None  # wide: log colours
         im = ax.imshow([[g if math.isfinite(g) else float("nan") for g in row] for row in grid], origin="lower",
-                       cmap="viridis_r", aspect="auto")
+                       cmap="viridis_r", aspect="auto", norm=norm)
         for j, row in enumerate(grid):
             for i, g in enumerate(row):
                 ax.text(i, j, f"{g:.3g}" if math.isfinite(g) else "div", ha="center", va="center", fontsize=7,
-                        color="w" if finite and math.isfinite(g) and g > sum(finite) / len(finite) else "k")
+                        color="w" if finite and math.isfinite(g) and g > _middle(finite, norm) else "k")
         ax.set_xticks(range(len(va)), [f"{v:.3g}" if isinstance(v, float) else str(v) for v in va], fontsize=7)
         ax.set_yticks(range(len(vb)), [f"{v:.3g}" if isinstance(v, float) else str(v) for v in vb], fontsize=7)
         ax.set_xlabel(a, fontsize=8)
         ax.set_ylabel(b, fontsize=8)
         ax.set_title(experiment, fontsize=8)
         fig.colorbar(im, ax=ax, label="Σ final MAE [rad]")
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, path)
+
+
+def _middle(values, norm):
+    """The value at the middle of the colour scale: dark cells (above it) get white text."""
+    lo, hi = min(values), max(values)
+    return math.sqrt(lo * hi) if norm is not None else (lo + hi) / 2
 
 
 def ranked_settings(rows, names):
@@ -133,11 +150,7 @@ def history(values, states, path, title):
     ax.set_ylabel("objective")
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, path)
 
 
 def bars(names, values, path, xlabel):
@@ -150,11 +163,7 @@ def bars(names, values, path, xlabel):
     ax.set_yticks(range(len(names)), names, fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel(xlabel)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, path)
 
 
 def slices(params, values, path, log_names=()):
@@ -180,8 +189,4 @@ def slices(params, values, path, log_names=()):
         ax.set_ylabel("objective", fontsize=7)
     for ax in list(axes.flat)[len(names):]:
         ax.axis("off")
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return pathlib.Path(path)
+    return _save(plt, fig, path)

@@ -9,7 +9,8 @@
   `mcnn.cerebellum.CircuitParameters` (plasticity fields N × C, range_io N × C × 2, output_gain N, …),
   whatever short form the file uses; elsewhere a list of the file is indexed as it is, and a single
   number is first repeated once per joint. ``scale: true`` multiplies the value (all of it, or the
-  indexed part) instead of replacing it.
+  indexed part) instead of replacing it; ``keys: [...]`` makes a named parameter set one value on
+  several keys.
 - One run = one experiment document with its parameters applied and one seed, run as one
   repetition of `mcnn run` (seed s here is repetition s − seed of `mcnn run` on the same file: the
   same numbers). Runs are keyed by a hash of the resolved document and the seed.
@@ -28,7 +29,7 @@ import tempfile
 from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
-           "write_json_atomically", "final_mae"]
+           "write_json_atomically", "write_text_atomically", "final_mae", "run_command", "dask_client"]
 
 
 class StudyError(ValueError):
@@ -263,22 +264,34 @@ def _scaled(current, factor):
 
 
 class Parameter:
-    """One study parameter: its dotted name, parsed path, whether it scales, and where it was given."""
+    """One study parameter: its name, the dotted keys it sets (its name, or the `keys` it lists: one
+    value for all of them, e.g. a rule's LTP and LTD in both circuits), whether it scales, and where
+    it was given."""
 
-    def __init__(self, name, where, scale=False):
+    def __init__(self, name, where, scale=False, keys=None):
         self.name = name
         self.where = where  # "FILE:LINE: key" for messages
         self.scale = bool(scale)
-        try:
-            self.tokens = parse_path(name)
-        except ValueError as e:
-            raise StudyError(f"{where}: {e}") from None
+        self.keys = list(keys) if keys else [name]
+        self.paths = []
+        for key in self.keys:
+            try:
+                self.paths.append(parse_path(key))
+            except ValueError as e:
+                raise StudyError(f"{where}: {e}") from None
+
+    @property
+    def tokens(self):
+        """The path of the first key."""
+        return self.paths[0]
 
     def apply(self, doc, value):
-        try:
-            apply_setting(doc, self.tokens, value, self.scale)
-        except ValueError as e:
-            raise StudyError(f"{self.where}: parameter {self.name!r}: {e}") from None
+        for key, tokens in zip(self.keys, self.paths):
+            try:
+                apply_setting(doc, tokens, value, self.scale)
+            except ValueError as e:
+                label = repr(key) if key == self.name else f"{self.name!r} (key {key!r})"
+                raise StudyError(f"{self.where}: parameter {label}: {e}") from None
 
 
 def with_setting(base, parameters, setting, fixed=()):
@@ -319,10 +332,11 @@ def run_key(doc, seed):
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
-def run_one(doc, seed):
+def run_one(doc, seed, stop_above=None):
     """Runs `doc` once with `seed` (one repetition, one thread; the GIL is released) and returns a
-    JSON-ready record: per-joint MAE per period, the final-period MAE, divergence and timing."""
-    s = experiments.run_experiment(doc, reps=1, seed=int(seed), jobs=1)
+    JSON-ready record: per-joint MAE per period, the final-period MAE, divergence and timing.
+    `stop_above` (per period, optional): stop early when a period's joint-summed MAE exceeds it."""
+    s = experiments.run_experiment(doc, reps=1, seed=int(seed), jobs=1, stop_above=stop_above)
     rep = s["repetitions"][0] if s.get("repetitions") else {}
     mae = s["mae_per_repetition"][0]  # [joint, period]
     periods = [float(p) for p in s["periods"]]
@@ -331,6 +345,7 @@ def run_one(doc, seed):
         "seed": int(seed),
         "completed": bool(rep.get("completed", False)),
         "diverged": bool(rep.get("diverged", False)),
+        "stopped_early": bool(rep.get("stopped_early", False)),
         "message": rep.get("message", ""),
         "periods": periods,
         "mae": [[None if math.isnan(v) else float(v) for v in row] for row in mae.tolist()],
@@ -343,20 +358,25 @@ def run_one(doc, seed):
 def final_mae(record):
     """Σ_joints final-period MAE of a run record [rad]; inf if it diverged or has no value."""
     values = record.get("final_mae") or []
-    if record.get("diverged") or not values or any(v is None for v in values):
+    if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
         return math.inf
     return float(sum(values))
 
 
 def write_json_atomically(path, value):
-    """Writes `value` as JSON to `path` through a temporary file in the same folder and a rename."""
+    """Writes `value` as JSON (sorted keys, no NaN) to `path` atomically (write_text_atomically)."""
+    write_text_atomically(path, json.dumps(value, indent=1, sort_keys=True, allow_nan=False) + "\n")
+
+
+def write_text_atomically(path, text):
+    """Writes `text` to `path` through a temporary file in the same folder, flushed to disk, and a
+    rename: readers see the old file or the new one, never a part."""
     path = pathlib.Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(value, f, indent=1, sort_keys=True, allow_nan=False)
-            f.write("\n")
+            f.write(text)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
@@ -368,21 +388,22 @@ def write_json_atomically(path, value):
         raise
 
 
-def write_text_atomically(path, text):
-    """Writes `text` to `path` through a temporary file in the same folder and a rename."""
-    path = pathlib.Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+def run_command(name, run, argv_error=None):
+    """The body of a study command's main(): runs `run()`; a StudyError is one line on stderr and
+    exit status 2, Ctrl-C exit status 130. Returns the exit status (run's own, or 0)."""
+    import sys
+    import time
+    t0 = time.monotonic()
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+        status = run() or 0
+    except StudyError as e:
+        print(f"{name}: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted; what finished is kept, running the command again continues", file=sys.stderr)
+        return 130
+    print(f"{name}: {time.monotonic() - t0:.1f} s", file=sys.stderr)
+    return status
 
 
 def dask_client(scheduler=None, workers=None):

@@ -10,6 +10,8 @@ A sweep file (every key; paths relative to it; see examples/studies/sweep_arm2.y
       - product:                     # every combination of the values
           controller.inverse.plasticity.io_dcn.mtp: [5.0e-5, 1.0e-4, 2.0e-4]
           controller.inverse.range_io: {values: [0.5, 1, 2], scale: true}   # multiplies the value
+          pf_pc: {values: [0.3, 1, 3], scale: true,                         # one value, several keys
+                  keys: [controller.inverse.plasticity.pf_pc.ltp, controller.inverse.plasticity.pf_pc.ltd]}
       - zip:                         # the i-th values together (equal lengths)
           controller.pid.kp[0]: [2.0, 3.0]
           controller.pid.ki[0]: [1.0, 1.5]
@@ -36,11 +38,10 @@ import os
 import pathlib
 import random
 import sys
-import time
 
 from . import experiments
-from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, read_fixed, run_key, run_one,
-                    with_setting, write_json_atomically, write_text_atomically)
+from .study import (Parameter, StudyFile, dask_client, final_mae, read_fixed, run_command, run_key,
+                    run_one, with_setting, write_json_atomically, write_text_atomically)
 
 __all__ = ["Sweep", "load_sweep", "run_sweep", "main"]
 
@@ -96,8 +97,8 @@ class Sweep:
                     f.fail(at, "expected a map of parameter names to value lists")
                 names, columns = [], []
                 for name, spec in body.items():
-                    values, scale = self._values(at + (name,), spec)
-                    parameters.setdefault(name, Parameter(name, f.where(at + (name,)), scale))
+                    values, scale, keys = self._values(at + (name,), spec)
+                    parameters.setdefault(name, Parameter(name, f.where(at + (name,)), scale, keys))
                     names.append(name)
                     columns.append(values)
                 if kind == "zip":
@@ -126,19 +127,20 @@ class Sweep:
 
     def _values(self, at, spec):
         f = self.file
-        scale = False
+        scale, keys = False, None
         if isinstance(spec, dict):
-            unknown = set(spec) - {"values", "scale"}
+            unknown = set(spec) - {"values", "scale", "keys"}
             if unknown:
-                f.fail(at + (sorted(unknown)[0],), "unknown key (known: values, scale)")
+                f.fail(at + (sorted(unknown)[0],), "unknown key (known: values, scale, keys)")
             scale = spec.get("scale", False)
             if not isinstance(scale, bool):
                 f.fail(at + ("scale",), "expected true or false")
+            keys = read_keys(f, at, spec)
             spec = spec.get("values")
             at = at + ("values",)
         if not isinstance(spec, list) or not spec:
             f.fail(at, "expected a non-empty list of values")
-        return spec, scale
+        return spec, scale, keys
 
     def _random(self, at, body, parameters):
         f = self.file
@@ -154,12 +156,22 @@ class Sweep:
         for name, spec in space.items():
             where = at + ("space", name)
             dist = read_distribution(f, where, spec)
-            parameters.setdefault(name, Parameter(name, f.where(where), dist.get("scale", False)))
+            parameters.setdefault(name, Parameter(name, f.where(where), dist.get("scale", False), dist.get("keys")))
             draws.append((name, dist))
         out = []
         for _ in range(n):
             out.append({name: draw(dist, rng) for name, dist in draws})
         return out
+
+
+def read_keys(f, at, spec):
+    """The `keys:` list of a parameter (dotted names it sets with one value), or None."""
+    keys = spec.get("keys")
+    if keys is None:
+        return None
+    if not isinstance(keys, list) or not keys or not all(isinstance(k, str) for k in keys):
+        f.fail(at + ("keys",), "expected a non-empty list of dotted names")
+    return keys
 
 
 def read_distribution(f, at, spec):
@@ -168,8 +180,9 @@ def read_distribution(f, at, spec):
     Checked: bounds in order (and > 0 for log), choices not empty."""
     if not isinstance(spec, dict):
         f.fail(at, "expected {low: A, high: B[, log: true]} or {choices: [...]}")
-    f.check_keys(at, {"type", "low", "high", "log", "step", "choices", "scale"})
+    f.check_keys(at, {"type", "low", "high", "log", "step", "choices", "scale", "keys"})
     d = dict(spec)
+    d["keys"] = read_keys(f, at, spec)
     kind = d.get("type")
     if "choices" in d:
         if kind not in (None, "categorical"):
@@ -342,10 +355,14 @@ def write_report(sweep, rows, out):
         png = plots.mae_against(rows, name, figures / f"mae_vs_{_safe(name)}.png")
         if png:
             lines += [f"![MAE against {name}](figures/{png.name})", ""]
-    if len(names) == 2:
-        png = plots.heat_map(rows, names[0], names[1], figures / "heat_map.png")
+    pairs = [(a, b) for i, a in enumerate(names) for b in names[i + 1:] if plots.full_grid(rows, a, b)]
+    if pairs:
+        lines += ["## Heat maps", "", "Each pair of parameters that forms a full grid: the mean Σ final MAE over the "
+                  "seeds and over every value of the other parameters.", ""]
+    for a, b in pairs[:10]:
+        png = plots.heat_map(rows, a, b, figures / f"heat_{_safe(a)}__{_safe(b)}.png")
         if png:
-            lines += [f"![heat map of {names[0]} and {names[1]}](figures/{png.name})", ""]
+            lines += [f"![heat map of {a} and {b}](figures/{png.name})", ""]
     lines += ["## Best settings", "", "| rank | setting | mean Σ final MAE [rad] | 95 % CI | runs | diverged |",
               "|---|---|---|---|---|---|"]
     for i, (setting, m, ci, n, div) in enumerate(plots.ranked_settings(rows, names)[:10]):
@@ -367,19 +384,9 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.workers is not None and args.workers < 1:
         ap.error(f"--workers must be >= 1 (got {args.workers})")
-    try:
-        sweep = load_sweep(args.sweep)
-        t0 = time.monotonic()
-        failures = run_sweep(sweep, args.out, args.scheduler, args.workers)
-        print(f"mcnn.sweep: {time.monotonic() - t0:.1f} s", file=sys.stderr)
-    except StudyError as e:
-        print(f"mcnn.sweep: error: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("mcnn.sweep: interrupted; finished runs are kept, a re-run continues", file=sys.stderr)
-        return 130
-    return 1 if failures else 0
-
+    def run():
+        return 1 if run_sweep(load_sweep(args.sweep), args.out, args.scheduler, args.workers) else 0
+    return run_command("mcnn.sweep", run)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -6,6 +6,8 @@ A tuning file (every key; paths relative to it; see examples/studies/tune_icub.y
     experiments: [icub_thesis_ranges.yaml]   # the objective's experiment files
     seeds: [1, 2]                    # or repetitions: R (seeds: each file's seed + 0 … R−1)
     held_out: [../icub/appendix_c/archIV_caseB.yaml]   # optional: checked with the best setting only
+    references: [../icub/appendix_c/archIV_caseA.yaml] # optional: run as they are in the check, to compare
+    check_repetitions: 10            # seeds of the check, after the objective's (default: the objective's)
     set: {duration: 80}              # optional: dotted settings applied to every run
     space:                           # dotted parameters: float / log-float / int / categorical
       controller.inverse.plasticity.io_dcn.mtp: {low: 1.0e-5, high: 1.0e-3, log: true}
@@ -19,9 +21,11 @@ The objective of a trial is the mean over experiments × seeds of the final-peri
 the joints [rad]. Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N processes,
 default the cores, or --scheduler ADDRESS); this process alone talks to the storage (ask and tell),
 so SQLite works for one tuner and PostgreSQL (--storage postgresql://…) lets tuners on several
-machines share one study. Pruning: after each evaluation, in order, the running mean is reported and
-the median pruner may stop the trial; a run that diverges prunes its trial at once, recorded with
-the trial attribute diverged = true. Interrupting (Ctrl-C) marks the running trials failed; running
+machines share one study. Pruning (median, per MAE period, inside the run): an evaluation stops as
+soon as one of its periods ends with a joint-summed MAE above the median of the same evaluation's
+value in that period over the complete trials (after `startup_trials` complete trials and
+`warmup_steps` periods), and its trial is pruned; a run that diverges prunes its trial too, recorded
+with the trial attribute diverged = true. Interrupting (Ctrl-C) marks the running trials failed; running
 the same command again continues the study until it has --trials finished (complete or pruned)
 trials. Outputs in DIR: best.yaml (the best setting as a preset for `extends:`), report.md (history,
 importances, slices, the held-out check), trials.csv.
@@ -35,11 +39,10 @@ import math
 import os
 import pathlib
 import sys
-import time
 
 from . import experiments
-from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, read_fixed, run_one, with_setting,
-                    write_text_atomically)
+from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, read_fixed, run_command, run_one,
+                    with_setting, write_text_atomically)
 from .sweep import read_distribution
 
 __all__ = ["Tuning", "load_tuning", "tune", "main"]
@@ -50,11 +53,15 @@ class Tuning:
 
     def __init__(self, path):
         self.file = f = StudyFile(path)
-        f.check_keys((), {"name", "experiments", "seeds", "repetitions", "held_out", "set", "space", "sampler",
-                          "pruner", "trials"})
+        f.check_keys((), {"name", "experiments", "seeds", "repetitions", "held_out", "references",
+                          "check_repetitions", "set", "space", "sampler", "pruner", "trials"})
         self.name = f.get(("name",), str, default=pathlib.Path(f.path).stem)
         self.experiments = f.experiment_files()
         self.held_out = f.experiment_files(("held_out",), required=False)
+        self.references = f.experiment_files(("references",), required=False)
+        self.check_repetitions = f.get(("check_repetitions",), int, default=None)
+        if self.check_repetitions is not None and not 1 <= self.check_repetitions <= 1000:
+            f.fail(("check_repetitions",), f"must be in [1, 1000], got {self.check_repetitions}")
         self.fixed = read_fixed(f)
         seeds = f.get(("seeds",), list, default=None)
         reps = f.get(("repetitions",), int, default=None)
@@ -77,7 +84,7 @@ class Tuning:
                     c is None or isinstance(c, (bool, int, float, str)) for c in d["choices"]):
                 f.fail(at + ("choices",), "choices must be numbers, strings, true/false or null")
             self.space[name] = d
-            self.parameters.append(Parameter(name, f.where(at), d.get("scale", False)))
+            self.parameters.append(Parameter(name, f.where(at), d.get("scale", False), d.get("keys")))
         self.sampler = self._options(("sampler",), {"type": "tpe", "seed": 1, "startup_trials": 10},
                                      {"tpe", "cmaes", "random"})
         self.pruner = self._options(("pruner",), {"type": "median", "startup_trials": 5, "warmup_steps": 0},
@@ -85,7 +92,7 @@ class Tuning:
         # The bases, and every parameter checked on each at its low bound / first choice and its high
         # bound / last choice, before any run.
         self.bases = {}
-        for file, at in self.experiments + self.held_out:
+        for file, at in self.experiments + self.held_out + self.references:
             try:
                 self.bases[file] = experiments.resolve(file)
             except (ValueError, OSError) as e:
@@ -95,10 +102,14 @@ class Tuning:
                        for n, d in self.space.items()}
             for file in self.bases:
                 with_setting(self.bases[file], self.parameters, setting, self.fixed)
-        self.seeds = {}
+        self.seeds, self.check_seeds = {}, {}
         for file in self.bases:
             first = experiments.check(with_setting(self.bases[file], [], {}, self.fixed))["seed"]
             self.seeds[file] = list(seeds) if seeds is not None else [(first + i) % 2 ** 64 for i in range(reps or 1)]
+            # the check's seeds: fresh ones after the objective's, or the objective's own
+            start = max(self.seeds[file]) + 1
+            self.check_seeds[file] = ([(start + i) % 2 ** 64 for i in range(self.check_repetitions)]
+                                      if self.check_repetitions else self.seeds[file])
 
     def _options(self, keys, defaults, types):
         f = self.file
@@ -156,11 +167,10 @@ def _sampler(t):
 
 
 def _pruner(t):
+    # The median pruning runs in the workers (stop_above limits from _limits); Optuna's own pruner
+    # would see the intermediate values only after a run.
     import optuna
-    if t.pruner["type"] == "none":
-        return optuna.pruners.NopPruner()
-    return optuna.pruners.MedianPruner(n_startup_trials=t.pruner["startup_trials"],
-                                       n_warmup_steps=t.pruner["warmup_steps"])
+    return optuna.pruners.NopPruner()
 
 
 def open_study(t, storage):
@@ -189,7 +199,6 @@ def _finished(study):
 def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=print):
     """Runs trials until the study has `trials` (default: the file's) finished ones; then writes the
     outputs. Returns the study."""
-    import optuna
     from dask.distributed import wait
     from optuna.trial import TrialState
     out = pathlib.Path(out)
@@ -206,16 +215,19 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=pr
         n_workers = max(1, len(client.scheduler_info().get("workers", {})))
         log(f"Dask: {n_workers} worker(s) at {client.scheduler.address}"
             + (f"; dashboard {dashboard}" if dashboard else "; no dashboard (it needs bokeh)"))
-        per_trial = len(t.evaluations({n: _low(d) for n, d in t.space.items()}))
+        first = t.evaluations({n: _low(d) for n, d in t.space.items()})
+        per_trial = len(first)
+        periods = [experiments.check(doc)["periods"] for _, _, doc in first]
         parallel = max(1, math.ceil(n_workers / per_trial))
         while True:
             while len(slots) < parallel and _finished(study) + len(slots) < target:
                 trial = study.ask(distributions)
                 evals = t.evaluations(trial.params)
                 trial.set_user_attr("evaluations", [[os.path.relpath(f, t.file.dir), s] for f, s, _ in evals])
-                slot = {"trial": trial, "n": len(evals), "results": {}, "futures": [], "reported": 0}
+                slot = {"trial": trial, "n": len(evals), "results": {}, "futures": []}
                 for i, (_, seed, doc) in enumerate(evals):
-                    fut = client.submit(run_one, doc, seed, pure=False)
+                    limits = _limits(t, study, i, periods[i])
+                    fut = client.submit(run_one, doc, seed, limits, pure=False)
                     active[fut] = (trial.number, i)
                     slot["futures"].append(fut)
                 slots[trial.number] = slot
@@ -263,32 +275,72 @@ def _close(study, slot, state, active, value=None):
     study.tell(slot["trial"], value if state.name == "COMPLETE" else None, state=state)
 
 
+def _period_sums(record):
+    """Σ_joints MAE per period of a run record (None where the run did not reach the period)."""
+    mae = record.get("mae") or []
+    out = []
+    for p in range(len(record.get("periods", []))):
+        values = [row[p] for row in mae]
+        out.append(None if any(v is None for v in values) else float(sum(values)))
+    return out
+
+
+def _limits(t, study, index, periods):
+    """The median pruner's limits for evaluation `index`: per period, the median over the complete
+    trials of the same evaluation's Σ_joints MAE in that period (∞ before `warmup_steps` periods, or
+    with fewer than `startup_trials` complete trials, or without pruning)."""
+    from optuna.trial import TrialState
+    if t.pruner["type"] == "none":
+        return None
+    curves = [tr.user_attrs["period_mae"][index] for tr in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+              if "period_mae" in tr.user_attrs and index < len(tr.user_attrs["period_mae"])]
+    if len(curves) < max(1, t.pruner["startup_trials"]):
+        return None
+    limits = []
+    for p in range(periods):
+        values = sorted(c[p] for c in curves if p < len(c) and c[p] is not None and math.isfinite(c[p]))
+        if p < t.pruner["warmup_steps"] or not values:
+            limits.append(math.inf)
+        else:
+            n = len(values)
+            limits.append(values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2]))
+    return limits
+
+
 def _advance(study, slots, number, active, log):
-    """Reports the evaluations of trial `number` finished in order; prunes or completes it."""
+    """Takes the finished evaluations of trial `number`: a diverged or stopped run prunes the trial,
+    all evaluations done complete it (with Σ_joints MAE per period, averaged over the evaluations, as
+    its intermediate values)."""
     from optuna.trial import TrialState
     slot = slots[number]
     trial = slot["trial"]
-    while slot["reported"] in slot["results"]:
-        k = slot["reported"]
-        record = slot["results"][k]
-        slot["reported"] += 1
-        if record["diverged"] or not math.isfinite(final_mae(record)):
-            trial.set_user_attr("diverged", True)
-            trial.set_user_attr("diverged_message", record.get("message", ""))
-            log(f"trial {number}: diverged ({record.get('message', '')}); pruned")
+    for record in slot["results"].values():
+        if record["diverged"] or record.get("stopped_early") or not math.isfinite(final_mae(record)):
+            diverged = bool(record["diverged"]) or not record.get("stopped_early")
+            trial.set_user_attr("diverged", diverged)
+            trial.set_user_attr("pruned_because", record.get("message", ""))
+            _report_periods(trial, [_period_sums(r) for r in slot["results"].values()])
+            if diverged:
+                log(f"trial {number}: diverged ({record.get('message', '')}); pruned")
             _close(study, slots.pop(number), TrialState.PRUNED, active)
             return
-        values = [final_mae(slot["results"][j]) for j in range(slot["reported"])]
-        mean = sum(values) / len(values)
-        trial.report(mean, step=k)
-        if slot["reported"] < slot["n"] and trial.should_prune():
-            trial.set_user_attr("diverged", False)
-            _close(study, slots.pop(number), TrialState.PRUNED, active)
-            return
-    if slot["reported"] == slot["n"]:
+    if len(slot["results"]) == slot["n"]:
+        curves = [_period_sums(slot["results"][j]) for j in range(slot["n"])]
+        values = [final_mae(slot["results"][j]) for j in range(slot["n"])]
         trial.set_user_attr("diverged", False)
-        trial.set_user_attr("final_mae", [final_mae(slot["results"][j]) for j in range(slot["n"])])
-        _close(study, slots.pop(number), TrialState.COMPLETE, active, mean)
+        trial.set_user_attr("final_mae", values)
+        trial.set_user_attr("period_mae", curves)
+        _report_periods(trial, curves)
+        _close(study, slots.pop(number), TrialState.COMPLETE, active, sum(values) / len(values))
+
+
+def _report_periods(trial, curves):
+    """Intermediate values: per period, the mean over the evaluations that reached it."""
+    periods = max((len(c) for c in curves), default=0)
+    for p in range(periods):
+        values = [c[p] for c in curves if p < len(c) and c[p] is not None]
+        if values:
+            trial.report(sum(values) / len(values), step=p)
 
 
 def preset_of(t, setting):
@@ -297,28 +349,31 @@ def preset_of(t, setting):
     doc = with_setting(t.bases[t.experiments[0][0]], t.parameters, setting, t.fixed)
     preset = {}
     for p in t.parameters:
-        keys = [k for k in p.tokens if not isinstance(k, int)]
-        value, node = doc, preset
-        for k in keys:
-            value = value[k]
-        for k in keys[:-1]:
-            node = node.setdefault(k, {})
-        node[keys[-1]] = value
+        for tokens in p.paths:
+            keys = [k for k in tokens if not isinstance(k, int)]
+            value, node = doc, preset
+            for k in keys:
+                value = value[k]
+            for k in keys[:-1]:
+                node = node.setdefault(k, {})
+            node[keys[-1]] = value
     return preset
 
 
 def _evaluate(t, client, setting, files):
-    """Mean Σ final MAE per file (and over them) of `setting` (None: the base experiments)."""
+    """{file: (mean, 95 % CI, diverged)} of Σ final MAE over the check seeds of `setting` (None: the
+    experiments as they are)."""
+    from ._study_plots import mean_ci
     params = t.parameters if setting is not None else []
     jobs = []
     for file in files:
         doc = with_setting(t.bases[file], params, setting or {}, t.fixed)
-        for s in t.seeds[file]:
+        for s in t.check_seeds[file]:
             jobs.append((file, client.submit(run_one, doc, s, pure=False)))
     per_file = {}
     for file, fut in jobs:
         per_file.setdefault(file, []).append(final_mae(fut.result()))
-    return {f: sum(v) / len(v) for f, v in per_file.items()}
+    return {f: (*mean_ci(v)[:2], sum(not math.isfinite(x) for x in v)) for f, v in per_file.items()}
 
 
 def write_outputs(t, study, out, client, log):
@@ -374,17 +429,35 @@ def write_outputs(t, study, out, client, log):
     lines += ["", "As a preset (`best.yaml`):", "", "```yaml",
               yaml.safe_dump(preset, sort_keys=False, default_flow_style=None).rstrip(), "```",
               "", "## Check on the objective's and the held-out experiments", "",
-              "Mean Σ final-period MAE [rad] over the seeds, base experiment against the best setting.", "",
+              f"Σ final-period MAE [rad], mean ± 95 % CI over {_seed_text(t)}: each experiment as it is (base) "
+              "and with the best setting.", "",
               "| experiment | in the objective | base | best | change |", "|---|---|---|---|---|"]
     files = [f for f, _ in t.experiments] + [f for f, _ in t.held_out]
-    base = _evaluate(t, client, None, files)
+    base = _evaluate(t, client, None, files + [f for f, _ in t.references])
     tuned = _evaluate(t, client, best.params, files)
     for f in files:
-        change = (tuned[f] / base[f] - 1) * 100 if math.isfinite(base[f]) and base[f] > 0 else float("nan")
+        (bm, bci, bd), (tm, tci, td) = base[f], tuned[f]
+        change = (tm / bm - 1) * 100 if math.isfinite(bm) and bm > 0 else float("nan")
         lines.append(f"| {os.path.relpath(f, t.file.dir)} | {'yes' if any(f == g for g, _ in t.experiments) else 'no'} "
-                     f"| {base[f]:.5g} | {tuned[f]:.5g} | {change:+.1f} % |")
+                     f"| {bm:.5g} ± {bci:.2g}{_div(bd)} | {tm:.5g} ± {tci:.2g}{_div(td)} | {change:+.1f} % |")
+    if t.references:
+        lines += ["", "References (run as they are, on the same seeds):", "", "| experiment | Σ final MAE [rad] |",
+                  "|---|---|"]
+        for f, _ in t.references:
+            m, ci, d = base[f]
+            lines.append(f"| {os.path.relpath(f, t.file.dir)} | {m:.5g} ± {ci:.2g}{_div(d)} |")
     write_text_atomically(out / "report.md", "\n".join(lines) + "\n")
     log(f"best: trial {best.number}, objective {best.value:.6g} rad; wrote {out / 'best.yaml'}, {out / 'report.md'}")
+
+
+def _div(n):
+    return f" ({n} diverged)" if n else ""
+
+
+def _seed_text(t):
+    n = len(next(iter(t.check_seeds.values())))
+    fresh = "fresh seeds, not those of the objective" if t.check_repetitions else "the objective's seeds"
+    return f"{n} {fresh}"
 
 
 def main(argv=None):
@@ -400,18 +473,9 @@ def main(argv=None):
         v = getattr(args, name)
         if v is not None and v < 1:
             ap.error(f"--{name} must be >= 1 (got {v})")
-    try:
-        t = load_tuning(args.tuning)
-        t0 = time.monotonic()
-        tune(t, args.out, args.storage, args.trials, args.scheduler, args.workers)
-        print(f"mcnn.tune: {time.monotonic() - t0:.1f} s", file=sys.stderr)
-    except StudyError as e:
-        print(f"mcnn.tune: error: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        return 130
-    return 0
-
+    def run():
+        tune(load_tuning(args.tuning), args.out, args.storage, args.trials, args.scheduler, args.workers)
+    return run_command("mcnn.tune", run)
 
 if __name__ == "__main__":
     sys.exit(main())

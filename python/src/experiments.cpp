@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -77,9 +78,16 @@ experiments::ExperimentResult run_interruptibly(const experiments::ExperimentCon
 }
 
 py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint64_t> seed, std::optional<int> jobs,
-             py::object out, bool csv, py::object progress) {
+             py::object out, bool csv, py::object progress, py::object stop_above) {
   const experiments::ExperimentConfig x = experiment_from(source);
   experiments::RunOptions o;
+  if (!stop_above.is_none()) {
+    const auto limits = as_doubles(stop_above, "stop_above");
+    if (limits.ndim() != 1) throw py::value_error("stop_above must be a 1-D array (one limit per MAE period)");
+    o.stop_above.assign(limits.data(), limits.data() + limits.shape(0));
+    for (double v : o.stop_above)
+      if (std::isnan(v)) throw py::value_error("stop_above contains NaN (use inf for no limit)");
+  }
   // progress(done, total) after each repetition, from the worker thread that finished it, with the
   // GIL; an exception it raises stops the run and is raised again after it.
   std::shared_ptr<std::optional<py::error_already_set>> progress_error =
@@ -260,14 +268,16 @@ void bind_experiments(py::module_& root) {
 
   m.def("run_experiment", &run, py::arg("experiment"), py::arg("reps") = py::none(), py::arg("seed") = py::none(),
         py::arg("jobs") = py::none(), py::arg("out") = py::none(), py::arg("csv") = true,
-        py::arg("progress") = py::none(), R"doc(
+        py::arg("progress") = py::none(), py::arg("stop_above") = py::none(), R"doc(
 Runs an experiment (a YAML file, or a dict with the keys of one) as `mcnn run` does and returns its
 summary.json as a dict, plus per-repetition numpy arrays: mae_per_repetition [repetition, joint,
 period] (rad), completed, wall_s_per_repetition. reps, seed and jobs override the file (jobs 0: all
 cores). With `out` the files of `mcnn run` (summary.json, columns.json, run_<i>.csv unless csv=False)
 are written there; without it nothing is kept. progress(done, total) is called after each
 repetition. C++ runs without the GIL; Ctrl-C (or an exception from progress) stops the run and is
-raised after it.)doc");
+raised after it. stop_above (one limit per MAE period, inf for none): a repetition whose period p
+ends with a joint-summed MAE above stop_above[p] stops there (repetitions[i]["stopped_early"], later
+periods NaN), for a tuner's pruning.)doc");
 
   m.def(
       "resolve",
@@ -291,6 +301,7 @@ errors and OSError for a file that cannot be read.)doc");
         d["duration"] = x.duration;
         d["dt"] = x.dt;
         d["period"] = x.period;
+        d["periods"] = experiments::mae_periods(x);
         d["repetitions"] = x.repetitions;
         d["seed"] = x.seed;
         d["architecture"] = control::to_string(x.controller.architecture);
@@ -299,8 +310,8 @@ errors and OSError for a file that cannot be read.)doc");
       py::arg("experiment"), R"doc(
 Reads and validates an experiment (a YAML file or a dict) without running it, as run_experiment
 would: raises ConfigError naming the key (file and line for a file) of the first problem. Returns
-what the experiment implies: name, joints, duration, dt, period, repetitions, seed and
-architecture.)doc");
+what the experiment implies: name, joints, duration, dt, period, periods (the number of MAE
+periods), repetitions, seed and architecture.)doc");
 
   py::class_<Environment>(m, "Environment", R"doc(
 A Gymnasium-style environment over an experiment's plant, reference, sensors and disturbance

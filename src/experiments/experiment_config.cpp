@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -23,6 +24,10 @@ ExperimentConfig load_experiment(const std::string& path) {
   x.source = path;
   x.resolved_yaml = doc.text;
   return x;
+}
+
+int mae_periods(const ExperimentConfig& x) {
+  return std::max(1, static_cast<int>(std::ceil(x.duration / x.period - 1e-9)));
 }
 
 YAML::Node resolve_experiment_file(const std::string& path) {

@@ -256,6 +256,16 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   const long k_stop = std::isfinite(o.until) ? std::min(ticks, std::max(k_start, std::lround(o.until / x.dt))) : ticks;
   bool stopped = false;
   long k = k_start;
+  int period_now = -1;  // the period of the previous tick
+  // Whether period q, just ended, has a summed MAE above its limit in o.stop_above.
+  const auto above_limit = [&](int q, double& sum) {
+    if (q < 0 || static_cast<std::size_t>(q) >= o.stop_above.size() || counts[static_cast<std::size_t>(q)] == 0)
+      return false;
+    sum = 0.0;
+    for (int n = 0; n < N; ++n)
+      sum += r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(q)] / counts[static_cast<std::size_t>(q)];
+    return sum > o.stop_above[static_cast<std::size_t>(q)];
+  };
   for (; k < k_stop; ++k) {
     if (o.stop && o.stop->load(std::memory_order_relaxed)) {
       stopped = true;
@@ -274,6 +284,18 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
       break;
     }
     const int p = std::min(periods - 1, static_cast<int>(std::floor(t / x.period + 1e-9)));
+    if (p != period_now) {
+      double sum = 0.0;
+      if (above_limit(period_now, sum)) {
+        r.stopped_early = true;
+        r.message = fmt::format(
+            "stopped early at t = {:.2f} s: the MAE of period {} summed over the joints, {:.6g} rad, "
+            "is above the limit {:.6g} rad",
+            t, period_now, sum, o.stop_above[static_cast<std::size_t>(period_now)]);
+        break;
+      }
+      period_now = p;
+    }
     // The true position error (the plant's state, not the sensed one: noise and delay excluded).
     for (int n = 0; n < N; ++n) {
       r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] +=
@@ -299,7 +321,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
       break;
     }
   }
-  const bool paused = !stopped && !r.diverged && k < ticks;
+  const bool paused = !stopped && !r.diverged && !r.stopped_early && k < ticks;
   if (paused && !o.save_state.empty()) {
     const std::string path = repetition_state_path(o.save_state, index);
     io::write_file_atomically(
@@ -322,7 +344,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   plant->signals(plant_signals);
   for (std::size_t i = 0; i < signal_names.size(); ++i)
     r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
-  r.completed = !stopped && !r.diverged && !paused;
+  r.completed = !stopped && !r.diverged && !r.stopped_early && !paused;
   // Interrupted repetitions leave no file; diverged ones keep theirs (up to the divergence) for diagnosis.
   if (write_csv && !stopped) {
     csv_file->write(csv);
@@ -359,7 +381,7 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   const std::uint64_t seed = o.seed.value_or(x.seed);
   const int jobs = std::max(
       1, std::min(reps, o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
-  const int periods = std::max(1, static_cast<int>(std::ceil(x.duration / x.period - 1e-9)));
+  const int periods = mae_periods(x);
   ExperimentResult result;
   result.jobs = jobs;
   for (int p = 0; p < periods; ++p) result.periods.push_back(p * x.period);
@@ -406,7 +428,7 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   double simulated = 0.0;
   for (const auto& r : result.repetitions) {
     if (r.completed) simulated += x.duration;
-    if (!r.completed && !r.diverged && !r.failed) result.interrupted = true;
+    if (!r.completed && !r.diverged && !r.failed && !r.stopped_early) result.interrupted = true;
   }
   result.realtime_factor = result.wall_s > 0.0 ? simulated / (result.wall_s * jobs) : 0.0;
   io::write_file_atomically(out_dir + "/summary.json", summary_json(x, result));
@@ -461,6 +483,7 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
                     {"seed", rep.seed},
                     {"completed", rep.completed},
                     {"diverged", rep.diverged},
+                    {"stopped_early", rep.stopped_early},
                     {"message", rep.message},
                     {"wall_s", rep.wall_s},
                     {"realtime_factor", rep.completed && rep.wall_s > 0.0 ? x.duration / rep.wall_s : 0.0},

@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -344,6 +346,38 @@ TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
   const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("div") + "/summary.json"));
   EXPECT_TRUE(j["repetitions"][0]["diverged"].get<bool>());
   EXPECT_EQ(j["mae"][0][0].size(), 0u) << "diverged repetitions are not averaged";
+}
+
+TEST(Runner, StopAboveEndsARepetitionWhenAPeriodsSummedMaeExceedsItsLimit) {
+  // 12 s in periods of 4 s. A free run gives the per-period sums; a limit just below the sum of
+  // period 1 (and none for period 0) stops the repetition when period 1 ends: period 2 is NaN,
+  // periods 0 and 1 equal the free run's, and nothing is reported as interrupted or diverged.
+  const ExperimentConfig x = load_experiment(variant("stop_above.yaml", 12));
+  RunOptions o;
+  o.repetitions = 1;
+  o.write_csv = false;
+  const ExperimentResult free_run = run_experiment(x, temp("stop_free"), o);
+  ASSERT_EQ(free_run.periods.size(), 3u);
+  const auto& m = free_run.repetitions[0].mae;
+  const double sum1 = m[0][1] + m[1][1];
+  o.stop_above = {std::numeric_limits<double>::infinity(), std::nextafter(sum1, 0.0)};
+  const ExperimentResult stopped = run_experiment(x, temp("stop_above"), o);
+  const RepetitionResult& r = stopped.repetitions[0];
+  EXPECT_TRUE(r.stopped_early);
+  EXPECT_FALSE(r.completed);
+  EXPECT_FALSE(r.diverged);
+  EXPECT_FALSE(stopped.interrupted);
+  EXPECT_NE(r.message.find("stopped early at t = 8.00 s: the MAE of period 1"), std::string::npos) << r.message;
+  for (int n = 0; n < 2; ++n) {
+    EXPECT_EQ(r.mae[n][0], m[n][0]);
+    EXPECT_EQ(r.mae[n][1], m[n][1]);
+    EXPECT_TRUE(std::isnan(r.mae[n][2]));
+  }
+  // The limit exactly at the sum does not stop it (strictly above), nor does an inf.
+  o.stop_above = {std::numeric_limits<double>::infinity(), sum1};
+  EXPECT_TRUE(run_experiment(x, temp("stop_at"), o).repetitions[0].completed);
+  const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("stop_above") + "/summary.json"));
+  EXPECT_TRUE(j["repetitions"][0]["stopped_early"].get<bool>());
 }
 
 TEST(Runner, AStopWithManyPendingRepetitionsNeitherRunsNorReportsThem) {

@@ -1,7 +1,6 @@
 """Parameter studies: dotted parameters on experiment documents, sweeps (equal to `mcnn run`, resumed
 without re-running), and the errors of bad study files (file, line, key, before any run)."""
 import csv
-import json
 import os
 import pathlib
 import subprocess
@@ -272,3 +271,26 @@ def test_the_cli_reports_a_bad_file_in_one_line(tmp_path):
     p = run_cli("mcnn.sweep", spec, "--out", tmp_path / "out", check=False)
     assert p.returncode == 2
     assert p.stderr.strip().count("\n") == 0 and "sweep.yaml:1: experiments[0]: file not found" in p.stderr
+
+
+def test_a_named_parameter_sets_one_value_on_all_its_keys(tmp_path):
+    spec = write(tmp_path / "sweep.yaml", f"""\
+        experiments: [{ARM2}]
+        parameters:
+          - product:
+              io_dcn: {{values: [2.0], scale: true,
+                       keys: [controller.inverse.plasticity.io_dcn.mtp, controller.forward.plasticity.io_dcn.mtd]}}
+        """)
+    (run,) = sweep_module.load_sweep(spec).runs
+    assert run["setting"] == {"io_dcn": 2.0}
+    np.testing.assert_array_equal(circuit(run["doc"], "inverse").plasticity.io_dcn.mtp, np.full((2, 2), 2e-4))
+    np.testing.assert_array_equal(circuit(run["doc"], "inverse").plasticity.io_dcn.mtd, np.full((2, 2), 1e-5))
+    np.testing.assert_array_equal(circuit(run["doc"], "forward").plasticity.io_dcn.mtd, np.full((2, 2), 2e-5))
+    bad = write(tmp_path / "bad.yaml", f"""\
+        experiments: [{ARM2}]
+        parameters:
+          - product:
+              io_dcn: {{values: [2.0], keys: [controller.inverse.plasticity.io_dcn.mtp, controller.nothing]}}
+        """)
+    with pytest.raises(StudyError, match=r"bad.yaml:4: .*io_dcn.*not a valid experiment"):
+        sweep_module.load_sweep(bad)

@@ -68,6 +68,9 @@ struct ExperimentConfig {
   double divergence_limit = 100.0;  ///< |q| above this [rad] stops a repetition as diverged
 };
 
+/// The number of MAE periods of `x`: ⌈duration / period⌉ (at least 1; the last may be shorter).
+int mae_periods(const ExperimentConfig& x);
+
 /// Reads and validates an experiment file. Throws std::invalid_argument / std::runtime_error naming
 /// the file, line and key.
 ExperimentConfig load_experiment(const std::string& path);

@@ -42,6 +42,10 @@ struct RunOptions {
   /// Continue each repetition from repetition_state_path(resume, i). Its CSV then holds the rows
   /// from the checkpoint on; those rows and summary.json (timings excepted) equal an uninterrupted run's.
   std::string resume;
+  /// Early stopping (a tuner's pruning): when period p of a repetition ends and the MAE of that
+  /// period summed over the joints exceeds stop_above[p], the repetition stops there (stopped_early:
+  /// not completed, not diverged, its MAE of later periods NaN). Empty, ∞ or missing entries: no limit.
+  std::vector<double> stop_above;
 };
 
 /// The state file of repetition i for the base name `base`: "ck.state" → "ck.<i>.state", "ck" → "ck.<i>".
@@ -53,6 +57,7 @@ struct RepetitionResult {
   bool completed = false;  ///< ran to the end (not diverged, not interrupted)
   bool diverged = false;
   bool failed = false;                   ///< could not run (e.g. an unreadable checkpoint); `message` says why
+  bool stopped_early = false;            ///< stopped by RunOptions::stop_above; `message` says where
   std::string message;                   ///< why it stopped early
   std::vector<std::vector<double>> mae;  ///< joint → period → MAE of |ε| [rad]
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
