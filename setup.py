@@ -23,7 +23,8 @@ class CMakeBuild(build_ext):
             "cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
             "-DMCNN_BUILD_TESTS=OFF", "-DMCNN_BUILD_BENCH=OFF", "-DMCNN_BUILD_APPS=OFF", "-DMCNN_BUILD_PYTHON=ON",
             f"-DPython_EXECUTABLE={sys.executable}", f"-DMCNN_PYTHON_DIR={package}"])
-        subprocess.check_call(["cmake", "--build", str(build), "--target", "mcnn_python", "-j", str(os.cpu_count() or 1)])
+        subprocess.check_call(["cmake", "--build", str(build), "--target", "mcnn_python", "mcnn_python_stubs", "-j",
+                               str(os.cpu_count() or 1)])
         built = next((package / "mcnn").glob("_mcnn*.so"))
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)

@@ -35,10 +35,15 @@ add_custom_target(mcnn_python_files ALL DEPENDS ${copied})
 add_dependencies(mcnn_python mcnn_python_files)
 # Type stubs from the built module (signatures and docstrings); an instrumented build cannot be imported
 # by a plain interpreter, so the sanitizer build skips them.
+# They are made again when the extension or any of the package's .py files changes.
 if(NOT MCNN_SANITIZE)
-  add_custom_command(TARGET mcnn_python POST_BUILD
+  set(MCNN_STUBS_STAMP ${CMAKE_CURRENT_BINARY_DIR}/stubs.stamp)
+  add_custom_command(OUTPUT ${MCNN_STUBS_STAMP}
                      COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/generate_stubs.py ${MCNN_PYTHON_DIR}
+                     COMMAND ${CMAKE_COMMAND} -E touch ${MCNN_STUBS_STAMP}
+                     DEPENDS mcnn_python ${copied} ${CMAKE_CURRENT_SOURCE_DIR}/generate_stubs.py
                      COMMENT "Type stubs of the mcnn package")
+  add_custom_target(mcnn_python_stubs ALL DEPENDS ${MCNN_STUBS_STAMP})
 endif()
 set(MCNN_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 set(MCNN_PYTHON_BUILT ON PARENT_SCOPE)

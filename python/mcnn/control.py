@@ -1,7 +1,7 @@
 """Reference planners and the cerebellar controller (docs/model.md §4–5)."""
-from ._mcnn.control import CerebellarController, Planner, planner, planner_types
+from ._mcnn.control import CerebellarController, Planner, circuit_parameters, planner, planner_types
 
-__all__ = ["CerebellarController", "Planner", "planner", "planner_types"]
+__all__ = ["CerebellarController", "Planner", "circuit_parameters", "planner", "planner_types"]
 
 
 def _restore_planner(cls, joints, period, state):

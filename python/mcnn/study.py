@@ -195,14 +195,30 @@ def parse_path(name):
     return tokens
 
 
+_CIRCUIT_VALUES = {}  # (what the value depends on) -> value: building a controller costs milliseconds
+
+
 def _circuit_value(doc, circuit, keys):
-    """The fully resolved value of controller.<circuit>.<keys> as nested lists (numbers)."""
+    """The fully resolved value of controller.<circuit>.<keys> as nested lists (numbers). It depends
+    on the controller section, the plant (the joints) and dt only, which key the cache."""
     from . import control
-    c = control.CerebellarController.from_experiment(doc)
-    circ = c.inverse_circuit if circuit == "inverse" else c.forward_circuit
+    memo = json.dumps([circuit, keys, doc.get("controller"), doc.get("plant"), doc.get("dt")], sort_keys=True,
+                      default=str)
+    if memo in _CIRCUIT_VALUES:
+        return copy.deepcopy(_CIRCUIT_VALUES[memo])
+    if len(_CIRCUIT_VALUES) > 4096:
+        _CIRCUIT_VALUES.clear()
+    _CIRCUIT_VALUES[memo] = _resolved_circuit_value(control, doc, circuit, keys)
+    return copy.deepcopy(_CIRCUIT_VALUES[memo])
+
+
+def _resolved_circuit_value(control, doc, circuit, keys):
+    dt = doc.get("dt", 0.02)
+    circ = control.circuit_parameters(doc.get("controller", {}), _joints(doc), dt)[circuit]
     if circ is None:
-        raise ValueError(f"the experiment has no {circuit} circuit (architecture {c.architecture})")
-    value = circ.parameters
+        raise ValueError(f"the experiment has no {circuit} circuit "
+                         f"(architecture {doc.get('controller', {}).get('architecture')})")
+    value = circ
     for k in keys:
         if not hasattr(value, k):
             raise ValueError(f"controller.{circuit} has no setting {'.'.join(keys)!r}")
@@ -211,8 +227,16 @@ def _circuit_value(doc, circuit, keys):
     return copy.deepcopy(value)
 
 
+_JOINTS = {}  # the plant section -> its joint count (reading a MuJoCo model costs milliseconds)
+
+
 def _joints(doc):
-    return experiments.check(doc)["joints"]
+    memo = json.dumps(doc.get("plant"), sort_keys=True, default=str)
+    if memo not in _JOINTS:
+        if len(_JOINTS) > 256:
+            _JOINTS.clear()
+        _JOINTS[memo] = experiments.check(doc)["joints"]
+    return _JOINTS[memo]
 
 
 def apply_setting(doc, tokens, value, scale=False):

@@ -151,6 +151,25 @@ A built-in planner from a `reference:` section (a dict or YAML file), e.g.
 {"type": "sinusoid", "amplitude": [0.4, 0.5], "frequency": 0.25, "offset": [-1.0, 0.5]}.)doc");
   m.def("planner_types", &control::planner_type_names, "The registered reference types.");
 
+  m.def(
+      "circuit_parameters",
+      [](py::handle section, int joints, double dt) {
+        if (joints < 1) throw py::value_error(fmt::format("joints must be >= 1 (got {})", joints));
+        if (!(dt > 0.0)) throw py::value_error(fmt::format("dt must be > 0 (got {})", dt));
+        const ConfigSource s = config_source(section, "a controller section");
+        const control::ControllerParameters p =
+            control::controller_parameters_from_yaml(io::YamlReader(s.where), s.root, joints, dt);
+        py::dict d;
+        d["inverse"] = p.uses(control::CircuitRole::inverse) ? py::cast(p.inverse_circuit) : py::none();
+        d["forward"] = p.uses(control::CircuitRole::forward) ? py::cast(p.forward_circuit) : py::none();
+        return d;
+      },
+      py::arg("controller"), py::arg("joints"), py::arg("dt"), R"doc(
+The circuit parameters a `controller:` section (a dict or YAML file) gives for `joints` joints and
+the control period dt, as read for an experiment, without building a plant or a controller:
+{"inverse": CircuitParameters or None, "forward": ...} (None where the architecture has no such
+circuit). Raises ConfigError naming the key.)doc");
+
   py::class_<Controller> c(m, "CerebellarController", R"doc(
 A weak PID corrected by inverse and/or forward cerebellar circuits (architectures I–IV, docs/model.md §5).
 

@@ -294,3 +294,47 @@ def test_a_named_parameter_sets_one_value_on_all_its_keys(tmp_path):
         """)
     with pytest.raises(StudyError, match=r"bad.yaml:4: .*io_dcn.*not a valid experiment"):
         sweep_module.load_sweep(bad)
+
+
+@pytest.mark.skipif(SANITIZED, reason="Dask worker processes are not run under the sanitizers")
+def test_tuning_prunes_inside_runs_and_writes_a_preset_that_extends_an_experiment(tmp_path):
+    import optuna
+    import yaml
+    spec = write(tmp_path / "tune.yaml", f"""\
+        name: prune
+        experiments: [{ARM2}]
+        repetitions: 1
+        set: {{duration: 40}}
+        space:
+          controller.inverse.plasticity.io_dcn.mtp: {{low: 1.0e-6, high: 1.0e-3, log: true}}
+          controller.inverse.output_gain: {{low: 0.5, high: 8.0}}
+        sampler: {{type: random, seed: 3}}
+        pruner: {{type: median, startup_trials: 2}}
+        trials: 10
+        """)
+    out = tmp_path / "out"
+    run_cli("mcnn.tune", spec, "--out", out, "--workers", "1")
+    study = optuna.load_study(study_name="prune", storage=f"sqlite:///{out / 'study.db'}")
+    trials = study.get_trials()
+    assert sum(t.state.name in ("COMPLETE", "PRUNED") for t in trials) == 10
+    complete = [t for t in trials if t.state.name == "COMPLETE"]
+    pruned = [t for t in trials if t.state.name == "PRUNED"]
+    assert complete and pruned
+    for t in pruned:  # stopped inside the run, at the end of a period worse than the median so far
+        assert "stopped early" in t.user_attrs["pruned_because"] and not t.user_attrs["diverged"]
+        assert 0 < len(t.intermediate_values) < 10
+    for t in complete:
+        assert len(t.user_attrs["period_mae"][0]) == 10 and sorted(t.intermediate_values) == list(range(10))
+        assert t.value == pytest.approx(t.user_attrs["final_mae"][0])
+    # best.yaml is a preset: an experiment extending the base and it runs with the best setting
+    best = yaml.safe_load((out / "best.yaml").read_text())
+    assert best["controller"]["inverse"]["plasticity"]["io_dcn"]["mtp"] == study.best_params[
+        "controller.inverse.plasticity.io_dcn.mtp"]
+    tuned = write(tmp_path / "tuned.yaml", f"""\
+        extends: [{ARM2}, {out / 'best.yaml'}]
+        duration: 40
+        """)
+    s = mcnn.experiments.run_experiment(tuned, reps=1)
+    assert s["mae_per_repetition"][0, :, -1].sum() == pytest.approx(study.best_value, rel=1e-12)
+    report = (out / "report.md").read_text()
+    assert "## Check on the objective's and the held-out experiments" in report and "figures/history.png" in report
