@@ -29,7 +29,7 @@ import tempfile
 from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
-           "write_json_atomically", "write_text_atomically", "final_mae", "run_command", "dask_client"]
+           "write_json_atomically", "write_text_atomically", "final_mae", "run_command", "dask_client", "progress_bar"]
 
 
 class StudyError(ValueError):
@@ -428,6 +428,27 @@ def run_command(name, run, argv_error=None):
         return 130
     print(f"{name}: {time.monotonic() - t0:.1f} s", file=sys.stderr)
     return status
+
+
+def progress_bar(total, initial, unit):
+    """A progress bar on stderr (tqdm, or one line per step without it) with update(k), n, close()."""
+    import sys
+    try:
+        from tqdm import tqdm
+        return tqdm(total=total, initial=initial, unit=unit, file=sys.stderr, dynamic_ncols=True)
+    except ImportError:
+        class Lines:
+            def __init__(self):
+                self.n = initial
+
+            def update(self, k=1):
+                if k:
+                    self.n += k
+                    print(f"  {self.n}/{total} {unit}s", file=sys.stderr, flush=True)
+
+            def close(self):
+                pass
+        return Lines()
 
 
 def dask_client(scheduler=None, workers=None):

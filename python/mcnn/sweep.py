@@ -40,8 +40,8 @@ import random
 import sys
 
 from . import experiments
-from .study import (Parameter, StudyFile, dask_client, final_mae, read_fixed, run_command, run_key,
-                    run_one, with_setting, write_json_atomically, write_text_atomically)
+from .study import (Parameter, StudyFile, dask_client, final_mae, progress_bar, read_fixed, run_command,
+                    run_key, run_one, with_setting, write_json_atomically, write_text_atomically)
 
 __all__ = ["Sweep", "load_sweep", "run_sweep", "main"]
 
@@ -229,24 +229,6 @@ def load_sweep(path):
     return Sweep(path)
 
 
-def _progress(total, initial):
-    try:
-        from tqdm import tqdm
-        return tqdm(total=total, initial=initial, unit="run", file=sys.stderr, dynamic_ncols=True)
-    except ImportError:
-        class Bar:
-            def __init__(self):
-                self.n = initial
-
-            def update(self, k=1):
-                self.n += k
-                print(f"  {self.n}/{total} runs", file=sys.stderr, flush=True)
-
-            def close(self):
-                pass
-        return Bar()
-
-
 def run_sweep(sweep, out, scheduler=None, workers=None, log=print):
     """Runs the runs of `sweep` not yet in out/runs on Dask and writes results.csv and report.md.
     Returns the number of runs that failed (0: all there)."""
@@ -270,7 +252,7 @@ def run_sweep(sweep, out, scheduler=None, workers=None, log=print):
             for r in pending:
                 fut = client.submit(run_one, r["doc"], r["seed"], key=f"mcnn-run-{r['key']}", pure=False)
                 futures[fut] = r
-            bar = _progress(len(sweep.runs), len(done))
+            bar = progress_bar(len(sweep.runs), len(done), "run")
             try:
                 for fut in as_completed(futures):
                     r = futures[fut]

@@ -41,8 +41,8 @@ import pathlib
 import sys
 
 from . import experiments
-from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, read_fixed, run_command, run_one,
-                    with_setting, write_text_atomically)
+from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, progress_bar, read_fixed,
+                    run_command, run_one, with_setting, write_text_atomically)
 from .sweep import read_distribution
 
 __all__ = ["Tuning", "load_tuning", "tune", "main"]
@@ -218,7 +218,10 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=pr
         first = t.evaluations({n: _low(d) for n, d in t.space.items()})
         per_trial = len(first)
         periods = [experiments.check(doc)["periods"] for _, _, doc in first]
-        parallel = max(1, math.ceil(n_workers / per_trial))
+        # enough trials in flight to fill the workers, and one more to cover the wait for a trial's last
+        # evaluation (with one worker, exactly one: then the trials run in a fixed order)
+        parallel = max(1, math.ceil(n_workers / per_trial)) + (1 if n_workers > 1 else 0)
+        bar = progress_bar(target, _finished(study), "trial")
         while True:
             while len(slots) < parallel and _finished(study) + len(slots) < target:
                 trial = study.ask(distributions)
@@ -235,6 +238,8 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=pr
                 break
             done, _ = wait(list(active), return_when="FIRST_COMPLETED")
             for fut in done:
+                if fut not in active:  # cancelled with its trial, pruned by a sibling evaluation
+                    continue
                 number, i = active.pop(fut)
                 slot = slots.get(number)
                 if slot is None or fut.cancelled():
@@ -246,6 +251,8 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=pr
                     _close(study, slots.pop(number), TrialState.FAIL, active)
                     continue
                 _advance(study, slots, number, active, log)
+            bar.update(_finished(study) - bar.n)
+        bar.close()
     except KeyboardInterrupt:
         for number in list(slots):
             _close(study, slots.pop(number), TrialState.FAIL, active)
