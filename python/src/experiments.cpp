@@ -136,21 +136,28 @@ py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint
   const auto R = static_cast<py::ssize_t>(r.repetitions.size());
   const auto N = static_cast<py::ssize_t>(x.joints);
   const auto P = static_cast<py::ssize_t>(r.periods.size());
-  py::array_t<double> mae({R, N, P});
+  // [repetition, joint, period] of a per-period result (NaN where a repetition has no value)
+  const auto per_repetition = [&](std::vector<std::vector<double>> experiments::RepetitionResult::*member) {
+    py::array_t<double> a({R, N, P});
+    auto m = a.mutable_unchecked<3>();
+    for (py::ssize_t i = 0; i < R; ++i) {
+      const auto& v = r.repetitions[static_cast<std::size_t>(i)].*member;
+      for (py::ssize_t n = 0; n < N; ++n)
+        for (py::ssize_t p = 0; p < P; ++p)
+          m(i, n, p) = static_cast<std::size_t>(n) < v.size() && static_cast<std::size_t>(p) < v[n].size()
+                           ? v[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)]
+                           : std::numeric_limits<double>::quiet_NaN();
+    }
+    return a;
+  };
   py::array_t<bool> completed(R);
   py::array_t<double> wall(R);
-  auto m = mae.mutable_unchecked<3>();
   for (py::ssize_t i = 0; i < R; ++i) {
-    const auto& rep = r.repetitions[static_cast<std::size_t>(i)];
-    completed.mutable_at(i) = rep.completed;
-    wall.mutable_at(i) = rep.wall_s;
-    for (py::ssize_t n = 0; n < N; ++n)
-      for (py::ssize_t p = 0; p < P; ++p)
-        m(i, n, p) = static_cast<std::size_t>(n) < rep.mae.size() && static_cast<std::size_t>(p) < rep.mae[n].size()
-                         ? rep.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)]
-                         : std::numeric_limits<double>::quiet_NaN();
+    completed.mutable_at(i) = r.repetitions[static_cast<std::size_t>(i)].completed;
+    wall.mutable_at(i) = r.repetitions[static_cast<std::size_t>(i)].wall_s;
   }
-  summary["mae_per_repetition"] = mae;
+  summary["mae_per_repetition"] = per_repetition(&experiments::RepetitionResult::mae);
+  summary["dtau_c_per_repetition"] = per_repetition(&experiments::RepetitionResult::dtau_c);
   summary["completed"] = completed;
   summary["wall_s_per_repetition"] = wall;
   if (!out.is_none()) summary["out"] = dir;
@@ -271,7 +278,7 @@ void bind_experiments(py::module_& root) {
         py::arg("progress") = py::none(), py::arg("stop_above") = py::none(), R"doc(
 Runs an experiment (a YAML file, or a dict with the keys of one) as `mcnn run` does and returns its
 summary.json as a dict, plus per-repetition numpy arrays: mae_per_repetition [repetition, joint,
-period] (rad), completed, wall_s_per_repetition. reps, seed and jobs override the file (jobs 0: all
+period] (rad), dtau_c_per_repetition (mean |Δτ_c| [N·m], the same shape), completed, wall_s_per_repetition. reps, seed and jobs override the file (jobs 0: all
 cores). With `out` the files of `mcnn run` (summary.json, columns.json, run_<i>.csv unless csv=False)
 are written there; without it nothing is kept. progress(done, total) is called after each
 repetition. C++ runs without the GIL; Ctrl-C (or an exception from progress) stops the run and is

@@ -138,6 +138,7 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
 }
 
 constexpr char kRepetitionMagic[8] = {'M', 'C', 'N', 'N', 'R', 'E', 'P', '1'};
+constexpr std::int32_t kRepetitionVersion = 2;  // 2: with the Δτ_c sums
 
 /// Identifies the experiment a checkpoint belongs to: its resolved file and the repetition's seed.
 std::uint64_t fingerprint(const ExperimentConfig& x, std::uint64_t seed) {
@@ -145,46 +146,53 @@ std::uint64_t fingerprint(const ExperimentConfig& x, std::uint64_t seed) {
   return io::detail::fnv1a(id.data(), id.size());
 }
 
+/// The per-period sums a repetition accumulates (divided by the counts when it ends).
+struct PeriodSums {
+  std::vector<std::vector<double>>& mae;     ///< joint → period → Σ |ε| [rad]
+  std::vector<std::vector<double>>& dtau_c;  ///< joint → period → Σ |Δτ_c| [N·m]
+  std::vector<int>& counts;                  ///< period → ticks
+};
+
 template <class A>
-void describe_sums(A& a, std::vector<std::vector<double>>& mae, std::vector<int>& counts) {
-  for (auto& joint : mae) a.array("mae sums", joint.data(), static_cast<int>(joint.size()));
-  for (int& c : counts) a.scalar("period count", c);
+void describe_sums(A& a, const PeriodSums& sums) {
+  for (auto& joint : sums.mae) a.array("mae sums", joint.data(), static_cast<int>(joint.size()));
+  for (auto& joint : sums.dtau_c) a.array("correction sums", joint.data(), static_cast<int>(joint.size()));
+  for (int& c : sums.counts) a.scalar("period count", c);
 }
 
-std::string save_repetition(const ExperimentConfig& x, std::uint64_t seed, int index, long k,
-                            std::vector<std::vector<double>> mae, std::vector<int> counts,
+std::string save_repetition(const ExperimentConfig& x, std::uint64_t seed, int index, long k, PeriodSums sums,
                             const control::CerebellarController& controller, const plants::Plant& plant,
                             const plants::SensorModel& sensors, const plants::TorqueDisturbance& disturbance) {
   io::detail::BinaryWriter w;
   auto id = static_cast<std::int64_t>(fingerprint(x, seed));
   std::int64_t tick = k;
-  int rep = index, joints = x.joints, periods = static_cast<int>(counts.size());
+  int rep = index, joints = x.joints, periods = static_cast<int>(sums.counts.size());
   w.scalar("experiment", id);
   w.scalar("repetition", rep);
   w.scalar("joints", joints);
   w.scalar("periods", periods);
   w.scalar("tick", tick);
-  describe_sums(w, mae, counts);
+  describe_sums(w, sums);
   std::string c = controller.save_state(), p = plant.save_state(), s = sensors.save_state(),
               d = disturbance.save_state();
   w.scalar("controller", c);
   w.scalar("plant", p);
   w.scalar("sensors", s);
   w.scalar("disturbance", d);
-  return io::detail::seal(kRepetitionMagic, 1, w.out);
+  return io::detail::seal(kRepetitionMagic, kRepetitionVersion, w.out);
 }
 
 /// Restores a checkpoint written by save_repetition; returns the tick to continue from. Throws
 /// std::runtime_error naming the file when it belongs to another experiment, seed or repetition.
 long restore_repetition(const std::string& bytes, const std::string& path, const ExperimentConfig& x,
-                        std::uint64_t seed, int periods, std::vector<std::vector<double>>& mae,
-                        std::vector<int>& counts, control::CerebellarController& controller, plants::Plant& plant,
-                        plants::SensorModel& sensors, plants::TorqueDisturbance& disturbance) {
+                        std::uint64_t seed, int periods, const PeriodSums& sums,
+                        control::CerebellarController& controller, plants::Plant& plant, plants::SensorModel& sensors,
+                        plants::TorqueDisturbance& disturbance) {
   const auto fail = [&](const std::string& why) {
     throw std::runtime_error(fmt::format("cannot resume from '{}': {}", path, why));
   };
   try {
-    const std::string payload = io::detail::unseal(bytes, kRepetitionMagic, 1, "repetition state");
+    const std::string payload = io::detail::unseal(bytes, kRepetitionMagic, kRepetitionVersion, "repetition state");
     io::detail::BinaryReader r(payload.data(), payload.size());
     std::int64_t id = 0, tick = 0;
     int rep = 0, joints = 0, n_periods = 0;
@@ -197,7 +205,7 @@ long restore_repetition(const std::string& bytes, const std::string& path, const
     if (joints != x.joints || n_periods != periods) fail("its joints or MAE periods differ from this experiment's");
     r.scalar("tick", tick);
     if (tick < 0 || tick > std::lround(x.duration / x.dt)) fail("its tick is outside the experiment");
-    describe_sums(r, mae, counts);
+    describe_sums(r, sums);
     std::string c, p, s, d;
     r.scalar("controller", c);
     r.scalar("plant", p);
@@ -231,7 +239,9 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   disturbance.reset(mix(seed ^ 0xd15ULL));
   control::CerebellarController controller(x.controller, x.reference);
   r.mae.assign(static_cast<std::size_t>(N), std::vector<double>(static_cast<std::size_t>(periods), 0.0));
+  r.dtau_c = r.mae;
   std::vector<int> counts(static_cast<std::size_t>(periods), 0);
+  const PeriodSums sums{r.mae, r.dtau_c, counts};
   std::string csv;
   const std::vector<std::string> signal_names = plant->signal_names();
   Eigen::VectorXd plant_signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(signal_names.size()));
@@ -239,8 +249,8 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   long k_start = 0;
   if (!o.resume.empty()) {
     const std::string path = repetition_state_path(o.resume, index);
-    k_start = restore_repetition(io::read_file(path), path, x, seed, periods, r.mae, counts, controller, *plant,
-                                 sensors, disturbance);
+    k_start =
+        restore_repetition(io::read_file(path), path, x, seed, periods, sums, controller, *plant, sensors, disturbance);
   }
   const std::vector<CircuitColumns> columns = circuit_columns(controller);  // after a restore: views of the state
   // The CSV is streamed to a temporary file in pieces of ~1 MB (memory flat in the duration) and
@@ -300,6 +310,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     for (int n = 0; n < N; ++n) {
       r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] +=
           std::abs(controller.signals().q_r[n] - plant->q()[n]);
+      r.dtau_c[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(controller.signals().dtau_c[n]);
     }
     ++counts[static_cast<std::size_t>(p)];
     if (write_csv) {
@@ -324,16 +335,17 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   const bool paused = !stopped && !r.diverged && !r.stopped_early && k < ticks;
   if (paused && !o.save_state.empty()) {
     const std::string path = repetition_state_path(o.save_state, index);
-    io::write_file_atomically(
-        path, save_repetition(x, seed, index, k, r.mae, counts, controller, *plant, sensors, disturbance));
+    io::write_file_atomically(path, save_repetition(x, seed, index, k, sums, controller, *plant, sensors, disturbance));
     r.message = fmt::format("paused at t = {:.2f} s; state saved to {}", static_cast<double>(k) * x.dt, path);
   } else if (paused) {
     r.message = fmt::format("paused at t = {:.2f} s", static_cast<double>(k) * x.dt);
   }
   for (int p = 0; p < periods; ++p) {
     for (int n = 0; n < N; ++n) {
-      auto& m = r.mae[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)];
-      m = counts[static_cast<std::size_t>(p)] > 0 ? m / counts[static_cast<std::size_t>(p)] : std::nan("");
+      for (auto* sum : {&r.mae, &r.dtau_c}) {
+        auto& m = (*sum)[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)];
+        m = counts[static_cast<std::size_t>(p)] > 0 ? m / counts[static_cast<std::size_t>(p)] : std::nan("");
+      }
     }
   }
   for (const auto& [circuit, fields] : {std::pair{controller.inverse_circuit(), &r.fields_inverse},
@@ -441,30 +453,37 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   j["periods"] = r.periods;
   const int N = x.joints;
   const std::size_t P = r.periods.size();
-  nlohmann::json mae = nlohmann::json::array(), mean = nlohmann::json::array(), sd = nlohmann::json::array(),
-                 ci = nlohmann::json::array();
-  for (int n = 0; n < N; ++n) {
-    nlohmann::json per = nlohmann::json::array(), m = per, s = per, c = per;
-    for (std::size_t p = 0; p < P; ++p) {
-      std::vector<double> values;
-      for (const auto& rep : r.repetitions) {
-        if (rep.completed) values.push_back(rep.mae[static_cast<std::size_t>(n)][p]);
+  // joint → period → the values of the completed repetitions, and their statistics
+  const auto per_period = [&](std::vector<std::vector<double>> RepetitionResult::*member, const std::string& name,
+                              bool with_spread) {
+    nlohmann::json values_all = nlohmann::json::array(), mean = values_all, sd = values_all, ci = values_all;
+    for (int n = 0; n < N; ++n) {
+      nlohmann::json per = nlohmann::json::array(), m = per, s = per, c = per;
+      for (std::size_t p = 0; p < P; ++p) {
+        std::vector<double> values;
+        for (const auto& rep : r.repetitions) {
+          if (rep.completed) values.push_back((rep.*member)[static_cast<std::size_t>(n)][p]);
+        }
+        const SampleStatistics st = sample_statistics(values);
+        per.push_back(values);
+        m.push_back(st.mean);
+        s.push_back(st.std);
+        c.push_back(st.ci95);
       }
-      const SampleStatistics st = sample_statistics(values);
-      per.push_back(values);
-      m.push_back(st.mean);
-      s.push_back(st.std);
-      c.push_back(st.ci95);
+      values_all.push_back(per);
+      mean.push_back(m);
+      sd.push_back(s);
+      ci.push_back(c);
     }
-    mae.push_back(per);
-    mean.push_back(m);
-    sd.push_back(s);
-    ci.push_back(c);
-  }
-  j["mae"] = mae;
-  j["mae_mean"] = mean;
-  j["mae_std"] = sd;
-  j["mae_ci95"] = ci;
+    j[name] = values_all;
+    j[name + "_mean"] = mean;
+    if (with_spread) {
+      j[name + "_std"] = sd;
+      j[name + "_ci95"] = ci;
+    }
+  };
+  per_period(&RepetitionResult::mae, "mae", true);
+  per_period(&RepetitionResult::dtau_c, "dtau_c", false);
   nlohmann::json fields = nlohmann::json::object();
   for (const auto& [name, member] : {std::pair{"inverse", &RepetitionResult::fields_inverse},
                                      std::pair{"forward", &RepetitionResult::fields_forward}}) {

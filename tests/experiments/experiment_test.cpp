@@ -3,6 +3,7 @@
 #include "mcnn/experiments/runner.hpp"
 #include "mcnn/experiments/statistics.hpp"
 #include "mcnn/io/atomic_file.hpp"
+#include "mcnn/io/csv_table.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -378,6 +379,38 @@ TEST(Runner, StopAboveEndsARepetitionWhenAPeriodsSummedMaeExceedsItsLimit) {
   EXPECT_TRUE(run_experiment(x, temp("stop_at"), o).repetitions[0].completed);
   const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("stop_above") + "/summary.json"));
   EXPECT_TRUE(j["repetitions"][0]["stopped_early"].get<bool>());
+}
+
+TEST(Runner, TheCorrectionEffortPerPeriodIsTheMeanOfTheLoggedDtauC) {
+  // Architecture IV correcting from 4 s: mean |Δτ_c| per 4-s period equals the mean of the logged
+  // dtau_c column over that period's rows; period 0 (before the corrections) is exactly 0.
+  const ExperimentConfig x = load_experiment(
+      variant("effort.yaml", 12, {{"learn_start: 20", "learn_start: 2"}, {"correct_start: 28", "correct_start: 4"}}));
+  RunOptions o;
+  o.repetitions = 1;
+  const ExperimentResult r = run_experiment(x, temp("effort"), o);
+  const auto& d = r.repetitions[0].dtau_c;
+  ASSERT_EQ(d.size(), 2u);
+  const io::CsvTable csv = io::read_csv_table(temp("effort") + "/run_0.csv");
+  const int time = csv.column("time");
+  for (int n = 0; n < 2; ++n) {
+    const int col = csv.column(fmt::format("dtau_c_{}", n + 1));
+    for (int p = 0; p < 3; ++p) {
+      double sum = 0.0;
+      int count = 0;
+      for (Eigen::Index i = 0; i < csv.data.rows(); ++i) {
+        const double t = csv.data(i, time);
+        if (t >= 4.0 * p - 1e-9 && t < 4.0 * (p + 1) - 1e-9) sum += std::abs(csv.data(i, col)), ++count;
+      }
+      ASSERT_EQ(count, 200);
+      // the CSV prints 9 significant digits
+      EXPECT_NEAR(d[n][p], sum / count, 1e-8 * (1.0 + sum / count)) << "joint " << n << " period " << p;
+    }
+    EXPECT_EQ(d[n][0], 0.0);
+    EXPECT_GT(d[n][2], 0.0);
+  }
+  const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("effort") + "/summary.json"));
+  EXPECT_EQ(j["dtau_c_mean"][1][2].get<double>(), d[1][2]);
 }
 
 TEST(Runner, AStopWithManyPendingRepetitionsNeitherRunsNorReportsThem) {

@@ -12,6 +12,8 @@ change (tests/golden/recorded.json):
 
 Usage: check_invariance.py MCNN SOURCE_DIR WORK_DIR [--record]
 Exit 0 when everything equals the record (bit for bit: JSON numbers are printed round-trip exact).
+Keys of a JSON output that the record does not have (outputs added since) are not compared; every
+recorded key must still be there.
 """
 import hashlib
 import json
@@ -93,7 +95,9 @@ def first_difference(a, b, path="(root)"):
         return f"{path}: {a!r} vs {b!r}"
     if isinstance(a, dict):
         for k in sorted(set(a) | set(b)):
-            if k not in a or k not in b:
+            if k not in b:  # an output added since the record: not a recorded figure, allowed
+                continue
+            if k not in a:
                 return f"{path}.{k}: {'missing' if k not in a else 'present'} now vs {'missing' if k not in b else 'present'} recorded"
             d = first_difference(a[k], b[k], f"{path}.{k}")
             if d:

@@ -60,6 +60,9 @@ struct RepetitionResult {
   bool stopped_early = false;            ///< stopped by RunOptions::stop_above; `message` says where
   std::string message;                   ///< why it stopped early
   std::vector<std::vector<double>> mae;  ///< joint → period → MAE of |ε| [rad]
+  /// joint → period → mean |Δτ_c| [N·m]: the inverse circuit's correction (0 without one), the effort
+  /// the cerebellum adds to the PID's
+  std::vector<std::vector<double>> dtau_c;
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
   std::vector<std::pair<std::string, double>>
       plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)
@@ -80,10 +83,10 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const std::strin
                                 const RunOptions& options = {});
 
 /// summary.json: periods, mae (joint → period → list over completed repetitions), mae_mean, mae_std,
-/// mae_ci95 (joint → period), receptive_fields, wall_s, realtime_factor, repetitions (per repetition:
-/// seed, completed, diverged, message, wall_s, realtime_factor = simulated / wall seconds, plant_final =
-/// the plant's extra signals at the end, e.g. ball drops), interrupted, config (the experiment file as given, and every
-/// circuit fully resolved).
+/// mae_ci95 (joint → period), dtau_c and dtau_c_mean (mean |Δτ_c|, the same shapes), receptive_fields, wall_s,
+/// realtime_factor, repetitions (per repetition: seed, completed, diverged, message, wall_s, realtime_factor =
+/// simulated / wall seconds, plant_final = the plant's extra signals at the end, e.g. ball drops), interrupted, config
+/// (the experiment file as given, and every circuit fully resolved).
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result);
 
 }  // namespace mcnn::experiments
