@@ -190,3 +190,16 @@ def slices(params, values, path, log_names=()):
     for ax in list(axes.flat)[len(names):]:
         ax.axis("off")
     return _save(plt, fig, path)
+
+
+def pareto(values, front, path, labels):
+    """The complete trials' two objectives, with the Pareto front joined."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.scatter([v[0] for v in values], [v[1] for v in values], s=12, alpha=0.5, label="complete")
+    f = sorted(front)
+    ax.plot([v[0] for v in f], [v[1] for v in f], "ro-", ms=4, lw=1, label="Pareto front")
+    ax.set_xlabel(labels[0], fontsize=8)
+    ax.set_ylabel(labels[1], fontsize=8)
+    ax.legend(fontsize=7)
+    return _save(plt, fig, path)

@@ -29,7 +29,8 @@ import tempfile
 from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
-           "write_json_atomically", "write_text_atomically", "final_mae", "run_command", "dask_client", "progress_bar"]
+           "write_json_atomically", "write_text_atomically", "final_mae", "final_dtau_c", "METRICS", "run_command",
+           "dask_client", "progress_bar"]
 
 
 class StudyError(ValueError):
@@ -374,6 +375,8 @@ def run_one(doc, seed, stop_above=None):
         "periods": periods,
         "mae": [[None if math.isnan(v) else float(v) for v in row] for row in mae.tolist()],
         "final_mae": [None if math.isnan(v) else float(v) for v in mae[:, -1].tolist()] if mae.shape[1] else [],
+        "final_dtau_c": [None if math.isnan(v) else float(v)
+                         for v in s["dtau_c_per_repetition"][0][:, -1].tolist()] if mae.shape[1] else [],
         "wall_s": float(rep.get("wall_s", s.get("wall_s", 0.0))),
         "receptive_fields": s.get("receptive_fields"),
     }
@@ -385,6 +388,19 @@ def final_mae(record):
     if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
         return math.inf
     return float(sum(values))
+
+
+def final_dtau_c(record):
+    """Σ_joints mean |Δτ_c| of the final period of a run record [N·m] (the inverse circuit's
+    correction effort); inf if the run diverged, stopped early or has no value."""
+    values = record.get("final_dtau_c") or []
+    if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
+        return math.inf
+    return float(sum(values))
+
+
+METRICS = {"mae": (final_mae, "Σ final-period MAE [rad]"),
+           "dtau_c": (final_dtau_c, "Σ final-period mean |Δτ_c| [N·m]")}
 
 
 def write_json_atomically(path, value):

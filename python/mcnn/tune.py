@@ -14,18 +14,22 @@ A tuning file (every key; paths relative to it; see examples/studies/tune_icub.y
       controller.inverse.range_io: {low: 0.1, high: 1.5, log: true, scale: true}   # multiplies
       controller.pid.window: {low: 5, high: 20}                                   # int bounds: int
       controller.inverse.dcn: {choices: [nested_tanh, plain_sum]}
-    sampler: {type: tpe, seed: 1}    # tpe (default), cmaes or random; startup_trials (default 10)
+    objective: mae                   # or {mae: 1, dtau_c: 0.5} (weighted sum), or [mae, dtau_c] (Pareto)
+    sampler: {type: tpe, seed: 1}    # tpe (default), cmaes, nsga2 or random; startup_trials (default 10)
     pruner: {type: median, startup_trials: 5}   # or none
 
-The objective of a trial is the mean over experiments × seeds of the final-period MAE summed over
-the joints [rad]. Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N processes,
+The objective of a trial is the mean over experiments × seeds of a run's metric: `mae`, the
+final-period MAE summed over the joints [rad] (the default), `dtau_c`, the final-period mean |Δτ_c|
+summed over the joints [N·m] (the inverse circuit's correction effort), or a weighted sum of them;
+a list of objectives makes a multi-objective study (Pareto front; best.yaml from the front's trial
+with the lowest first objective). Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N processes,
 default the cores, or --scheduler ADDRESS); this process alone talks to the storage (ask and tell),
 so SQLite works for one tuner and PostgreSQL (--storage postgresql://…) lets tuners on several
-machines share one study. Pruning (median, per MAE period, inside the run): an evaluation stops as
-soon as one of its periods ends with a joint-summed MAE above the median of the same evaluation's
-value in that period over the complete trials (after `startup_trials` complete trials and
-`warmup_steps` periods), and its trial is pruned; a run that diverges prunes its trial too, recorded
-with the trial attribute diverged = true. Interrupting (Ctrl-C) marks the running trials failed; running
+machines share one study. Pruning (median, per MAE period, inside the run; for the objective mae
+alone): an evaluation stops as soon as one of its periods ends with a joint-summed MAE above the
+median of the same evaluation's value in that period over the complete trials (after
+`startup_trials` complete trials and `warmup_steps` periods), and its trial is pruned; a run that
+diverges prunes its trial too, recorded with the trial attribute diverged = true. Interrupting (Ctrl-C) marks the running trials failed; running
 the same command again continues the study until it has --trials finished (complete or pruned)
 trials. Outputs in DIR: best.yaml (the best setting as a preset for `extends:`), report.md (history,
 importances, slices, the held-out check), trials.csv.
@@ -41,8 +45,8 @@ import pathlib
 import sys
 
 from . import experiments
-from .study import (Parameter, StudyError, StudyFile, dask_client, final_mae, progress_bar, read_fixed,
-                    run_command, run_one, with_setting, write_text_atomically)
+from .study import (METRICS, Parameter, StudyError, StudyFile, dask_client, final_dtau_c, final_mae,
+                    progress_bar, read_fixed, run_command, run_one, with_setting, write_text_atomically)
 from .sweep import read_distribution
 
 __all__ = ["Tuning", "load_tuning", "tune", "main"]
@@ -54,7 +58,7 @@ class Tuning:
     def __init__(self, path):
         self.file = f = StudyFile(path)
         f.check_keys((), {"name", "experiments", "seeds", "repetitions", "held_out", "references",
-                          "check_repetitions", "set", "space", "sampler", "pruner", "trials"})
+                          "check_repetitions", "set", "space", "objective", "sampler", "pruner", "trials"})
         self.name = f.get(("name",), str, default=pathlib.Path(f.path).stem)
         self.experiments = f.experiment_files()
         self.held_out = f.experiment_files(("held_out",), required=False)
@@ -85,8 +89,11 @@ class Tuning:
                 f.fail(at + ("choices",), "choices must be numbers, strings, true/false or null")
             self.space[name] = d
             self.parameters.append(Parameter(name, f.where(at), d.get("scale", False), d.get("keys")))
+        self.objectives = self._objectives()
         self.sampler = self._options(("sampler",), {"type": "tpe", "seed": 1, "startup_trials": 10},
-                                     {"tpe", "cmaes", "random"})
+                                     {"tpe", "cmaes", "random", "nsga2"})
+        if len(self.objectives) > 1 and self.sampler["type"] == "cmaes":
+            f.fail(("sampler", "type"), "cmaes optimises one objective; use tpe, nsga2 or random for several")
         self.pruner = self._options(("pruner",), {"type": "median", "startup_trials": 5, "warmup_steps": 0},
                                     {"median", "none"})
         # The bases, and every parameter checked on each at its low bound / first choice and its high
@@ -110,6 +117,42 @@ class Tuning:
             start = max(self.seeds[file]) + 1
             self.check_seeds[file] = ([(start + i) % 2 ** 64 for i in range(self.check_repetitions)]
                                       if self.check_repetitions else self.seeds[file])
+
+    def _objectives(self):
+        """[{metric: weight}]: one weighted sum per objective (several: a multi-objective study)."""
+        f = self.file
+        value = f.get(("objective",), (str, dict, list), default="mae")
+        items = value if isinstance(value, list) else [value]
+        if not items:
+            f.fail(("objective",), "expected at least one objective")
+        out = []
+        for i, item in enumerate(items):
+            at = ("objective", i) if isinstance(value, list) else ("objective",)
+            weights = {item: 1.0} if isinstance(item, str) else item
+            if not isinstance(weights, dict) or not weights:
+                f.fail(at, "an objective is a metric name or a map {metric: weight}")
+            for name, w in weights.items():
+                if name not in METRICS:
+                    f.fail(at + ((name,) if isinstance(item, dict) else ()),
+                           f"unknown metric {name!r} (known: {', '.join(METRICS)})")
+                if isinstance(w, bool) or not isinstance(w, (int, float)) or not math.isfinite(w) or w <= 0:
+                    f.fail(at + (name,), f"a weight must be a number > 0, got {w!r}")
+            out.append({k: float(w) for k, w in weights.items()})
+        return out
+
+    def objective_values(self, record):
+        """The objectives of one run record: Σ_metric weight · metric, per objective."""
+        return [sum(w * METRICS[m][0](record) for m, w in obj.items()) for obj in self.objectives]
+
+    def objective_text(self):
+        def one(obj):
+            return " + ".join(f"{w:g} × {METRICS[m][1]}" if w != 1 else METRICS[m][1] for m, w in obj.items())
+        return " and ".join(f"({one(o)})" if len(self.objectives) > 1 else one(o) for o in self.objectives)
+
+    @property
+    def prunes(self):
+        """The per-period median pruning works on the MAE: only for the single objective mae."""
+        return self.pruner["type"] != "none" and self.objectives == [{"mae": 1.0}]
 
     def _options(self, keys, defaults, types):
         f = self.file
@@ -163,6 +206,8 @@ def _sampler(t):
         return optuna.samplers.CmaEsSampler(seed=s["seed"], n_startup_trials=s["startup_trials"])
     if s["type"] == "random":
         return optuna.samplers.RandomSampler(seed=s["seed"])
+    if s["type"] == "nsga2":
+        return optuna.samplers.NSGAIISampler(seed=s["seed"])
     return optuna.samplers.TPESampler(seed=s["seed"], n_startup_trials=s["startup_trials"])
 
 
@@ -179,8 +224,9 @@ def open_study(t, storage):
     import optuna
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     try:
-        return optuna.create_study(study_name=t.name, storage=storage, load_if_exists=True, direction="minimize",
-                                   sampler=_sampler(t), pruner=_pruner(t))
+        return optuna.create_study(study_name=t.name, storage=storage, load_if_exists=True,
+                                   directions=["minimize"] * len(t.objectives), sampler=_sampler(t),
+                                   pruner=_pruner(t))
     except Exception as e:  # SQLAlchemy's OperationalError, ArgumentError, ImportError of a driver, …
         text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise StudyError(f"cannot open the study storage {_redacted(storage)}: {type(e).__name__}: {text}") from None
@@ -227,7 +273,8 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=pr
                 trial = study.ask(distributions)
                 evals = t.evaluations(trial.params)
                 trial.set_user_attr("evaluations", [[os.path.relpath(f, t.file.dir), s] for f, s, _ in evals])
-                slot = {"trial": trial, "n": len(evals), "results": {}, "futures": []}
+                slot = {"trial": trial, "n": len(evals), "results": {}, "futures": [], "objectives": t.objective_values,
+                        "count": len(t.objectives)}
                 for i, (_, seed, doc) in enumerate(evals):
                     limits = _limits(t, study, i, periods[i])
                     fut = client.submit(run_one, doc, seed, limits, pure=False)
@@ -297,7 +344,7 @@ def _limits(t, study, index, periods):
     trials of the same evaluation's Σ_joints MAE in that period (∞ before `warmup_steps` periods, or
     with fewer than `startup_trials` complete trials, or without pruning)."""
     from optuna.trial import TrialState
-    if t.pruner["type"] == "none":
+    if not t.prunes:
         return None
     curves = [tr.user_attrs["period_mae"][index] for tr in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
               if "period_mae" in tr.user_attrs and index < len(tr.user_attrs["period_mae"])]
@@ -322,23 +369,28 @@ def _advance(study, slots, number, active, log):
     slot = slots[number]
     trial = slot["trial"]
     for record in slot["results"].values():
-        if record["diverged"] or record.get("stopped_early") or not math.isfinite(final_mae(record)):
+        if record["diverged"] or record.get("stopped_early") or not all(
+                math.isfinite(v) for v in slot["objectives"](record)):
             diverged = bool(record["diverged"]) or not record.get("stopped_early")
             trial.set_user_attr("diverged", diverged)
             trial.set_user_attr("pruned_because", record.get("message", ""))
-            _report_periods(trial, [_period_sums(r) for r in slot["results"].values()])
+            if slot["count"] == 1:
+                _report_periods(trial, [_period_sums(r) for r in slot["results"].values()])
             if diverged:
                 log(f"trial {number}: diverged ({record.get('message', '')}); pruned")
             _close(study, slots.pop(number), TrialState.PRUNED, active)
             return
     if len(slot["results"]) == slot["n"]:
         curves = [_period_sums(slot["results"][j]) for j in range(slot["n"])]
-        values = [final_mae(slot["results"][j]) for j in range(slot["n"])]
+        values = [slot["objectives"](slot["results"][j]) for j in range(slot["n"])]
+        means = [sum(v[k] for v in values) / len(values) for k in range(len(values[0]))]
         trial.set_user_attr("diverged", False)
-        trial.set_user_attr("final_mae", values)
+        trial.set_user_attr("final_mae", [final_mae(slot["results"][j]) for j in range(slot["n"])])
+        trial.set_user_attr("final_dtau_c", [final_dtau_c(slot["results"][j]) for j in range(slot["n"])])
         trial.set_user_attr("period_mae", curves)
-        _report_periods(trial, curves)
-        _close(study, slots.pop(number), TrialState.COMPLETE, active, sum(values) / len(values))
+        if len(means) == 1:
+            _report_periods(trial, curves)
+        _close(study, slots.pop(number), TrialState.COMPLETE, active, means[0] if len(means) == 1 else means)
 
 
 def _report_periods(trial, curves):
@@ -368,8 +420,8 @@ def preset_of(t, setting):
 
 
 def _evaluate(t, client, setting, files):
-    """{file: (mean, 95 % CI, diverged)} of Σ final MAE over the check seeds of `setting` (None: the
-    experiments as they are)."""
+    """{file: {metric: (mean, 95 % CI, diverged)}} over the check seeds of `setting` (None: the
+    experiments as they are), for every metric of METRICS."""
     from ._study_plots import mean_ci
     params = t.parameters if setting is not None else []
     jobs = []
@@ -377,10 +429,20 @@ def _evaluate(t, client, setting, files):
         doc = with_setting(t.bases[file], params, setting or {}, t.fixed)
         for s in t.check_seeds[file]:
             jobs.append((file, client.submit(run_one, doc, s, pure=False)))
-    per_file = {}
+    records = {}
     for file, fut in jobs:
-        per_file.setdefault(file, []).append(final_mae(fut.result()))
-    return {f: (*mean_ci(v)[:2], sum(not math.isfinite(x) for x in v)) for f, v in per_file.items()}
+        records.setdefault(file, []).append(fut.result())
+    out = {}
+    for f, rs in records.items():
+        out[f] = {}
+        for name, (metric, _) in METRICS.items():
+            v = [metric(r) for r in rs]
+            out[f][name] = (*mean_ci(v)[:2], sum(not math.isfinite(x) for x in v))
+    return out
+
+
+def _values_text(values):
+    return ", ".join(f"{v:.6g}" for v in values)
 
 
 def write_outputs(t, study, out, client, log):
@@ -390,71 +452,96 @@ def write_outputs(t, study, out, client, log):
     from . import _study_plots as plots
     trials = study.get_trials(deepcopy=False)
     complete = [tr for tr in trials if tr.state == TrialState.COMPLETE]
+    K = len(t.objectives)
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     names = list(t.space)
-    w.writerow(["number", "state", "value", "diverged", *names])
+    w.writerow(["number", "state", *(["value"] if K == 1 else [f"value_{k}" for k in range(K)]), "diverged", *names])
     for tr in trials:
-        w.writerow([tr.number, tr.state.name, "" if tr.value is None else repr(tr.value),
+        values = tr.values if tr.values is not None else [None] * K
+        w.writerow([tr.number, tr.state.name, *["" if v is None else repr(v) for v in values],
                     int(bool(tr.user_attrs.get("diverged", False))), *[tr.params.get(n, "") for n in names]])
     write_text_atomically(out / "trials.csv", buf.getvalue())
     lines = [f"# Tuning {t.name}", "",
              f"Study `{t.name}`: {len(trials)} trials ({len(complete)} complete, "
              f"{sum(tr.state == TrialState.PRUNED for tr in trials)} pruned, of which "
              f"{sum(bool(tr.user_attrs.get('diverged')) for tr in trials)} diverged; "
-             f"{sum(tr.state == TrialState.FAIL for tr in trials)} failed). Objective: mean over "
-             f"{', '.join(os.path.relpath(f, t.file.dir) for f, _ in t.experiments)} × seeds of the final-period MAE "
-             f"summed over the joints [rad]; sampler {t.sampler['type']}, pruner {t.pruner['type']}.", ""]
+             f"{sum(tr.state == TrialState.FAIL for tr in trials)} failed). "
+             f"{'Objective' if K == 1 else f'{K} objectives (Pareto)'}: mean over "
+             f"{', '.join(os.path.relpath(f, t.file.dir) for f, _ in t.experiments)} × seeds of "
+             f"{t.objective_text()}; sampler {t.sampler['type']}, pruning "
+             f"{'median per period' if t.prunes else 'off'}.", ""]
     if not complete:
         lines.append("No complete trial yet.")
         write_text_atomically(out / "report.md", "\n".join(lines) + "\n")
         return
-    best = study.best_trial
+    # the best trial: the one of the Pareto front with the lowest first objective
+    best = study.best_trial if K == 1 else min(study.best_trials, key=lambda tr: tr.values[0])
     preset = preset_of(t, best.params)
-    header = (f"# Best setting of the mcnn.tune study {t.name} (trial {best.number}, objective {best.value:.6g} rad)\n"
+    header = (f"# Best setting of the mcnn.tune study {t.name} (trial {best.number}, objective "
+              f"{_values_text(best.values)})\n"
               f"# from {t.file.path}; use it with extends: [EXPERIMENT.yaml, best.yaml]\n")
     write_text_atomically(out / "best.yaml", header + yaml.safe_dump(preset, sort_keys=False, default_flow_style=None))
     figures = out / "figures"
-    values = [tr.value if tr.state == TrialState.COMPLETE else
-              (tr.intermediate_values[max(tr.intermediate_values)] if tr.intermediate_values else None)
-              for tr in trials]
-    plots.history(values, [tr.state.name for tr in trials], figures / "history.png", f"study {t.name}")
+    first = [tr.values[0] if tr.state == TrialState.COMPLETE else
+             (tr.intermediate_values[max(tr.intermediate_values)] if tr.intermediate_values else None)
+             for tr in trials]
+    plots.history(first, [tr.state.name for tr in trials], figures / "history.png",
+                  f"study {t.name}" + ("" if K == 1 else " (first objective)"))
     lines += ["![optimisation history](figures/history.png)", ""]
     if len(complete) >= 2:
         try:
             import optuna
-            imp = optuna.importance.get_param_importances(study)
+            imp = optuna.importance.get_param_importances(study, target=None if K == 1 else lambda tr: tr.values[0])
             plots.bars(list(imp), list(imp.values()), figures / "importances.png", "importance (fANOVA)")
             lines += ["![parameter importances](figures/importances.png)", ""]
         except Exception as e:  # too few distinct trials, or scikit-learn missing
             lines += [f"(No parameter importances: {type(e).__name__}: {e})", ""]
-    plots.slices([tr.params for tr in complete], [tr.value for tr in complete], figures / "slices.png",
+    plots.slices([tr.params for tr in complete], [tr.values[0] for tr in complete], figures / "slices.png",
                  [n for n, d in t.space.items() if d.get("log")])
-    lines += ["![slices](figures/slices.png)", "", "## Best setting", "",
-              f"Trial {best.number}: objective **{best.value:.6g} rad**.", "", "| parameter | value |", "|---|---|"]
+    lines += ["![slices](figures/slices.png)", ""]
+    if K > 1:
+        front = sorted(study.best_trials, key=lambda tr: tr.values[0])
+        lines += ["## Pareto front", "", "| trial | objectives | setting |", "|---|---|---|"]
+        lines += [f"| {tr.number} | {_values_text(tr.values)} | "
+                  + ", ".join(f"`{k}` = {v:.4g}" if isinstance(v, float) else f"`{k}` = {v}" for k, v in tr.params.items())
+                  + " |" for tr in front]
+        if K == 2:
+            plots.pareto([tr.values for tr in complete], [tr.values for tr in front], figures / "pareto.png",
+                         [t.objective_text().split(" and ")[k].strip("()") for k in range(2)])
+            lines += ["", "![Pareto front](figures/pareto.png)"]
+        lines.append("")
+    lines += ["## Best setting", "", f"Trial {best.number}: objective **{_values_text(best.values)}**"
+              + ("" if K == 1 else " (of the Pareto front, the lowest first objective)") + ".", "",
+              "| parameter | value |", "|---|---|"]
     lines += [f"| `{k}` | {v:.6g} |" if isinstance(v, float) else f"| `{k}` | {v} |" for k, v in best.params.items()]
     lines += ["", "As a preset (`best.yaml`):", "", "```yaml",
-              yaml.safe_dump(preset, sort_keys=False, default_flow_style=None).rstrip(), "```",
-              "", "## Check on the objective's and the held-out experiments", "",
-              f"Σ final-period MAE [rad], mean ± 95 % CI over {_seed_text(t)}: each experiment as it is (base) "
-              "and with the best setting.", "",
-              "| experiment | in the objective | base | best | change |", "|---|---|---|---|---|"]
+              yaml.safe_dump(preset, sort_keys=False, default_flow_style=None).rstrip(), "```", ""]
     files = [f for f, _ in t.experiments] + [f for f, _ in t.held_out]
     base = _evaluate(t, client, None, files + [f for f, _ in t.references])
     tuned = _evaluate(t, client, best.params, files)
-    for f in files:
-        (bm, bci, bd), (tm, tci, td) = base[f], tuned[f]
-        change = (tm / bm - 1) * 100 if math.isfinite(bm) and bm > 0 else float("nan")
-        lines.append(f"| {os.path.relpath(f, t.file.dir)} | {'yes' if any(f == g for g, _ in t.experiments) else 'no'} "
-                     f"| {bm:.5g} ± {bci:.2g}{_div(bd)} | {tm:.5g} ± {tci:.2g}{_div(td)} | {change:+.1f} % |")
-    if t.references:
-        lines += ["", "References (run as they are, on the same seeds):", "", "| experiment | Σ final MAE [rad] |",
-                  "|---|---|"]
-        for f, _ in t.references:
-            m, ci, d = base[f]
-            lines.append(f"| {os.path.relpath(f, t.file.dir)} | {m:.5g} ± {ci:.2g}{_div(d)} |")
-    write_text_atomically(out / "report.md", "\n".join(lines) + "\n")
-    log(f"best: trial {best.number}, objective {best.value:.6g} rad; wrote {out / 'best.yaml'}, {out / 'report.md'}")
+    shown = ["mae"] + [m for m in METRICS if m != "mae" and any(m in o for o in t.objectives)]
+    for metric in shown:
+        label = METRICS[metric][1]
+        lines += [f"## Check on the objective's and the held-out experiments: {label}", "",
+                  f"Mean ± 95 % CI over {_seed_text(t)}: each experiment as it is (base) and with the best setting.",
+                  "", "| experiment | in the objective | base | best | change |", "|---|---|---|---|---|"]
+        for f in files:
+            (bm, bci, bd), (tm, tci, td) = base[f][metric], tuned[f][metric]
+            change = (tm / bm - 1) * 100 if math.isfinite(bm) and bm > 0 else float("nan")
+            lines.append(f"| {os.path.relpath(f, t.file.dir)} | "
+                         f"{'yes' if any(f == g for g, _ in t.experiments) else 'no'} "
+                         f"| {bm:.5g} ± {bci:.2g}{_div(bd)} | {tm:.5g} ± {tci:.2g}{_div(td)} | {change:+.1f} % |")
+        if t.references:
+            lines += ["", "References (run as they are, on the same seeds):", "", f"| experiment | {label} |",
+                      "|---|---|"]
+            for f, _ in t.references:
+                m, ci, d = base[f][metric]
+                lines.append(f"| {os.path.relpath(f, t.file.dir)} | {m:.5g} ± {ci:.2g}{_div(d)} |")
+        lines.append("")
+    write_text_atomically(out / "report.md", "\n".join(lines))
+    log(f"best: trial {best.number}, objective {_values_text(best.values)}; wrote {out / 'best.yaml'}, "
+        f"{out / 'report.md'}")
 
 
 def _div(n):

@@ -338,3 +338,52 @@ def test_tuning_prunes_inside_runs_and_writes_a_preset_that_extends_an_experimen
     assert s["mae_per_repetition"][0, :, -1].sum() == pytest.approx(study.best_value, rel=1e-12)
     report = (out / "report.md").read_text()
     assert "## Check on the objective's and the held-out experiments" in report and "figures/history.png" in report
+
+
+@pytest.mark.skipif(SANITIZED, reason="Dask worker processes are not run under the sanitizers")
+def test_weighted_and_multi_objective_tuning(tmp_path):
+    import optuna
+    base = f"""\
+        experiments: [{ARM2}]
+        repetitions: 1
+        set: {{duration: 40}}
+        space:
+          controller.inverse.output_gain: {{low: 0.5, high: 8.0}}
+        sampler: {{type: {{sampler}}, seed: 3}}
+        trials: 6
+        """
+    weighted = write(tmp_path / "weighted.yaml", "name: weighted\nobjective: {mae: 1.0, dtau_c: 0.25}\n"
+                     + textwrap.dedent(base).replace("{sampler}", "random"))
+    run_cli("mcnn.tune", weighted, "--out", tmp_path / "w", "--workers", "1")
+    study = optuna.load_study(study_name="weighted", storage=f"sqlite:///{tmp_path / 'w' / 'study.db'}")
+    for t in study.get_trials():
+        assert t.state.name == "COMPLETE"  # pruning is off: it works on the MAE alone
+        # the value is the weighted sum of the two metrics of its one run, recomputed independently
+        doc = mcnn.experiments.resolve(ARM2)
+        doc["duration"] = 40
+        doc["controller"]["inverse"]["output_gain"] = t.params["controller.inverse.output_gain"]
+        s = mcnn.experiments.run_experiment(doc, reps=1)
+        mae = s["mae_per_repetition"][0, :, -1].sum()
+        effort = s["dtau_c_per_repetition"][0, :, -1].sum()
+        assert effort > 0 and t.value == pytest.approx(mae + 0.25 * effort, rel=1e-12)
+    multi = write(tmp_path / "multi.yaml", "name: multi\nobjective: [mae, dtau_c]\n"
+                  + textwrap.dedent(base).replace("{sampler}", "nsga2"))
+    run_cli("mcnn.tune", multi, "--out", tmp_path / "m", "--workers", "1")
+    study = optuna.load_study(study_name="multi", storage=f"sqlite:///{tmp_path / 'm' / 'study.db'}")
+    assert len(study.directions) == 2 and all(len(t.values) == 2 for t in study.get_trials())
+    report = (tmp_path / "m" / "report.md").read_text()
+    assert "## Pareto front" in report and "figures/pareto.png" in report
+    assert "Σ final-period mean |Δτ_c| [N·m]" in report
+    assert (tmp_path / "m" / "best.yaml").exists()
+
+
+@pytest.mark.parametrize("objective,pattern", [
+    ("objective: effort", r"tune.yaml:3: objective: unknown metric 'effort'"),
+    ("objective: {mae: -1}", r"tune.yaml:3: objective.mae: a weight must be a number > 0"),
+    ("objective: [mae, dtau_c]\nsampler: cmaes", r"tune.yaml:4: sampler.type: cmaes optimises one objective"),
+])
+def test_bad_objectives_are_errors(tmp_path, objective, pattern):
+    spec = write(tmp_path / "tune.yaml", f"experiments: [{ARM2}]\nspace: {{controller.inverse.output_gain: "
+                                         f"{{low: 1.0, high: 2.0}}}}\n{objective}\n")
+    with pytest.raises(StudyError, match=pattern):
+        tune_module.load_tuning(spec)
