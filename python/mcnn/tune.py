@@ -18,19 +18,20 @@ A tuning file (every key; paths relative to it; see examples/studies/tune_icub.y
     sampler: {type: tpe, seed: 1}    # tpe (default), cmaes, nsga2 or random; startup_trials (default 10)
     pruner: {type: median, startup_trials: 5}   # or none
 
-The objective of a trial is the mean over experiments × seeds of a run's metric: `mae`, the
-final-period MAE summed over the joints [rad] (the default), `dtau_c`, the final-period mean |Δτ_c|
-summed over the joints [N·m] (the inverse circuit's correction effort), or a weighted sum of them;
-a list of objectives makes a multi-objective study (Pareto front; best.yaml from the front's trial
-with the lowest first objective). Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N processes,
-default the cores, or --scheduler ADDRESS); this process alone talks to the storage (ask and tell),
-so SQLite works for one tuner and PostgreSQL (--storage postgresql://…) lets tuners on several
-machines share one study. Pruning (median, per MAE period, inside the run; for the objective mae
-alone): an evaluation stops as soon as one of its periods ends with a joint-summed MAE above the
+The objective of a trial is the mean over experiments × seeds of a run's metric: `mae`, the final-
+period MAE summed over the joints [rad] (the default), `dtau_c`, the final-period mean |Δτ_c| summed
+over the joints [N·m] (the inverse circuit's correction effort), or a weighted sum of them; a list
+of objectives makes a multi-objective study (Pareto front; best.yaml from the front's trial with the
+lowest first objective). Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N
+processes, default the cores, or --scheduler ADDRESS); this process alone talks to the storage (ask
+and tell), so SQLite works for one tuner and PostgreSQL (--storage postgresql://…) lets tuners on
+several machines share one study. Pruning (median, per MAE period, inside the run; for the objective
+mae alone): an evaluation stops as soon as one of its periods ends with a joint-summed MAE above the
 median of the same evaluation's value in that period over the complete trials (after
 `startup_trials` complete trials and `warmup_steps` periods), and its trial is pruned; a run that
-diverges prunes its trial too, recorded with the trial attribute diverged = true. Interrupting (Ctrl-C) marks the running trials failed; running
-the same command again continues the study until it has --trials finished (complete or pruned)
+diverges prunes its trial too, recorded with the trial attribute diverged = true. Interrupting
+(Ctrl-C) marks the running trials failed; running the same command again continues the study until
+it has --trials finished (complete or pruned)
 trials. Outputs in DIR: best.yaml (the best setting as a preset for `extends:`), report.md (history,
 importances, slices, the held-out check), trials.csv.
 """
