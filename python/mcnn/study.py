@@ -30,7 +30,7 @@ from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
            "write_json_atomically", "write_text_atomically", "final_mae", "final_dtau_c", "METRICS", "run_command",
-           "dask_client", "progress_bar"]
+           "dask_client", "progress_bar", "add_cluster_arguments"]
 
 
 class StudyError(ValueError):
@@ -428,7 +428,22 @@ def write_text_atomically(path, text):
         raise
 
 
-def run_command(name, run, argv_error=None):
+def add_cluster_arguments(parser):
+    """--scheduler ADDRESS and --workers N (≥ 1) of a study command."""
+    def workers(text):
+        import argparse
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number of processes, got {text!r}") from None
+        if n < 1:
+            raise argparse.ArgumentTypeError(f"must be >= 1 (got {n})")
+        return n
+    parser.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://host:8786")
+    parser.add_argument("--workers", type=workers, help="processes of the local Dask cluster (default: the cores)")
+
+
+def run_command(name, run):
     """The body of a study command's main(): runs `run()`; a StudyError is one line on stderr and
     exit status 2, Ctrl-C exit status 130. Returns the exit status (run's own, or 0)."""
     import sys

@@ -40,8 +40,9 @@ import random
 import sys
 
 from . import experiments
-from .study import (Parameter, StudyFile, dask_client, final_mae, progress_bar, read_fixed, run_command,
-                    run_key, run_one, with_setting, write_json_atomically, write_text_atomically)
+from .study import (Parameter, StudyFile, add_cluster_arguments, dask_client, final_mae, progress_bar,
+                    read_fixed, run_command, run_key, run_one, with_setting, write_json_atomically,
+                    write_text_atomically)
 
 __all__ = ["Sweep", "load_sweep", "run_sweep", "main"]
 
@@ -361,11 +362,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m mcnn.sweep", description=__doc__.split("\n\n")[0])
     ap.add_argument("sweep", help="the sweep file (YAML)")
     ap.add_argument("--out", required=True, help="output folder (re-running skips the runs already there)")
-    ap.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://host:8786")
-    ap.add_argument("--workers", type=int, help="processes of the local Dask cluster (default: the cores)")
+    add_cluster_arguments(ap)
     args = ap.parse_args(argv)
-    if args.workers is not None and args.workers < 1:
-        ap.error(f"--workers must be >= 1 (got {args.workers})")
+
     def run():
         return 1 if run_sweep(load_sweep(args.sweep), args.out, args.scheduler, args.workers) else 0
     return run_command("mcnn.sweep", run)

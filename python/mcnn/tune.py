@@ -46,8 +46,9 @@ import pathlib
 import sys
 
 from . import experiments
-from .study import (METRICS, Parameter, StudyError, StudyFile, dask_client, final_dtau_c, final_mae,
-                    progress_bar, read_fixed, run_command, run_one, with_setting, write_text_atomically)
+from .study import (METRICS, Parameter, StudyError, StudyFile, add_cluster_arguments, dask_client,
+                    final_dtau_c, final_mae, progress_bar, read_fixed, run_command, run_one, with_setting,
+                    write_text_atomically)
 from .sweep import read_distribution
 
 __all__ = ["Tuning", "load_tuning", "tune", "main"]
@@ -561,13 +562,10 @@ def main(argv=None):
     ap.add_argument("--out", required=True, help="output folder (holds the default SQLite study)")
     ap.add_argument("--storage", help="Optuna storage URL (default sqlite:///OUT/study.db), e.g. postgresql://…")
     ap.add_argument("--trials", type=int, help="finished trials the study should have (default: the file's)")
-    ap.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://host:8786")
-    ap.add_argument("--workers", type=int, help="processes of the local Dask cluster (default: the cores)")
+    add_cluster_arguments(ap)
     args = ap.parse_args(argv)
-    for name in ("trials", "workers"):
-        v = getattr(args, name)
-        if v is not None and v < 1:
-            ap.error(f"--{name} must be >= 1 (got {v})")
+    if args.trials is not None and args.trials < 1:
+        ap.error(f"--trials must be >= 1 (got {args.trials})")
     def run():
         tune(load_tuning(args.tuning), args.out, args.storage, args.trials, args.scheduler, args.workers)
     return run_command("mcnn.tune", run)
