@@ -30,7 +30,7 @@ from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
            "write_json_atomically", "write_text_atomically", "final_mae", "final_dtau_c", "METRICS", "run_command",
-           "dask_client", "progress_bar", "add_cluster_arguments"]
+           "dask_client", "progress_bar", "add_cluster_arguments", "say"]
 
 
 class StudyError(ValueError):
@@ -426,6 +426,11 @@ def write_text_atomically(path, text):
         except OSError:
             pass
         raise
+
+
+def say(message):
+    """The study commands' log: one line on stdout, flushed (a log file shows it at once)."""
+    print(message, flush=True)
 
 
 def add_cluster_arguments(parser):

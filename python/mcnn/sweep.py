@@ -41,7 +41,7 @@ import sys
 
 from . import experiments
 from .study import (Parameter, StudyFile, add_cluster_arguments, dask_client, final_mae, progress_bar,
-                    read_fixed, run_command, run_key, run_one, with_setting, write_json_atomically,
+                    read_fixed, run_command, run_key, run_one, say, with_setting, write_json_atomically,
                     write_text_atomically)
 
 __all__ = ["Sweep", "load_sweep", "run_sweep", "main"]
@@ -230,7 +230,7 @@ def load_sweep(path):
     return Sweep(path)
 
 
-def run_sweep(sweep, out, scheduler=None, workers=None, log=print):
+def run_sweep(sweep, out, scheduler=None, workers=None, log=say):
     """Runs the runs of `sweep` not yet in out/runs on Dask and writes results.csv and report.md.
     Returns the number of runs that failed (0: all there)."""
     out = pathlib.Path(out)

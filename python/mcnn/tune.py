@@ -47,7 +47,7 @@ import sys
 
 from . import experiments
 from .study import (METRICS, Parameter, StudyError, StudyFile, add_cluster_arguments, dask_client,
-                    final_dtau_c, final_mae, progress_bar, read_fixed, run_command, run_one, with_setting,
+                    final_dtau_c, final_mae, progress_bar, read_fixed, run_command, run_one, say, with_setting,
                     write_text_atomically)
 from .sweep import read_distribution
 
@@ -223,15 +223,22 @@ def _pruner(t):
 def open_study(t, storage):
     """The Optuna study of `t` in `storage` (created, or loaded to continue). StudyError if the
     storage cannot be reached."""
+    import time
     import optuna
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    try:
-        return optuna.create_study(study_name=t.name, storage=storage, load_if_exists=True,
-                                   directions=["minimize"] * len(t.objectives), sampler=_sampler(t),
-                                   pruner=_pruner(t))
-    except Exception as e:  # SQLAlchemy's OperationalError, ArgumentError, ImportError of a driver, …
-        text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-        raise StudyError(f"cannot open the study storage {_redacted(storage)}: {type(e).__name__}: {text}") from None
+    for attempt in range(5):
+        try:
+            return optuna.create_study(study_name=t.name, storage=storage, load_if_exists=True,
+                                       directions=["minimize"] * len(t.objectives), sampler=_sampler(t),
+                                       pruner=_pruner(t))
+        except Exception as e:  # SQLAlchemy's OperationalError, ArgumentError, ImportError of a driver, …
+            text = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+            # Two tuners starting on a new storage at once race to create its tables (or the study):
+            # the loser finds them made and tries again.
+            if attempt < 4 and ("already exists" in text or "UNIQUE constraint" in text or "duplicate key" in text):
+                time.sleep(0.2 * (attempt + 1))
+                continue
+            raise StudyError(f"cannot open the study storage {_redacted(storage)}: {type(e).__name__}: {text}") from None
 
 
 def _redacted(url):
@@ -244,7 +251,7 @@ def _finished(study):
     return len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED)))
 
 
-def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=print):
+def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=say):
     """Runs trials until the study has `trials` (default: the file's) finished ones; then writes the
     outputs. Returns the study."""
     from dask.distributed import wait

@@ -29,11 +29,15 @@ def free_port():
         return s.getsockname()[1]
 
 
-def wait_for(predicate, timeout, what):
+def wait_for(predicate, timeout, what, process=None, log=None):
+    """Polls `predicate`; fails at the timeout, or at once when `process` (if given) has exited."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         if predicate():
             return
+        if process is not None and process.poll() is not None:
+            raise AssertionError(f"exited ({process.returncode}) while waiting for {what}:\n"
+                                 + (log.read_text() if log else ""))
         time.sleep(0.1)
     raise AssertionError(f"timed out after {timeout} s waiting for {what}")
 
@@ -83,7 +87,8 @@ def test_a_sweep_survives_a_killed_dask_worker_with_every_run_once_and_the_same_
         sweeper = start([sys.executable, "-m", "mcnn.sweep", spec, "--out", out, "--scheduler", address],
                         open(tmp_path / "sweep.log", "w"))
         runs = out / "runs"
-        wait_for(lambda: runs.exists() and len(list(runs.glob("*.json"))) >= 2, 240, "two finished runs")
+        wait_for(lambda: runs.exists() and len(list(runs.glob("*.json"))) >= 2, 240, "two finished runs", sweeper,
+                 tmp_path / "sweep.log")
         assert len(list(runs.glob("*.json"))) < 12, "the sweep finished before a worker could be killed"
         os.killpg(workers[0].pid, signal.SIGKILL)  # a worker dies in the middle, with a run in hand
         workers[0].wait()
@@ -161,7 +166,7 @@ def test_two_tuners_share_one_postgresql_study_and_a_restarted_tuner_continues(t
         subprocess.run([str(c) for c in cmd(1, "a")], check=True, capture_output=True, timeout=300)
         tuners = [start(cmd(14, "a"), open(tmp_path / "a.log", "w")),
                   start(cmd(14, "b"), open(tmp_path / "b.log", "w"))]
-        wait_for(lambda: len(finished(study_trials(storage))) >= 5, 300, "five trials")
+        wait_for(lambda: len(finished(study_trials(storage))) >= 5, 300, "five trials", tuners[0], tmp_path / "a.log")
         os.killpg(tuners[0].pid, signal.SIGINT)  # one tuner stops in the middle …
         assert tuners[0].wait(120) == 130, (tmp_path / "a.log").read_text()
         tuners[0] = start(cmd(14, "a"), open(tmp_path / "a2.log", "w"))  # … and is started again
@@ -190,8 +195,11 @@ def test_an_interrupted_sqlite_tuner_continues_its_trial_count(tmp_path):
     cmd = lambda n: [sys.executable, "-m", "mcnn.tune", spec, "--out", out, "--trials", n, "--workers", "1"]
     tuner = start(cmd(50), open(tmp_path / "first.log", "w"))
     try:
-        wait_for(lambda: (out / "study.db").exists() and len(finished(study_trials(storage))) >= 3, 300,
-                 "three trials")
+        # read the study only once the tuner has made it (this process must not race it to the tables)
+        wait_for(lambda: "trials finished in" in (tmp_path / "first.log").read_text() or tuner.poll() is not None,
+                 120, "the tuner's start")
+        assert tuner.poll() is None, (tmp_path / "first.log").read_text()
+        wait_for(lambda: len(finished(study_trials(storage))) >= 3, 300, "three trials", tuner, tmp_path / "first.log")
         os.killpg(tuner.pid, signal.SIGINT)
         assert tuner.wait(120) == 130, (tmp_path / "first.log").read_text()
     finally:
