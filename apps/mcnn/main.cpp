@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <new>
+#include <string>
+
 #include <exception>
 #include <functional>
 
@@ -24,8 +27,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  std::string command = "mcnn";
   try {
     for (const CLI::App* sub : app.get_subcommands()) {
+      command = sub->get_name();
       if (sub->get_name() == "learn") return learn();
       if (sub->get_name() == "demo-cross") return demo();
       if (sub->get_name() == "replay") return replay();
@@ -36,6 +41,12 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "render") return render();
 #endif
     }
+  } catch (const std::bad_alloc&) {  // the sizes a file asks for are estimated when it is read: this is the machine
+    fmt::print(stderr,
+               "mcnn: error: out of memory in 'mcnn {}' (the machine has less free memory than this run needs; "
+               "fewer --jobs, joints, repetitions or receptive fields need less)\n",
+               command);
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "mcnn: error: {}\n", e.what());
     return 1;

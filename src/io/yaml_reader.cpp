@@ -91,7 +91,11 @@ void YamlReader::fail(const YAML::Node& node, const std::string& key, const std:
   const std::string place = line > 0 ? fmt::format("{}:{}", where_, line) : where_;
   got = printable(got);
   const std::string at = key.empty() ? "" : fmt::format(" key '{}':", printable(key));
-  throw ConfigError(where_, line, key, problem, fmt::format("{}:{} {} (got {})", place, at, problem, got));
+  // A whole section (a map or a list over several lines) is not repeated in the message.
+  const bool section = (node.IsMap() || node.IsSequence()) && got.find('\n') != std::string::npos;
+  throw ConfigError(where_, line, key, problem,
+                    section ? fmt::format("{}:{} {}", place, at, problem)
+                            : fmt::format("{}:{} {} (got {})", place, at, problem, got));
 }
 
 void YamlReader::for_each_key(const YAML::Node& node, const std::string& where, const std::set<std::string>& allowed,

@@ -2,6 +2,8 @@
 // (docs/model.md §1).
 #include "lwpr_structure.hpp"
 
+#include "mcnn/learning/lwpr.hpp"
+
 #include "lwpr_geometry.hpp"
 
 #include <Eigen/Cholesky>
@@ -35,6 +37,18 @@ LwprState::LwprState(LwprParameters p) : params(std::move(p)) {
   ws.ddJdMdM = Eigen::VectorXd::Zero(n_metric);
   ws.dwdM = Eigen::VectorXd::Zero(n_metric);
   ws.deriv_ok.assign(static_cast<std::size_t>(n), 0);
+}
+
+double Lwpr::preallocated_bytes(const LwprParameters& p) noexcept {
+  // The same sizes as LwprState's constructor and allocate_slots, from FieldLayout's formula.
+  const double n = p.n_in, nm = p.diag_only ? n : n * (n + 1.0) / 2.0;
+  const double stride = 5.0 + 12.0 * n + 4.0 * n * n + 3.0 * nm;
+  const double per_field = stride + nm + 2.0 * n + 2.0;                // block, M, centre, diagonal, q and active
+  const double workspace = 2.0 * n * n + 13.0 * n + 3.0 * nm + n * n;  // xres, D, vectors, init_M
+  constexpr double kFixed = 8192.0;  // the parameters' own vectors, the per-output headers
+  return (static_cast<double>(p.n_out) * p.capacity * per_field + workspace + p.n_in * p.n_in * 2.0) *
+             static_cast<double>(sizeof(double)) +
+         kFixed;
 }
 
 void LwprState::allocate_slots(OutputFields& of, int slots) const {

@@ -50,7 +50,7 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
 
 TEST(CircuitConfigYaml, ErrorsNameTheKey) {
   EXPECT_EQ(error_of("joints: 3\nchannels: 2\n"),
-            "c.yaml:1: key 'inputs': missing required key (got joints: 3\nchannels: 2)");
+            "c.yaml:1: key 'inputs': missing required key");  // a whole section is not repeated
   EXPECT_EQ(error_of(kHead + "gain: 2\n"),
             "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
             "learn_granular, learn_synapses, clip, granular, lwpr, output_gain, plasticity, preset, range_io, "

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <new>
 #include <random>
+#include <tuple>
 
 // GCC sees these replacements inlined next to their callers and warns that free() receives memory
 // from operator new; here operator new *is* malloc, so the pairing is correct.
@@ -24,11 +25,15 @@
 
 namespace {
 std::atomic<long> g_allocations{0};
+std::atomic<long> g_bytes{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
 void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (g_counting.load(std::memory_order_relaxed)) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    g_bytes.fetch_add(static_cast<long>(size), std::memory_order_relaxed);
+  }
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
@@ -62,6 +67,27 @@ long allocations_during(Lwpr& m, int steps, bool* grew) {
   }
   g_counting = false;
   return g_allocations.load();
+}
+
+TEST(LwprMemory, PreallocatedBytesBoundWhatConstructionAllocates) {
+  // The estimate experiments use to refuse huge configurations before allocating
+  // (experiments/memory_estimate.hpp): at least what a new model allocates, and not far above it.
+  for (const bool diag_only : {true, false}) {
+    for (const auto& [n_in, n_out, capacity] :
+         {std::tuple{2, 1, 8}, std::tuple{6, 3, 64}, std::tuple{12, 2, 128}, std::tuple{21, 7, 16}}) {
+      LwprParameters p = LwprParameters::defaults(n_in, n_out);
+      p.diag_only = diag_only;
+      p.capacity = capacity;
+      g_bytes = 0;
+      g_counting = true;
+      const Lwpr m(p);
+      g_counting = false;
+      const double allocated = static_cast<double>(g_bytes.load());
+      const double estimate = Lwpr::preallocated_bytes(p);
+      EXPECT_GE(estimate, allocated) << n_in << " × " << n_out << " × " << capacity << " diag " << diag_only;
+      EXPECT_LE(estimate, 1.3 * allocated + 8192.0) << n_in << " × " << n_out << " × " << capacity << " diag " << diag_only;
+    }
+  }
 }
 
 TEST(LwprRealTime, UpdateAndPredictAllocateNothingWithinCapacity) {

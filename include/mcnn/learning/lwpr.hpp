@@ -143,6 +143,11 @@ class Lwpr {
   /// error this model is left untouched and std::runtime_error names the problem.
   void load_into(const std::string& path);
 
+  /// The memory a model with parameters `p` preallocates [bytes], before it exists: n_out × capacity
+  /// receptive fields of (5 + 14 n + 4 n² + 4 n_M) doubles (n = n_in; n_M = n, or n(n+1)/2 for a full
+  /// metric), n × n workspaces and 8 KiB of fixed parts. In double, so that any size can be asked about.
+  static double preallocated_bytes(const LwprParameters& p) noexcept;
+
   /// Access to the internal state, for the serialisation code and white-box tests.
   const LwprState& state() const noexcept { return *state_; }
   LwprState& state() noexcept { return *state_; }
