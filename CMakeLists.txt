@@ -15,6 +15,7 @@ option(MCNN_BUILD_TESTS "Build the unit tests" ON)
 option(MCNN_BUILD_BENCH "Build the benchmarks" ON)
 option(MCNN_BUILD_APPS "Build the mcnn command-line program" ON)
 option(MCNN_BUILD_PYTHON "Build the Python package (needs pybind11-dev and python3-dev)" ON)
+option(MCNN_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; every target instrumented; scripts/fuzz)" OFF)
 
 include(GNUInstallDirs)
 
@@ -35,6 +36,16 @@ target_compile_options(mcnn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 # not safe (e.g. Eigen switches to its own aligned allocator under AddressSanitizer).
 if(MCNN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Fuzzing: coverage instrumentation and the sanitizers on every target, the harnesses in fuzz/.
+if(MCNN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MCNN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -78,6 +89,8 @@ add_library(mcnn
   src/plants/plant_registry.cpp
   src/experiments/experiment_config.cpp
   src/experiments/experiment_document.cpp
+  src/experiments/memory_estimate.cpp
+  src/experiments/output_manifest.cpp
   src/experiments/statistics.cpp
   src/experiments/runner.cpp
 )
@@ -113,6 +126,9 @@ endif()
 if(MCNN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(MCNN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install: headers, library, CMake package, pkg-config ----

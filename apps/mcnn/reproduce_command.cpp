@@ -23,7 +23,8 @@ struct ReproduceOptions {
   std::string appendix;  // appendix-b | appendix-c
   std::string out = "out/reproduce";
   std::string preset = "quarter_ranges";
-  int reps = 0, jobs = 0, csv = 1;
+  int reps = 0, jobs = 0;
+  std::string csv = "1";  ///< none | N | all
   bool studies = false, no_report = false;
 };
 
@@ -97,7 +98,8 @@ int reproduce(const ReproduceOptions& o) {
     experiments::RunOptions ro;
     ro.repetitions = o.reps;
     ro.jobs = o.jobs;
-    ro.csv_repetitions = o.csv;
+    ro.csv_repetitions = *parse_csv_count(o.csv);  // checked by the option
+    ro.write_csv = ro.csv_repetitions != 0;
     ro.stop = &InterruptScope::flag();
     ro.progress = progress_printer(e.name);
     const experiments::ExperimentResult r = experiments::run_experiment(x, dir, ro);
@@ -140,9 +142,9 @@ std::function<int()> add_reproduce_command(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_option("--preset", o->preset, "Circuit setting: quarter_ranges (headline) or thesis_ranges")
       ->capture_default_str();
-  cmd->add_option("--csv", o->csv, "Write the per-tick CSV of the first this many repetitions of each experiment")
+  cmd->add_option("--csv", o->csv, "Per-tick CSV of none, the first N or all repetitions of each experiment")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(check_csv_count, "none|N|all"));
   cmd->add_flag("--studies", o->studies,
                 "appendix-c: also the ablation of IV (PC, MF, IO off), the input scaling of Table C.2 and the "
                 "plasticity of Table C.1");

@@ -28,6 +28,7 @@ struct RunCommandOptions {
   bool no_report = false;
   double until = std::numeric_limits<double>::infinity();
   std::string save_state, resume;
+  std::string csv = "all";  ///< none | N | all
 };
 
 int run(const RunCommandOptions& o) {
@@ -39,6 +40,8 @@ int run(const RunCommandOptions& o) {
   ro.until = o.until;
   ro.save_state = o.save_state;
   ro.resume = o.resume;
+  ro.csv_repetitions = *parse_csv_count(o.csv);  // checked by the option
+  ro.write_csv = ro.csv_repetitions != 0;
   ro.stop = &InterruptScope::flag();
   ro.progress = progress_printer();
   const experiments::ExperimentResult r = [&] {
@@ -68,7 +71,9 @@ int run(const RunCommandOptions& o) {
   }
   if (paused) return 0;
   if (!o.no_report && completed > 0) {
+    const FileListing before = file_listing(o.out);
     const ScriptResult report = run_python_script("report.py", {o.out});
+    add_new_files_to_manifest(o.out, before);  // the report's files, also after a failure
     if (report.ok()) {
       fmt::print("report: {}/report.html\n", o.out);
     } else {
@@ -97,6 +102,9 @@ std::function<int()> add_run_command(CLI::App& app) {
           "SEED"));
   cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-report", o->no_report, "Do not write report.html");
+  cmd->add_option("--csv", o->csv, "Per-tick CSV of none, the first N or all repetitions")
+      ->capture_default_str()
+      ->check(CLI::Validator(check_csv_count, "none|N|all"));
   cmd->add_option("--until", o->until, "Stop every repetition at this time [s] (with --save-state: a checkpoint)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--save-state", o->save_state,

@@ -1,5 +1,7 @@
 #include "shared_files.hpp"
 
+#include "mcnn/experiments/output_manifest.hpp"
+
 #include <fmt/format.h>
 
 #include <spawn.h>
@@ -19,6 +21,36 @@ std::string first_existing(const std::string& a, const std::string& b) {
   return {};
 }
 }  // namespace
+
+std::optional<int> parse_csv_count(const std::string& text) {
+  if (text == "none") return 0;
+  if (text == "all") return -1;
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stoi(text);
+}
+
+std::string check_csv_count(const std::string& text) {
+  return parse_csv_count(text) ? std::string()
+                               : fmt::format("expected none, all or a number of repetitions (got {})", text);
+}
+
+FileListing file_listing(const std::string& dir) {
+  FileListing out;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file(ec)) out[entry.path().filename().string()] = entry.last_write_time(ec);
+  }
+  return out;
+}
+
+void add_new_files_to_manifest(const std::string& dir, const FileListing& before) {
+  std::vector<std::string> files = experiments::read_output_manifest(dir);
+  for (const auto& [name, time] : file_listing(dir)) {
+    const auto old = before.find(name);
+    if (name != "manifest.json" && (old == before.end() || old->second != time)) files.push_back(name);
+  }
+  experiments::write_output_manifest(dir, files);
+}
 
 std::string find_script(const std::string& name) {
   return first_existing(std::string(MCNN_SOURCE_DIR "/scripts/") + name,

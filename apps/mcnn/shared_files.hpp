@@ -2,6 +2,9 @@
 // Where the `mcnn` program finds its Python scripts and shipped experiment files: the source tree it
 // was built from, else the installed share folder (share/mcnn).
 
+#include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,19 @@ std::string find_example(const std::string& relative);
 /// the same file as one of the inputs (so that writing it would destroy what is being read).
 void refuse_output_over_input(const std::string& option, const std::string& output,
                               const std::vector<std::string>& inputs);
+
+/// `--csv none|N|all`: how many repetitions write their per-tick CSV — 0, N (≥ 0) or −1 (all);
+/// nullopt for anything else.
+std::optional<int> parse_csv_count(const std::string& text);
+
+/// A CLI11 check for `--csv` (the message names what is expected).
+std::string check_csv_count(const std::string& text);
+
+/// Adds to out/manifest.json every regular file of `dir` that is new or changed since `before`
+/// (a listing taken with `file_listing`): the files a report script wrote there.
+using FileListing = std::map<std::string, std::filesystem::file_time_type>;
+FileListing file_listing(const std::string& dir);
+void add_new_files_to_manifest(const std::string& dir, const FileListing& before);
 
 /// How a script run went: `ok()` when it ran and exited 0; otherwise `problem` says why (not found,
 /// python3 missing, its exit status or signal — the script's own error went to stderr).

@@ -2,6 +2,8 @@
 
 #include "io/binary_archive.hpp"
 #include "mcnn/cerebellum/circuit_serialization.hpp"
+#include "mcnn/experiments/memory_estimate.hpp"
+#include "mcnn/experiments/output_manifest.hpp"
 #include "mcnn/experiments/statistics.hpp"
 #include "mcnn/io/atomic_file.hpp"
 
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <thread>
 
@@ -377,6 +380,7 @@ std::string repetition_state_path(const std::string& base, int repetition) {
 
 ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& out_dir, const RunOptions& o) {
   std::filesystem::create_directories(out_dir);
+  remove_listed_outputs(out_dir);  // a reused folder: the files of the run before go first
   if (!o.save_state.empty()) {
     const std::filesystem::path folder = std::filesystem::path(o.save_state).parent_path();
     if (!folder.empty()) std::filesystem::create_directories(folder);
@@ -390,6 +394,7 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
                     x.duration, x.dt, x.period, kMaxTicks, kMaxPeriods));
   if (reps > kMaxRepetitions)
     throw std::invalid_argument(fmt::format("{} repetitions asked for; at most {}", reps, kMaxRepetitions));
+  check_memory(x, reps);  // also for configurations built in code, and for --reps
   const std::uint64_t seed = o.seed.value_or(x.seed);
   const int jobs = std::max(
       1, std::min(reps, o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
@@ -409,6 +414,15 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
       try {
         result.repetitions[static_cast<std::size_t>(i)] =
             run_repetition(x, i, seed + static_cast<std::uint64_t>(i), periods, out_dir, o);
+      } catch (const std::bad_alloc&) {  // within the estimate, but more than the machine has free
+        RepetitionResult& r = result.repetitions[static_cast<std::size_t>(i)];
+        r.index = i;
+        r.seed = seed + static_cast<std::uint64_t>(i);
+        r.failed = true;
+        double bytes = 0.0;
+        for (const MemoryPart& p : repetition_memory(x)) bytes += p.bytes;
+        r.message = fmt::format("out of memory while running repetition {} (estimated {:.3g} GB; fewer jobs need less)",
+                                i, bytes / 1e9);
       } catch (const std::exception& e) {  // e.g. a checkpoint that cannot be read: this repetition fails
         RepetitionResult& r = result.repetitions[static_cast<std::size_t>(i)];
         r.index = i;
@@ -444,6 +458,14 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   }
   result.realtime_factor = result.wall_s > 0.0 ? simulated / (result.wall_s * jobs) : 0.0;
   io::write_file_atomically(out_dir + "/summary.json", summary_json(x, result));
+  std::vector<std::string> written{"summary.json"};
+  for (const std::string& name : {std::string("columns.json")})
+    if (std::filesystem::exists(std::filesystem::path(out_dir) / name)) written.push_back(name);
+  for (const auto& r : result.repetitions) {
+    const std::string name = fmt::format("run_{}.csv", r.index);
+    if (std::filesystem::exists(std::filesystem::path(out_dir) / name)) written.push_back(name);
+  }
+  write_output_manifest(out_dir, written);
   return result;
 }
 

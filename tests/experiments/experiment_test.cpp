@@ -1,9 +1,12 @@
 // Experiment files and the runner: errors that name the key, determinism, divergence, interruption.
 #include "mcnn/experiments/experiment_config.hpp"
+#include "mcnn/experiments/memory_estimate.hpp"
+#include "mcnn/experiments/output_manifest.hpp"
 #include "mcnn/experiments/runner.hpp"
 #include "mcnn/experiments/statistics.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/io/csv_table.hpp"
+#include "mcnn/learning/lwpr.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -228,6 +231,67 @@ TEST(ExperimentConfig, SizesOutOfRangeAreRefusedAtTheirKey) {
   experiments::RunOptions o;
   o.repetitions = 200000;  // --reps beyond the limit
   EXPECT_THROW((void)experiments::run_experiment(x, temp("s7_out"), o), std::invalid_argument);
+}
+
+/// A joint chain of `joints` joints, one value for every joint, with `extra` appended.
+std::string chain(const std::string& name, int joints, const std::string& architecture, const std::string& extra) {
+  const std::string path = temp(name);
+  io::write_file_atomically(
+      path, fmt::format("duration: 1\ndt: 0.02\nplant: {{type: joint_chain, joints: {}, inertia: 0.1, load: 0.5}}\n"
+                        "reference: {{type: sinusoid, amplitude: 0.3, frequency: 0.25}}\n"
+                        "controller:\n  architecture: {}\n  pid: {{kp: 2, ki: 1, kd: 0.01}}\n{}",
+                        joints, architecture, extra));
+  return path;
+}
+
+TEST(ExperimentConfig, MemoryIsEstimatedBeforeAllocatingAndRefusedAtTheKeyToBlame) {
+  const auto has = [](const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; };
+  // Small ones load; their estimate is the sum of the parts (memory_estimate.hpp).
+  const ExperimentConfig small = load_experiment(chain("m0.yaml", 3, "IV", ""));
+  double total = 0.0;
+  for (const MemoryPart& p : repetition_memory(small)) total += p.bytes;
+  EXPECT_GT(total, learning::Lwpr::preallocated_bytes(small.controller.inverse_circuit.lwpr));
+  EXPECT_LT(total, 1e8);
+  // 300 joints: each circuit's LWPR sees 600 inputs; 64 fields × 300 outputs × (4 · 600²) doubles.
+  std::string e = error_of(chain("m1.yaml", 300, "IV", ""));
+  EXPECT_TRUE(has(e, "m1.yaml:6: key 'controller.inverse': the experiment would need ")) << e;
+  EXPECT_TRUE(has(e, "GB per repetition (an LWPR granular layer of 600 inputs × 300 outputs × 64 receptive fields"))
+      << e;
+  EXPECT_FALSE(has(e, "(got")) << "a whole section is not repeated: " << e;
+  // Without circuits, a long delay line of many joints is what is too large.
+  e = error_of(chain("m2.yaml", 300, "I", "sensors: {delay: 1000000}\n"));
+  EXPECT_TRUE(has(e,
+                  "m2.yaml:8: key 'sensors.delay': the experiment would need 4.81 GB per repetition (a delay line "
+                  "of 1000001 ticks × 600 signals: 4.8 GB); at most 4 GB"))
+      << e;
+  // Results: repetitions × joints × periods.
+  e = error_of(chain("m3.yaml", 3, "I", "repetitions: 100000\nperiod: 0.0001\n"));
+  EXPECT_TRUE(has(e,
+                  "m3.yaml:8: key 'repetitions': 100000 repetitions of 3 joints × 10000 MAE periods would keep "
+                  "48 GB of results; at most 2 GB"))
+      << e;
+}
+
+TEST(OutputManifest, OnlyPlainListedFilesAreRemovedAndABadManifestStopsEverything) {
+  const std::string dir = temp("manifest");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/sub");
+  for (const char* f : {"a.csv", "b.csv", "mine.txt"}) io::write_file_atomically(dir + "/" + f, "x");
+  write_output_manifest(dir, {"a.csv", "b.csv", "gone.csv"});
+  EXPECT_EQ(read_output_manifest(dir), (std::vector<std::string>{"a.csv", "b.csv", "gone.csv"}));
+  remove_listed_outputs(dir);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/b.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/mine.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/manifest.json"));
+  EXPECT_THROW(write_output_manifest(dir, {"../x"}), std::invalid_argument);
+  // A listed directory is not removed, and says so.
+  write_output_manifest(dir, {"sub"});
+  EXPECT_THROW(remove_listed_outputs(dir), std::runtime_error);
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/sub"));
+  io::write_file_atomically(dir + "/manifest.json", R"({"written_by": "someone", "files": ["mine.txt"]})");
+  EXPECT_THROW(remove_listed_outputs(dir), std::runtime_error);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/mine.txt"));
 }
 
 TEST(ExperimentConfig, DuplicateKeysSecondDocumentsAndNonTextAreErrors) {

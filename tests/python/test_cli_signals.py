@@ -17,7 +17,9 @@ def test_a_stop_signal_leaves_a_complete_summary_and_no_temporaries(tmp_path, so
     if not cli:
         pytest.skip("MCNN_CLI not set (run through ctest)")
     experiment = tmp_path / "long.json"
-    experiment.write_text(json.dumps(arm2_short(source_dir, duration=50000.0, repetitions=100000)))
+    long = arm2_short(source_dir, duration=50000.0, repetitions=100000)
+    long["period"] = 500.0  # 100 periods: the results of 10^5 repetitions stay within the 2 GB limit
+    experiment.write_text(json.dumps(long))
     out = tmp_path / "out"
     p = subprocess.Popen([cli, "run", str(experiment), "--out", str(out), "--jobs", "2", "--no-report"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

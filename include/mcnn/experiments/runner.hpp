@@ -78,7 +78,9 @@ struct ExperimentResult {
   bool interrupted = false;
 };
 
-/// Runs `config` and writes into `out_dir` (created if needed). Files are written atomically.
+/// Runs `config` and writes into `out_dir` (created if needed). Files are written atomically. The
+/// files an earlier run listed in out_dir/manifest.json are removed first, and the new manifest lists
+/// summary.json, columns.json and the run_<i>.csv written (experiments/output_manifest.hpp).
 ExperimentResult run_experiment(const ExperimentConfig& config, const std::string& out_dir,
                                 const RunOptions& options = {});
 
