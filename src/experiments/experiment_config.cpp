@@ -2,6 +2,8 @@
 
 #include "experiments/experiment_document.hpp"
 
+#include "mcnn/experiments/memory_estimate.hpp"
+
 #include "mcnn/io/seed.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/control/controller_config_yaml.hpp"
@@ -22,7 +24,10 @@ ExperimentConfig load_experiment(const std::string& path) {
   const ExperimentDocument doc = read_experiment_document(path);
   ExperimentConfig x = experiment_from_yaml(doc.root, doc.where, std::filesystem::path(path).parent_path().string());
   x.source = path;
-  x.resolved_yaml = doc.text;
+  // What summary.json records: the document as read (extends merged), re-emitted without comments.
+  YAML::Emitter emitter;
+  emitter << doc.root;
+  x.resolved_yaml = (doc.where == path ? "" : "# " + doc.where + " resolved\n") + std::string(emitter.c_str()) + "\n";
   return x;
 }
 
@@ -89,6 +94,22 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
       root["disturbance"] ? plants::TorqueDisturbance::from_yaml(rd, root["disturbance"], x.joints)
                           : plants::TorqueDisturbance(x.joints);
   x.make_disturbance = [disturbance] { return disturbance; };
+  // Memory: estimated before anything is allocated (memory_estimate.hpp), reported at the key to blame.
+  std::string key;
+  const std::string problem = memory_problem(x, x.repetitions, key);
+  if (!problem.empty()) {
+    YAML::Node node = root;
+    std::string prefix;
+    for (std::size_t start = 0; start <= key.size();) {  // the deepest node of the dotted key that is in the file
+      const std::size_t dot = std::min(key.find('.', start), key.size());
+      const YAML::Node next =
+          node.IsMap() ? static_cast<const YAML::Node&>(node)[key.substr(start, dot - start)] : YAML::Node();
+      if (!next) break;
+      node = next;
+      start = dot + 1;
+    }
+    rd.fail(node, key, problem);
+  }
   return x;
 }
 

@@ -52,7 +52,7 @@ inline constexpr int kMaxRepetitions = 100000;  ///< repetitions (each writes it
 struct ExperimentConfig {
   std::string name = "experiment";
   std::string source;         ///< the file it was read from
-  std::string resolved_yaml;  ///< the file's content (recorded in summary.json)
+  std::string resolved_yaml;  ///< the document as read, `extends` merged, emitted without comments (summary.json)
   double duration = 100.0;    ///< [s]
   double dt = 0.02;           ///< control period [s]
   double period = 4.0;        ///< MAE period [s]
