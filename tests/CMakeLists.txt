@@ -13,6 +13,7 @@ add_executable(mcnn_unit_tests
   io/column_selection_test.cpp
   io/atomic_file_test.cpp
   io/field_table_test.cpp
+  io/yaml_reader_test.cpp
   cerebellum/plasticity_rules_test.cpp
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp

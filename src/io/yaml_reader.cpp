@@ -4,9 +4,11 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -59,22 +61,58 @@ void check_unique_keys(const YAML::Node& node, const std::string& where, const s
 }
 }  // namespace
 
+namespace {
+/// Counts the documents of a YAML stream and notes where each of the first two starts.
+struct DocumentStarts : YAML::EventHandler {
+  int documents = 0;
+  YAML::Mark first, second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 1) first = mark;
+    if (documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+}  // namespace
+
 YAML::Node parse_config(const std::string& text, const std::string& where) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    // yaml-cpp 0.7's LoadAll never ends on a ',' outside a [...] or {...} list: its parser yields
+    // empty documents that all start at the same place, for ever (found by fuzzing). So the documents
+    // are counted first, with at most two parser steps, and that case is a syntax error.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    for (int step = 0; step < 2 && parser.HandleNextDocument(starts); ++step) {
+    }
+    if (starts.documents >= 2) {
+      const int line = starts.second.line + 1;
+      // A real second document starts with "---"; anything else is text the parser could not place.
+      const auto pos = static_cast<std::size_t>(std::max(0, starts.second.pos));
+      if (text.compare(pos, 3, "---") != 0) {
+        const std::string token = pos < text.size() ? printable(text.substr(pos, 1)) : "end of text";
+        const std::string problem = fmt::format("YAML syntax error: unexpected '{}' (outside a [...] or {{...}} list)",
+                                                token);
+        throw ConfigError(where, line, "", problem, fmt::format("{}:{}: {}", where, line, problem));
+      }
+      throw ConfigError(where, line, "", "a second YAML document",
+                        fmt::format("{}:{}: a second YAML document: a configuration file holds one", where, line));
+    }
+    if (starts.documents == 0) return YAML::Node(YAML::NodeType::Null);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(where, e.mark.line + 1, "", "YAML syntax error: " + e.msg,
                       fmt::format("{}:{}: YAML syntax error: {}", where, e.mark.line + 1, e.msg));
   }
-  if (docs.size() > 1) {
-    const int line = docs[1].Mark().line + 1;
-    throw ConfigError(where, line, "", "a second YAML document",
-                      fmt::format("{}:{}: a second YAML document: a configuration file holds one", where, line));
-  }
-  if (docs.empty()) return YAML::Node(YAML::NodeType::Null);
-  check_unique_keys(docs[0], where, "");
-  return docs[0];
+  check_unique_keys(root, where, "");
+  return root;
 }
 
 YAML::Node load_config_file(const std::string& path) { return parse_config(read_config_text(path), path); }
