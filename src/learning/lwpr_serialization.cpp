@@ -3,6 +3,7 @@
 // the two formats cannot drift apart.
 
 #include "io/binary_archive.hpp"
+#include "lwpr_geometry.hpp"
 #include "lwpr_state.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/io/field_archive.hpp"
@@ -249,7 +250,61 @@ class JsonReader {
   std::vector<std::pair<const nlohmann::json*, std::string>> stack_;
 };
 
+/// The JSON format's checksum: FNV-1a of the document's compact text (keys sorted, numbers printed
+/// round-trip exact, so the text of a parsed document is the text that was written) as 16 hex digits.
+std::string json_checksum(const nlohmann::json& content) {
+  const std::string text = content.dump();
+  return fmt::format("{:016x}", fnv1a(text.data(), text.size()));
+}
+
 // ---- loading -----------------------------------------------------------------------------------
+
+/// What the model's own updates keep true, checked on every loaded state (a damaged or hand-edited
+/// file is refused, never used): every stored number finite; counters ≥ 0; per projection r < n_reg
+/// forgetting λ_r in (0, 1], weights Σw_r > 0, data counts n_r ≥ 0 and the sums of squares Σs², Σe_cv² ≥ 0; input
+/// variances ≥ 0; the metric factor M with no zero on its diagonal (docs/model.md §1).
+void check_state(const LwprState& st) {
+  const int n = st.params.n_in, nm = st.n_metric;
+  if (st.n_data < 0 || st.capacity_growths < 0 || st.field_resets < 0)
+    throw FormatError(fmt::format("state: negative counter (n_data {}, capacity_growths {}, field_resets {})",
+                                  st.n_data, st.capacity_growths, st.field_resets));
+  for (std::size_t i = 0; i < st.outputs.size(); ++i) {
+    const OutputFields& of = st.outputs[i];
+    if (of.n_pruned < 0) throw FormatError(fmt::format("output {}: n_pruned {} < 0", i, of.n_pruned));
+    for (int k = 0; k < of.count; ++k) {
+      const ConstField f = st.field(of, k);
+      const auto fail = [&](const std::string& what) {
+        throw FormatError(fmt::format("output {}, receptive field {}: {}", i, k, what));
+      };
+      for (int o = 0; o < st.layout.stride; ++o) {
+        if (!std::isfinite(f.base[o])) fail(fmt::format("a stored value is not finite ({})", f.base[o]));
+      }
+      for (int j = 0; j < n; ++j) {
+        if (!std::isfinite(of.center_at(k, j))) fail("its centre is not finite");
+        if (!(f.var_x()[j] >= 0.0)) fail(fmt::format("var_x[{}] = {} < 0", j, f.var_x()[j]));
+      }
+      const int R = f.n_reg();
+      for (int r = 0; r < R; ++r) {
+        const double lambda = f.lambda()[r], sum_w = f.sum_w()[r], n_data = f.n_data()[r];
+        if (!(lambda > 0.0 && lambda <= 1.0)) fail(fmt::format("lambda[{}] = {} not in (0, 1]", r, lambda));
+        if (!(sum_w > 0.0)) fail(fmt::format("sum_w[{}] = {} not > 0", r, sum_w));
+        if (!(n_data >= 0.0)) fail(fmt::format("n_data[{}] = {} < 0", r, n_data));
+        for (const auto& [name, v] : {std::pair{"SSs2", f.SSs2()[r]}, std::pair{"sum_e_cv2", f.sum_e_cv2()[r]}}) {
+          if (!(v >= 0.0)) fail(fmt::format("{}[{}] = {} < 0", name, r, v));
+        }
+      }
+      const double* M = of.metric.data() + static_cast<std::size_t>(k) * nm;
+      for (int m = 0; m < nm; ++m) {
+        if (!std::isfinite(M[m])) fail("its metric is not finite");
+      }
+      for (int j = 0; j < n; ++j) {
+        // diagonal metric: M_jj; full: row j of the packed upper triangle starts with M_jj
+        const double Mjj = st.params.diag_only ? M[j] : M[detail::packed_row(j, n)];
+        if (Mjj == 0.0) fail(fmt::format("metric M[{}][{}] = 0: a degenerate receptive field", j, j));
+      }
+    }
+  }
+}
 
 template <class Reader>
 std::unique_ptr<LwprState> read_state(Reader& reader) {
@@ -262,6 +317,7 @@ std::unique_ptr<LwprState> read_state(Reader& reader) {
     throw FormatError(e.what());
   }
   describe_state(reader, *st);
+  check_state(*st);
   // Derived data.
   for (auto& of : st->outputs) {
     if (p.diag_only) {
@@ -320,6 +376,15 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
       throw FormatError(fmt::format("JSON format version {} is not supported (this build reads version {})",
                                     root.contains("version") ? root["version"].dump() : "missing", kJsonVersion));
     }
+    if (root.contains("checksum")) {  // written by save_json; a hand-edited model drops it
+      const nlohmann::json& sum = root["checksum"];
+      nlohmann::json content = root;
+      content.erase("checksum");
+      if (!sum.is_string() || sum.get<std::string>() != json_checksum(content))
+        throw FormatError(
+            "checksum mismatch: the file changed since mcnn wrote it (to load a model edited on purpose, remove "
+            "its 'checksum' key; the state is then checked value by value)");
+    }
     JsonReader reader(root);
     return read_state(reader);
   } catch (const FormatError& e) {
@@ -357,6 +422,7 @@ void Lwpr::save_json(const std::string& path) const {
   w.root["version"] = kJsonVersion;
   describe_parameters(w, state_->params);
   describe_state(w, *state_);
+  w.root["checksum"] = json_checksum(w.root);
   io::write_file_atomically(path, w.root.dump(1) + "\n");
 }
 

@@ -4,6 +4,8 @@
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -117,7 +119,9 @@ TEST(LwprSerialization, DamagedFilesGiveClearErrorsAndLeaveTheModelUntouched) {
 
   const std::string json_path = temp_path("good.json");
   source.save(json_path);
-  std::string json = io::read_file(json_path);
+  nlohmann::json unsealed = nlohmann::json::parse(io::read_file(json_path));
+  unsealed.erase("checksum");  // edited on purpose: the state is checked value by value
+  std::string json = unsealed.dump(1);
   const auto pos = json.find("\"beta0\"");
   ASSERT_NE(pos, std::string::npos);
   std::string renamed = json;
@@ -130,6 +134,50 @@ TEST(LwprSerialization, DamagedFilesGiveClearErrorsAndLeaveTheModelUntouched) {
   io::write_file_atomically(temp_path("wrong_type.json"), wrong_type);
   expect_rejected(target, temp_path("wrong_type.json"),
                   "'state.outputs[0].receptive_fields[0].n_reg' must be an integer");
+}
+
+TEST(LwprSerialization, AJsonStateNoUpdateCouldProduceIsRefused) {
+  // The JSON format carries a checksum, which a user editing a model on purpose removes; a loaded
+  // state is also checked value by value. These values were once accepted (issue: reliability).
+  Lwpr source = trained(cross_benchmark_parameters(), 500, 1);
+  Lwpr target = trained(cross_benchmark_parameters(), 300, 2);
+  const std::string path = temp_path("state.json");
+  source.save(path);
+  nlohmann::json good = nlohmann::json::parse(io::read_file(path));
+  // A changed value under the checksum is refused as such.
+  nlohmann::json changed = good;
+  changed["state"]["outputs"][0]["receptive_fields"][3]["beta0"] = 0.125;
+  io::write_file_atomically(temp_path("changed.json"), changed.dump(1));
+  expect_rejected(target, temp_path("changed.json"), "checksum mismatch: the file changed since mcnn wrote it");
+  good.erase("checksum");  // edited on purpose from here on
+  const auto edited = [&](const char* key, double value) {
+    nlohmann::json j = good;
+    j["state"]["outputs"][0]["receptive_fields"][3][key][0] = value;
+    const std::string file = temp_path(std::string("edited_") + key + ".json");
+    io::write_file_atomically(file, j.dump());
+    return file;
+  };
+  expect_rejected(target, edited("lambda", 5.0), "output 0, receptive field 3: lambda[0] = 5 not in (0, 1]");
+  expect_rejected(target, edited("sum_w", -1.0), "output 0, receptive field 3: sum_w[0] = -1 not > 0");
+  expect_rejected(target, edited("n_data", -5.0), "output 0, receptive field 3: n_data[0] = -5 < 0");
+  expect_rejected(target, edited("SSs2", -1e-3), "SSs2[0] = -0.001 < 0");
+  expect_rejected(target, edited("var_x", -2.0), "var_x[0] = -2 < 0");
+  expect_rejected(target, edited("metric", 0.0), "metric M[0][0] = 0");
+  nlohmann::json counters = good;
+  counters["state"]["n_data"] = -3;
+  io::write_file_atomically(temp_path("counters.json"), counters.dump());
+  expect_rejected(target, temp_path("counters.json"), "state: negative counter (n_data -3");
+  nlohmann::json params = good;
+  params["parameters"]["w_gen"] = 1.5;
+  io::write_file_atomically(temp_path("params.json"), params.dump());
+  expect_rejected(target, temp_path("params.json"), "w_gen");
+  // The file as written, and without its checksum, load to the same model.
+  Lwpr again = Lwpr::load(path);
+  expect_identical_futures(source, again);
+  io::write_file_atomically(temp_path("unsealed.json"), good.dump(1));
+  Lwpr unsealed = Lwpr::load(temp_path("unsealed.json"));
+  Lwpr source_again = Lwpr::load(path);
+  expect_identical_futures(source_again, unsealed);
 }
 
 TEST(LwprSerialization, SavingIsAtomic) {
