@@ -96,6 +96,14 @@ if(TARGET mcnn_cli)
     PASS_REGULAR_EXPRESSION "archIV_caseB: 1 repetitions.*8 experiments in .*report: .*reproduce_out/report/report.md")
   add_test(NAME cli.reproduce_rejects_unknown_appendix COMMAND mcnn_cli reproduce appendix-d --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.reproduce_rejects_unknown_appendix PROPERTIES PASS_REGULAR_EXPRESSION "expected appendix-b or appendix-c \\(got 'appendix-d'\\)")
+  # Messages (issue: reliability): an unknown command is named; a range is not 309 digits long.
+  add_test(NAME cli.unknown_command_is_named COMMAND mcnn_cli bogus)
+  set_tests_properties(cli.unknown_command_is_named PROPERTIES
+    PASS_REGULAR_EXPRESSION "mcnn: unknown command 'bogus' \\(known: learn, demo-cross, replay, run, compare, reproduce")
+  add_test(NAME cli.bad_count_says_what_is_expected COMMAND mcnn_cli run ${PROJECT_SOURCE_DIR}/examples/arm2_IV.yaml
+                                                    --out ${CMAKE_CURRENT_BINARY_DIR}/x --reps 0)
+  set_tests_properties(cli.bad_count_says_what_is_expected PROPERTIES
+    PASS_REGULAR_EXPRESSION "^--reps: must be a number >= 1 \\(got 0\\)\nRun with --help for more information.\n$")
   add_test(NAME cli.reproduce_rejects_unknown_preset COMMAND mcnn_cli reproduce appendix-b --preset narrow --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.reproduce_rejects_unknown_preset PROPERTIES PASS_REGULAR_EXPRESSION "no preset 'narrow'")
   # Headless rendering, frames at 5, 5.25, 5.5, 5.75 and 6 s. Not in the sanitizer build (Mesa's software renderer is third-party code whose

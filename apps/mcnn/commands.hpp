@@ -4,9 +4,27 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <functional>
+#include <string>
 
 namespace mcnn::apps {
+
+/// A check for a number option: at least `min` ("must be >= 1 (got 0)"; CLI11's own range check
+/// prints the whole range of a double).
+inline CLI::Validator at_least(double min) {
+  return CLI::Validator(
+      [min](const std::string& text) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && v >= min) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a number >= " + CLI::detail::to_string(min) + " (got " + text + ")";
+      },
+      ">=" + CLI::detail::to_string(min));
+}
 
 /// `mcnn learn`: stream a numeric text file through an LWPR model (predict, then update) and report.
 std::function<int()> add_learn_command(CLI::App& app);

@@ -164,8 +164,7 @@ std::function<int()> add_learn_command(CLI::App& app) {
   cmd->add_option("--inputs", o->inputs, "Input columns, 1-based: '1-12' or '1,3,5-7'")->required();
   cmd->add_option("--outputs", o->outputs, "Output columns, 1-based")->required();
   cmd->add_option("--config", o->config, "YAML file of LWPR parameters (reference-library names) and 'epochs'");
-  cmd->add_option("--epochs", o->epochs, "Passes over the training file (overrides the config)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--epochs", o->epochs, "Passes over the training file (overrides the config)")->check(at_least(1));
   cmd->add_option("--save", o->save, "Save the trained model (JSON if the name ends in .json, else binary)");
   cmd->add_flag("--json", o->json, "Print the results as one JSON object");
   return [o] { return run_learn(*o); };

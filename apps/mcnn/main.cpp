@@ -1,13 +1,18 @@
 // The `mcnn` command-line program: one sub-command per task (learn, demo-cross, ...).
 #include "commands.hpp"
 
+#include "mcnn/io/printable.hpp"
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <new>
 #include <string>
 
+#include <algorithm>
 #include <exception>
 #include <functional>
+#include <vector>
 
 int main(int argc, char** argv) {
   CLI::App app{"mcnn — Modular Cerebellar-like Neural Networks for adaptive robot control"};
@@ -22,6 +27,17 @@ int main(int argc, char** argv) {
 #ifdef MCNN_HAS_RENDER
   const auto render = mcnn::apps::add_render_command(app);
 #endif
+  // A first word that is no option and no command: say so (CLI11 would say "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> known;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      known.push_back(sub->get_name());
+    if (std::find(known.begin(), known.end(), argv[1]) == known.end()) {
+      fmt::print(stderr, "mcnn: unknown command '{}' (known: {}; mcnn --help lists them)\n",
+                 mcnn::io::printable(argv[1]), fmt::join(known, ", "));
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

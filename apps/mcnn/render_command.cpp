@@ -94,7 +94,7 @@ std::function<int()> add_render_command(CLI::App& app) {
       "render", "Run one repetition of a MuJoCo experiment and render it headless to frames and a GIF");
   cmd->add_option("experiment", o->experiment, "Experiment file (YAML) with a MuJoCo plant")->required();
   cmd->add_option("--out", o->out, "Output folder (frames/, scene.gif)")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the repetition (default: the file's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the repetition (default: the file's)")->check(at_least(0));
   cmd->add_option("--fps", o->fps, "Frames per simulated second")->capture_default_str();
   cmd->add_option("--from", o->from, "First frame at this time [s]")->capture_default_str();
   cmd->add_option("--until", o->until, "Stop the run at this time [s] (default: the file's duration)");

@@ -137,9 +137,8 @@ std::function<int()> add_reproduce_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out, "Output folder: one result folder per experiment, and report/")
       ->capture_default_str();
-  cmd->add_option("--reps", o->reps, "Repetitions per experiment (default: as in the files, 20)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--reps", o->reps, "Repetitions per experiment (default: as in the files, 20)")->check(at_least(1));
+  cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(at_least(1));
   cmd->add_option("--preset", o->preset, "Circuit setting: quarter_ranges (headline) or thesis_ranges")
       ->capture_default_str();
   cmd->add_option("--csv", o->csv, "Per-tick CSV of none, the first N or all repetitions of each experiment")

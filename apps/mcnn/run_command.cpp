@@ -92,7 +92,7 @@ std::function<int()> add_run_command(CLI::App& app) {
       "run", "Run an experiment file: repetitions in parallel, per-run CSV, summary.json, report.html");
   cmd->add_option("experiment", o->experiment, "Experiment file (YAML)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->add_option("--reps", o->reps, "Repetitions (default: as in the file)")->check(CLI::PositiveNumber);
+  cmd->add_option("--reps", o->reps, "Repetitions (default: as in the file)")->check(at_least(1));
   cmd->add_option("--seed", o->seed, "Base seed, 0 ... 2^64-1 (default: as in the file)")
       ->check(CLI::Validator(
           [](const std::string& s) {
@@ -100,13 +100,13 @@ std::function<int()> add_run_command(CLI::App& app) {
                                      : fmt::format("expected a seed: an integer in [0, {}] (got {})", io::kMaxSeed, s);
           },
           "SEED"));
-  cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->jobs, "Threads (default: all cores)")->check(at_least(1));
   cmd->add_flag("--no-report", o->no_report, "Do not write report.html");
   cmd->add_option("--csv", o->csv, "Per-tick CSV of none, the first N or all repetitions")
       ->capture_default_str()
       ->check(CLI::Validator(check_csv_count, "none|N|all"));
   cmd->add_option("--until", o->until, "Stop every repetition at this time [s] (with --save-state: a checkpoint)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(at_least(0));
   cmd->add_option("--save-state", o->save_state,
                   "With --until: write repetition i's complete state to FILE with .<i> before its extension");
   cmd->add_option("--resume", o->resume,
