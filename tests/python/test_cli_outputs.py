@@ -90,3 +90,24 @@ def test_the_report_files_are_in_the_manifest_and_go_with_the_next_run(cli, expe
     assert "report.html" in files and "mae.svg" in files
     assert run(cli, experiment, out, "--no-report").returncode == 0
     assert not (out / "report.html").exists()  # a stale report of other numbers does not stay
+
+
+def test_a_full_disk_is_an_error_naming_the_file(cli, experiment, tmp_path):
+    # A real full file system: a 256 KiB tmpfs (needs the right to mount; skipped without it).
+    mnt = tmp_path / "small"
+    mnt.mkdir()
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", str(mnt)], capture_output=True).returncode:
+        pytest.skip("cannot mount a tmpfs here")
+    try:
+        long = json.loads(experiment.read_text())
+        long["duration"] = 200.0  # a 2 MB CSV
+        experiment.write_text(json.dumps(long))
+        out = mnt / "out"
+        p = run(cli, experiment, out, "--reps", "1", "--no-report")
+        assert p.returncode == 1
+        assert f"cannot write '{out}/run_0.csv'" in p.stderr and "No space left on device" in p.stderr
+        assert not [f for f in os.listdir(out) if ".tmp." in f]  # the partial CSV is gone
+        summary = json.loads((out / "summary.json").read_text())
+        assert summary["repetitions"][0]["completed"] is False
+    finally:
+        subprocess.run(["umount", str(mnt)], capture_output=True)
