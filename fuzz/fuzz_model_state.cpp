@@ -22,6 +22,19 @@ const mcnn::experiments::ExperimentConfig& arm2() {
 
 }  // namespace
 
+/// Loads `bytes` into `object` with `load`; a refused state must leave it as `save` saw it before.
+template <class Object, class Save, class Load>
+int refused_leaves_unchanged(Object& object, Save save, Load load, const std::string& bytes) {
+  const std::string before = save(object);
+  try {
+    load(object, bytes);
+  } catch (const std::exception&) {
+    if (save(object) != before) std::abort();  // a refused state changed the object
+  }
+  object.reset();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string bytes = mcnn::fuzz::text_of(data + 1, size - 1);
@@ -30,25 +43,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       return mcnn::fuzz::refusing([&] { (void)mcnn::learning::Lwpr::from_binary(bytes, "<fuzz>"); });
     case 1: {
       static mcnn::cerebellum::Circuit circuit(arm2().controller.inverse_circuit);
-      const std::string before = circuit.state_bytes();
-      try {
-        circuit.load_state_bytes(bytes, "<fuzz>");
-      } catch (const std::exception&) {
-        if (circuit.state_bytes() != before) std::abort();  // a refused state changed the circuit
-      }
-      circuit.reset();
-      return 0;
+      return refused_leaves_unchanged(
+          circuit, [](const auto& c) { return c.state_bytes(); },
+          [](auto& c, const std::string& b) { c.load_state_bytes(b, "<fuzz>"); }, bytes);
     }
     default: {
       static mcnn::control::CerebellarController controller(arm2().controller, arm2().reference);
-      const std::string before = controller.save_state();
-      try {
-        controller.restore_state(bytes, "<fuzz>");
-      } catch (const std::exception&) {
-        if (controller.save_state() != before) std::abort();  // a refused state changed the controller
-      }
-      controller.reset();
-      return 0;
+      return refused_leaves_unchanged(
+          controller, [](const auto& c) { return c.save_state(); },
+          [](auto& c, const std::string& b) { c.restore_state(b, "<fuzz>"); }, bytes);
     }
   }
 }
