@@ -97,6 +97,11 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.reproduce_rejects_unknown_appendix COMMAND mcnn_cli reproduce appendix-d --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.reproduce_rejects_unknown_appendix PROPERTIES PASS_REGULAR_EXPRESSION "expected appendix-b or appendix-c \\(got 'appendix-d'\\)")
   # Messages (issue: reliability): an unknown command is named; a range is not 309 digits long.
+  add_test(NAME cli.learn_refuses_outputs_among_the_inputs COMMAND mcnn_cli learn
+           --train ${PROJECT_SOURCE_DIR}/data/icubdyn/icubdyn_test.dat --test ${PROJECT_SOURCE_DIR}/data/icubdyn/icubdyn_test.dat
+           --inputs 1-12 --outputs 12-14)
+  set_tests_properties(cli.learn_refuses_outputs_among_the_inputs PROPERTIES
+    PASS_REGULAR_EXPRESSION "--outputs '12-14': column 12 is also an input \\(--inputs '1-12'\\)")
   add_test(NAME cli.unknown_command_is_named COMMAND mcnn_cli bogus)
   set_tests_properties(cli.unknown_command_is_named PROPERTIES
     PASS_REGULAR_EXPRESSION "mcnn: unknown command 'bogus' \\(known: learn, demo-cross, replay, run, compare, reproduce")

@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -55,6 +56,11 @@ int run_learn(const LearnOptions& o) {
   const io::NumericTable train = io::read_numeric_table(o.train);
   const auto in_cols = io::parse_column_selection(o.inputs, static_cast<int>(train.data.cols()));
   const auto out_cols = io::parse_column_selection(o.outputs, static_cast<int>(train.data.cols()));
+  for (const int c : out_cols) {  // a column the model is given cannot also be what it predicts
+    if (std::find(in_cols.begin(), in_cols.end(), c) != in_cols.end())
+      throw std::invalid_argument(
+          fmt::format("--outputs '{}': column {} is also an input (--inputs '{}')", o.outputs, c + 1, o.inputs));
+  }
   const Eigen::MatrixXd X = select(train, in_cols);
   const Eigen::MatrixXd Y = select(train, out_cols);
   const int n_in = static_cast<int>(X.rows()), n_out = static_cast<int>(Y.rows());
