@@ -228,7 +228,11 @@ def open_study(t, storage):
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     for attempt in range(5):
         try:
-            return optuna.create_study(study_name=t.name, storage=storage, load_if_exists=True,
+            # SQLite: wait up to 60 s for a lock another process (a second tuner, a reader) holds,
+            # instead of failing at once with "database is locked".
+            store = (optuna.storages.RDBStorage(storage, engine_kwargs={"connect_args": {"timeout": 60}})
+                     if storage.startswith("sqlite:") else storage)
+            return optuna.create_study(study_name=t.name, storage=store, load_if_exists=True,
                                        directions=["minimize"] * len(t.objectives), sampler=_sampler(t),
                                        pruner=_pruner(t))
         except Exception as e:  # SQLAlchemy's OperationalError, ArgumentError, ImportError of a driver, …
@@ -311,7 +315,10 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=sa
         bar.close()
     except KeyboardInterrupt:
         for number in list(slots):
-            _close(study, slots.pop(number), TrialState.FAIL, active)
+            try:
+                _close(study, slots.pop(number), TrialState.FAIL, active)
+            except Exception as e:  # the storage is unreachable: the trial stays RUNNING in it
+                log(f"mcnn.tune: could not mark trial {number} failed: {type(e).__name__}: {e}")
         log("mcnn.tune: interrupted; the running trials are marked failed, a re-run continues the study")
         raise
     finally:

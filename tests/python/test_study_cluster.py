@@ -200,7 +200,7 @@ def test_an_interrupted_sqlite_tuner_continues_its_trial_count(tmp_path):
                  120, "the tuner's start")
         assert tuner.poll() is None, (tmp_path / "first.log").read_text()
         wait_for(lambda: len(finished(study_trials(storage))) >= 3, 300, "three trials", tuner, tmp_path / "first.log")
-        os.killpg(tuner.pid, signal.SIGINT)
+        os.kill(tuner.pid, signal.SIGINT)  # the tuner alone: it closes its own Dask cluster
         assert tuner.wait(120) == 130, (tmp_path / "first.log").read_text()
     finally:
         stop(tuner)
