@@ -224,8 +224,7 @@ def _resolved_circuit_value(control, doc, circuit, keys):
         if not hasattr(value, k):
             raise ValueError(f"controller.{circuit} has no setting {'.'.join(keys)!r}")
         value = getattr(value, k)
-    value = value.tolist() if hasattr(value, "tolist") else value
-    return copy.deepcopy(value)
+    return value.tolist() if hasattr(value, "tolist") else value  # _circuit_value hands out copies
 
 
 _JOINTS = {}  # the plant section -> its joint count (reading a MuJoCo model costs milliseconds)

@@ -459,8 +459,7 @@ ExperimentResult run_experiment(const ExperimentConfig& x, const std::string& ou
   result.realtime_factor = result.wall_s > 0.0 ? simulated / (result.wall_s * jobs) : 0.0;
   io::write_file_atomically(out_dir + "/summary.json", summary_json(x, result));
   std::vector<std::string> written{"summary.json"};
-  for (const std::string& name : {std::string("columns.json")})
-    if (std::filesystem::exists(std::filesystem::path(out_dir) / name)) written.push_back(name);
+  if (std::filesystem::exists(std::filesystem::path(out_dir) / "columns.json")) written.push_back("columns.json");
   for (const auto& r : result.repetitions) {
     const std::string name = fmt::format("run_{}.csv", r.index);
     if (std::filesystem::exists(std::filesystem::path(out_dir) / name)) written.push_back(name);
