@@ -62,10 +62,13 @@ add_library(mcnn
   src/io/yaml_reader.cpp
   src/learning/lwpr_config_yaml.cpp
   src/learning/lwpr_benchmarks.cpp
+  src/learning/rff_rls_parameters.cpp
+  src/learning/rff_rls.cpp
   src/cerebellum/circuit_parameters.cpp
   src/cerebellum/circuit.cpp
   src/cerebellum/circuit_state.cpp
   src/cerebellum/lwpr_granular_layer.cpp
+  src/cerebellum/rff_rls_granular_layer.cpp
   src/cerebellum/granular_layer_registry.cpp
   src/cerebellum/circuit_config_yaml.cpp
   src/cerebellum/circuit_serialization.cpp

@@ -1,6 +1,7 @@
 #include "mcnn/cerebellum/granular_layer_registry.hpp"
 
 #include "mcnn/cerebellum/lwpr_granular_layer.hpp"
+#include "mcnn/cerebellum/rff_rls_granular_layer.hpp"
 #include "mcnn/io/named_registry.hpp"
 
 #include <fmt/format.h>
@@ -16,7 +17,9 @@ namespace {
 
 io::NamedRegistry<GranularLayerFactory>& registry() {
   static io::NamedRegistry<GranularLayerFactory> r(
-      {{kLwprGranular, [](const CircuitParameters& p) { return std::make_unique<LwprGranularLayer>(p.lwpr); }}});
+      {{kLwprGranular, [](const CircuitParameters& p) { return std::make_unique<LwprGranularLayer>(p.lwpr); }},
+       {kRffRlsGranular,
+        [](const CircuitParameters& p) { return std::make_unique<RffRlsGranularLayer>(rff_rls_parameters(p)); }}});
   return r;
 }
 

@@ -62,7 +62,7 @@ TEST(UserGranularLayer, BadNamesAndSettingsAreReportedAtTheirKey) {
     return std::string("(no error)");
   };
   EXPECT_EQ(error_of("granular: {type: svm}\n"),
-            "c.yaml:4: key 'granular.type': no granular layer of this name (known: external, lwpr, rls) (got svm)");
+            "c.yaml:4: key 'granular.type': no granular layer of this name (known: external, lwpr, rff_rls, rls) (got svm)");
   EXPECT_EQ(error_of("granular: {type: rls, forgeting: 0.9}\n")
                 .rfind("c.yaml:4: key 'granular': granular layer 'rls': unknown setting 'forgeting' (expected "
                        "forgetting, delta)",

@@ -3,6 +3,7 @@
 #include "cpp/rls_granular_layer.hpp"
 
 #include "mcnn/cerebellum/circuit.hpp"
+#include "mcnn/cerebellum/rff_rls_granular_layer.hpp"
 #include "mcnn/control/presets.hpp"
 #include "mcnn/experiments/experiment_config.hpp"
 #include "mcnn/plants/mujoco_plant.hpp"
@@ -10,6 +11,7 @@
 #include "mcnn/learning/lwpr.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -85,7 +87,8 @@ TEST(LwprMemory, PreallocatedBytesBoundWhatConstructionAllocates) {
       const double allocated = static_cast<double>(g_bytes.load());
       const double estimate = Lwpr::preallocated_bytes(p);
       EXPECT_GE(estimate, allocated) << n_in << " × " << n_out << " × " << capacity << " diag " << diag_only;
-      EXPECT_LE(estimate, 1.3 * allocated + 8192.0) << n_in << " × " << n_out << " × " << capacity << " diag " << diag_only;
+      EXPECT_LE(estimate, 1.3 * allocated + 8192.0)
+          << n_in << " × " << n_out << " × " << capacity << " diag " << diag_only;
     }
   }
 }
@@ -165,6 +168,34 @@ TEST(CircuitRealTime, TickWithARegisteredUserGranularLayerAllocatesNothing) {
   EXPECT_TRUE(all_ok);
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_EQ(circuit.state().units[0], 7);
+}
+
+TEST(CircuitRealTime, TickWithTheRandomFeatureLayerAllocatesNothingThroughCalibrationAndReplay) {
+  // Both solvers, forgetting on; the 5 000 ticks cover the calibration (500 samples), the median
+  // heuristic on its tick, the replay of the stored samples and plain RLS updates.
+  for (const char* solver : {"cholesky", "covariance"}) {
+    cerebellum::CircuitParameters p = cerebellum::CircuitParameters::make(3, 2, 6);
+    p.granular = "rff_rls";
+    p.granular_settings = fmt::format(R"({{"features": 60, "forgetting": 0.999, "solver": "{}"}})", solver);
+    cerebellum::Circuit circuit(p);
+    Eigen::VectorXd mf(6), teach(3), y(3);
+    Eigen::MatrixXd e(3, 2);
+    g_allocations = 0;
+    g_counting = true;
+    bool all_ok = true;
+    for (int t = 0; t < 5000; ++t) {
+      for (int i = 0; i < 6; ++i) mf[i] = std::sin(0.01 * t + i);
+      teach = mf.head(3) - 0.5 * mf.tail(3).cwiseAbs2();
+      e.setConstant(0.1 * std::sin(0.05 * t));
+      all_ok &= circuit.tick(mf, teach, e, y) == cerebellum::CircuitStatus::ok;
+    }
+    g_counting = false;
+    EXPECT_TRUE(all_ok) << solver;
+    EXPECT_EQ(g_allocations.load(), 0) << solver;
+    const auto* layer = dynamic_cast<const cerebellum::RffRlsGranularLayer*>(circuit.granular_layer());
+    ASSERT_NE(layer, nullptr);
+    EXPECT_EQ(layer->model().samples_learned(), 5000) << solver;  // 4 500 new + 500 replayed
+  }
 }
 
 TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {

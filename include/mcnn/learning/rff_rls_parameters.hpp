@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// Settings of the random-feature RLS regressor (rff_rls.hpp, docs/model.md §2.3): D inputs, N outputs,
+/// F random Fourier features of a Gaussian kernel with per-input length scales, ridge and forgetting.
+/// What a user leaves at 0 (length scales) is set by the calibration rule of docs/model.md §2.3 from
+/// the first `calibration` samples.
+
+#include "mcnn/io/field_table.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+
+namespace mcnn::learning {
+
+/// How the regularised least-squares solution is tracked (docs/model.md §2.3).
+enum class RlsSolver : std::uint8_t {
+  cholesky,    ///< square-root information form: A = L Lᵀ, a rank-1 Cholesky update per sample (stable)
+  covariance,  ///< covariance form: P = A⁻¹ updated by the matrix-inversion lemma (cheaper, drifts in long runs)
+};
+
+/// Random-Fourier-feature RLS settings. The feature map, for z = x ⊘ ℓ and Ω ~ N(0, I) (F/2 × D):
+///   φ(x) = √(2/F) [cos(Ω z); sin(Ω z)] ∈ R^F,  so that φ(x)ᵀφ(x') → exp(−½‖(x − x') ⊘ ℓ‖²) as F → ∞.
+/// The weights minimise Σ_t β^(T−t) ‖ỹ_t − Wᵀφ(x_t)‖² + β^T noise² ‖W‖², ỹ the normalised output.
+struct RffRlsParameters {
+  int n_in = 1;
+  int n_out = 1;
+  int features = 500;
+  Eigen::VectorXd length_scale;  ///< ℓ per input; 0 entries come from the calibration rule
+  double noise = 0.2;
+  double forgetting = 1.0;
+  int calibration = 500;
+  double median_factor = 1.0;
+  int seed = 1;
+  RlsSolver solver = RlsSolver::cholesky;
+
+  static int inputs(const RffRlsParameters& p) { return p.n_in; }
+
+  /// The field table; its order is the order of the binary format.
+  static constexpr auto fields() {
+    using P = RffRlsParameters;
+    using io::field;
+    constexpr io::Bounds dims{1.0, 100000.0};
+    constexpr io::Bounds feature_count{2.0, 20000.0};
+    constexpr io::Bounds unit_lo_open{0.0, 1.0, true, false};
+    constexpr io::Bounds seed_range{0.0, 2147483647.0};
+    return std::make_tuple(
+        field("n_in", &P::n_in, "number of inputs D", "", dims),
+        field("n_out", &P::n_out, "number of outputs N; all share the features", "", dims),
+        field("features", &P::features, "number F of random features (even: F/2 frequencies, a cos and a sin each)", "",
+              feature_count),
+        field("noise", &P::noise,
+              "noise standard deviation relative to the output scale (ridge λ = noise²); in output units when "
+              "calibration is 0",
+              "", io::positive),
+        field("forgetting", &P::forgetting, "forgetting factor β of the recursive least squares (1: none)", "",
+              unit_lo_open),
+        field("calibration", &P::calibration,
+              "samples collected before learning starts, to set the input and output scales (0: none; then every "
+              "length scale must be given and outputs are used as they are)",
+              "samples", io::Bounds{0.0, 1000000.0}),
+        field("median_factor", &P::median_factor, "calibrated length scales are this factor times the median heuristic",
+              "", io::positive),
+        field("seed", &P::seed, "seed of the random frequencies", "", seed_range),
+        field("solver", &P::solver, "cholesky (rank-1 Cholesky updates) or covariance (inversion lemma)"),
+        io::sized_field("length_scale", &P::length_scale, &P::inputs,
+                        "Gaussian-kernel length scale per input, in input units (a number: every input; 0: from the "
+                        "calibration rule)",
+                        "", io::non_negative));
+  }
+
+  /// Defaults for D = n_in inputs and N = n_out outputs: F = 500, every length scale calibrated.
+  static RffRlsParameters defaults(int n_in, int n_out);
+
+  /// Throws std::invalid_argument naming the member and the value when a setting is out of range: the
+  /// bounds of the table, F even, length_scale with n_in entries, and calibration ≥ 2 unless every
+  /// length scale is given.
+  void validate() const;
+};
+
+}  // namespace mcnn::learning
+
+template <>
+struct mcnn::io::EnumNames<mcnn::learning::RlsSolver> {
+  static constexpr std::array<std::pair<std::string_view, mcnn::learning::RlsSolver>, 2> values{
+      {{"cholesky", mcnn::learning::RlsSolver::cholesky}, {"covariance", mcnn::learning::RlsSolver::covariance}}};
+};

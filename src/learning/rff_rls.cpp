@@ -1,0 +1,294 @@
+#include "mcnn/learning/rff_rls.hpp"
+
+#include "io/binary_archive.hpp"
+#include "mcnn/io/atomic_file.hpp"
+#include "mcnn/io/field_archive.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace mcnn::learning {
+
+namespace {
+
+constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'F', 'F', '\0'};
+constexpr std::int32_t kBinaryVersion = 1;
+/// Pairs of calibration samples used by the median heuristic at most (a fixed bound on its work).
+constexpr Eigen::Index kMaxPairs = 50000;
+
+/// A standard normal draw from 64-bit words of mt19937_64 (Box–Muller), the same on every platform.
+class NormalSource {
+ public:
+  explicit NormalSource(std::uint64_t seed) : rng_(seed) {}
+  double next() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    constexpr double kTwoPi = 6.283185307179586476925286766559;
+    const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
+    const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;          // [0, 1)
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    spare_ = r * std::sin(kTwoPi * u2);
+    has_spare_ = true;
+    return r * std::cos(kTwoPi * u2);
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+/// Spread of a sample: its standard deviation, or 1 where it is 0 (a constant signal).
+template <class Row>
+double spread(const Row& v) {
+  const double mean = v.mean();
+  const double sd = std::sqrt((v.array() - mean).square().mean());
+  return sd > 1e-9 * std::max(1.0, std::abs(mean)) ? sd : 1.0;
+}
+
+bool finite(const Eigen::Ref<const Eigen::VectorXd>& v) noexcept { return v.allFinite(); }
+
+}  // namespace
+
+RffRls::RffRls(RffRlsParameters params) : params_(std::move(params)) {
+  params_.validate();
+  const int D = params_.n_in, N = params_.n_out, F = params_.features, H = F / 2, B = params_.calibration;
+  omega_.resize(H, D);
+  NormalSource normal(static_cast<std::uint64_t>(params_.seed));
+  for (int j = 0; j < H; ++j)  // row by row: the first frequencies do not depend on F
+    for (int d = 0; d < D; ++d) omega_(j, d) = normal.next();
+  omega_l_ = Eigen::MatrixXd::Zero(H, D);
+  const double ridge = params_.noise * params_.noise;
+  factor_ = params_.solver == RlsSolver::cholesky ? Eigen::MatrixXd(std::sqrt(ridge) * Eigen::MatrixXd::Identity(F, F))
+                                                  : Eigen::MatrixXd((1.0 / ridge) * Eigen::MatrixXd::Identity(F, F));
+  W_ = Eigen::MatrixXd::Zero(F, N);
+  length_scale_ = params_.length_scale;
+  y_mean_ = Eigen::VectorXd::Zero(N);
+  y_scale_ = Eigen::VectorXd::Ones(N);
+  cal_x_ = Eigen::MatrixXd::Zero(D, B);
+  cal_y_ = Eigen::MatrixXd::Zero(N, B);
+  const Eigen::Index all_pairs = static_cast<Eigen::Index>(B) * (B - 1) / 2;
+  pair_distances_ = Eigen::VectorXd::Zero(std::min(all_pairs, kMaxPairs));
+  phi_ = Eigen::VectorXd::Zero(F);
+  angle_ = Eigen::VectorXd::Zero(H);
+  gain_ = Eigen::VectorXd::Zero(F);
+  v_ = Eigen::VectorXd::Zero(F);
+  ytil_ = Eigen::VectorXd::Zero(N);
+  spread_ = Eigen::VectorXd::Ones(D);
+  if (B == 0) {
+    omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
+    calibrated_ = true;
+  }
+}
+
+void RffRls::compute_features(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& phi) const noexcept {
+  const Eigen::Index H = angle_.size();
+  const double c = std::sqrt(2.0 / static_cast<double>(params_.features));
+  angle_.noalias() = omega_l_ * x;
+  phi.head(H) = c * angle_.array().cos();
+  phi.tail(H) = c * angle_.array().sin();
+}
+
+void RffRls::finish_calibration() noexcept {
+  const int B = params_.calibration, D = params_.n_in;
+  for (int i = 0; i < params_.n_out; ++i) {
+    y_mean_[i] = cal_y_.row(i).mean();
+    y_scale_[i] = spread(cal_y_.row(i));
+  }
+  for (int d = 0; d < D; ++d) spread_[d] = spread(cal_x_.row(d));
+  const auto distance = [&](int i, int j) {  // between standardised samples
+    return (cal_x_.col(i) - cal_x_.col(j)).cwiseQuotient(spread_).norm();
+  };
+  // Median of the distances: all pairs, or pairs (i, i + k mod B) for k = 1, 2, ... up to kMaxPairs.
+  const Eigen::Index all_pairs = static_cast<Eigen::Index>(B) * (B - 1) / 2;
+  Eigen::Index count = 0;
+  if (all_pairs <= kMaxPairs) {
+    for (int i = 0; i < B; ++i)
+      for (int j = i + 1; j < B; ++j) pair_distances_[count++] = distance(i, j);
+  } else {
+    for (int k = 1; count < pair_distances_.size(); ++k)
+      for (int i = 0; i < B && count < pair_distances_.size(); ++i) pair_distances_[count++] = distance(i, (i + k) % B);
+  }
+  double median = 1.0;
+  if (count > 0) {
+    double* begin = pair_distances_.data();
+    std::nth_element(begin, begin + count / 2, begin + count);
+    if (begin[count / 2] > 0.0) median = begin[count / 2];
+  }
+  for (int d = 0; d < D; ++d) {
+    if (!(length_scale_[d] > 0.0)) length_scale_[d] = params_.median_factor * median * spread_[d];
+  }
+  omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
+  calibrated_ = true;
+}
+
+void RffRls::learn(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
+  compute_features(x, phi_);
+  ytil_ = (y - y_mean_).cwiseQuotient(y_scale_);
+  ytil_.noalias() -= W_.transpose() * phi_;  // the a-priori error e = ỹ − Wᵀφ
+  const double beta = params_.forgetting;
+  const Eigen::Index F = phi_.size();
+  if (params_.solver == RlsSolver::cholesky) {
+    // A' = β A + φφᵀ: rank-1 update of √β L, column by column (L lower, column-major).
+    const double sb = std::sqrt(beta);
+    v_ = phi_;
+    for (Eigen::Index k = 0; k < F; ++k) {
+      const double lkk = sb * factor_(k, k);
+      const double r = std::hypot(lkk, v_[k]);
+      const double c = r / lkk, s = v_[k] / lkk;
+      factor_(k, k) = r;
+      const Eigen::Index m = F - k - 1;
+      if (m == 0) break;
+      auto col = factor_.col(k).tail(m);
+      auto rest = v_.tail(m);
+      col = (sb * col + s * rest) / c;
+      rest = c * rest - s * col;
+    }
+    gain_ = phi_;  // A'⁻¹ φ = L⁻ᵀ L⁻¹ φ
+    factor_.triangularView<Eigen::Lower>().solveInPlace(gain_);
+    factor_.triangularView<Eigen::Lower>().transpose().solveInPlace(gain_);
+  } else {
+    // P' = (P − Pφ (Pφ)ᵀ / (β + φᵀPφ)) / β, on the lower triangle; gain = Pφ / (β + φᵀPφ).
+    gain_.noalias() = factor_.selfadjointView<Eigen::Lower>() * phi_;
+    const double denom = beta + phi_.dot(gain_);
+    factor_.selfadjointView<Eigen::Lower>().rankUpdate(gain_, -1.0 / denom);
+    if (beta != 1.0) factor_.triangularView<Eigen::Lower>() *= 1.0 / beta;
+    gain_ /= denom;
+  }
+  W_.noalias() += gain_ * ytil_.transpose();
+  ++learned_;
+}
+
+LwprStatus RffRls::update(const Eigen::Ref<const Eigen::VectorXd>& x,
+                          const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
+  if (x.size() != params_.n_in) return LwprStatus::wrong_input_size;
+  if (y.size() != params_.n_out) return LwprStatus::wrong_output_size;
+  if (!finite(x)) return LwprStatus::non_finite_input;
+  if (!finite(y)) return LwprStatus::non_finite_output;
+  ++updates_;
+  if (!calibrated_) {
+    cal_x_.col(cal_count_) = x;
+    cal_y_.col(cal_count_) = y;
+    ++cal_count_;
+    y_mean_ += (y - y_mean_) / static_cast<double>(cal_count_);  // predictions meanwhile: the running mean
+    if (cal_count_ == params_.calibration) finish_calibration();
+    return LwprStatus::ok;
+  }
+  learn(x, y);
+  if (replayed_ < cal_count_) {
+    learn(cal_x_.col(replayed_), cal_y_.col(replayed_));
+    ++replayed_;
+  }
+  return LwprStatus::ok;
+}
+
+LwprStatus RffRls::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const noexcept {
+  if (x.size() != params_.n_in) return LwprStatus::wrong_input_size;
+  if (y.size() != params_.n_out) return LwprStatus::wrong_output_size;
+  if (!finite(x)) return LwprStatus::non_finite_input;
+  if (!calibrated_) {
+    y = y_mean_;
+    return LwprStatus::ok;
+  }
+  compute_features(x, phi_);
+  y.noalias() = W_.transpose() * phi_;
+  y = y_mean_ + y.cwiseProduct(y_scale_);
+  return LwprStatus::ok;
+}
+
+Eigen::VectorXd RffRls::features(const Eigen::VectorXd& x) const {
+  if (!calibrated_) throw std::logic_error("rff_rls: features are defined once the calibration is complete");
+  if (x.size() != params_.n_in) throw std::invalid_argument("rff_rls: features of an input of the wrong size");
+  Eigen::VectorXd phi(params_.features);
+  compute_features(x, phi);
+  return phi;
+}
+
+Eigen::MatrixXd RffRls::gram() const {
+  if (params_.solver == RlsSolver::cholesky) {
+    const Eigen::MatrixXd L = factor_.triangularView<Eigen::Lower>();
+    return L * L.transpose();
+  }
+  const Eigen::MatrixXd P = factor_.selfadjointView<Eigen::Lower>();
+  return P.inverse();
+}
+
+std::size_t RffRls::allocated_bytes() const noexcept {
+  const auto n = [](const auto& m) { return static_cast<std::size_t>(m.size()); };
+  return sizeof(double) *
+         (n(omega_) + n(omega_l_) + n(factor_) + n(W_) + n(length_scale_) + n(y_mean_) + n(y_scale_) + n(cal_x_) +
+          n(cal_y_) + n(pair_distances_) + n(phi_) + n(angle_) + n(gain_) + n(v_) + n(ytil_) + n(spread_));
+}
+
+/// The learned state, in the order of the binary format (after the parameters).
+template <class A, class M>
+void describe_rff_state(A& a, M& m) {
+  const RffRlsParameters& p = m.params_;
+  const int D = p.n_in, N = p.n_out, F = p.features, B = p.calibration;
+  a.scalar("calibrated", m.calibrated_);
+  a.scalar("calibration_count", m.cal_count_);
+  a.scalar("replayed", m.replayed_);
+  a.scalar("learned", m.learned_);
+  a.scalar("updates", m.updates_);
+  a.vector("length_scale_in_use", m.length_scale_, D);
+  a.vector("output_mean", m.y_mean_, N);
+  a.vector("output_scale", m.y_scale_, N);
+  a.matrix("omega_scaled", m.omega_l_, F / 2, D);
+  a.matrix("factor", m.factor_, F, F);
+  a.matrix("weights", m.W_, F, N);
+  a.matrix("calibration_inputs", m.cal_x_, D, B);
+  a.matrix("calibration_outputs", m.cal_y_, N, B);
+}
+
+std::string RffRls::to_binary() const {
+  io::detail::BinaryWriter w;
+  RffRlsParameters p = params_;
+  io::describe_fields<io::detail::FormatError>(w, p);
+  RffRls& self = const_cast<RffRls&>(*this);  // the writer only reads
+  describe_rff_state(w, self);
+  return io::detail::seal(kMagic, kBinaryVersion, w.out);
+}
+
+RffRls RffRls::from_binary(const std::string& bytes, const std::string& where) {
+  try {
+    const std::string payload = io::detail::unseal(bytes, kMagic, kBinaryVersion, "random-feature RLS model");
+    io::detail::BinaryReader r(payload.data(), payload.size());
+    RffRlsParameters p;
+    io::describe_fields<io::detail::FormatError>(r, p);
+    try {
+      p.validate();
+    } catch (const std::invalid_argument& e) {
+      throw io::detail::FormatError(e.what());
+    }
+    RffRls m(p);
+    describe_rff_state(r, m);
+    if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes after the model");
+    const int B = p.calibration;
+    if (m.cal_count_ < 0 || m.cal_count_ > B || m.replayed_ < 0 || m.replayed_ > m.cal_count_ ||
+        m.calibrated_ != (m.cal_count_ == B) || m.learned_ < 0 || m.updates_ < m.learned_ - m.replayed_)
+      throw io::detail::FormatError("inconsistent sample counters");
+    if (m.calibrated_ && !(m.length_scale_.minCoeff() > 0.0))
+      throw io::detail::FormatError("a calibrated model has a length scale <= 0");
+    if (!(m.y_scale_.minCoeff() > 0.0)) throw io::detail::FormatError("an output scale is <= 0");
+    if (p.solver == RlsSolver::cholesky && !(m.factor_.diagonal().minCoeff() > 0.0))
+      throw io::detail::FormatError("the Cholesky factor has a diagonal entry <= 0");
+    if (!m.calibrated_) m.omega_l_.setZero();
+    return m;
+  } catch (const io::detail::FormatError& e) {
+    throw std::runtime_error(fmt::format("{}: {}", where, e.what()));
+  }
+}
+
+void RffRls::save(const std::string& path) const { io::write_file_atomically(path, to_binary()); }
+
+RffRls RffRls::load(const std::string& path) { return from_binary(io::read_file(path), path); }
+
+}  // namespace mcnn::learning
