@@ -64,6 +64,7 @@ add_library(mcnn
   src/learning/lwpr_benchmarks.cpp
   src/learning/rff_rls_parameters.cpp
   src/learning/rff_rls.cpp
+  src/learning/rff_rls_config_yaml.cpp
   src/cerebellum/circuit_parameters.cpp
   src/cerebellum/circuit.cpp
   src/cerebellum/circuit_state.cpp
@@ -93,6 +94,7 @@ add_library(mcnn
   src/experiments/experiment_config.cpp
   src/experiments/experiment_document.cpp
   src/experiments/memory_estimate.cpp
+  src/experiments/inverse_dynamics_dataset.cpp
   src/experiments/output_manifest.cpp
   src/experiments/statistics.cpp
   src/experiments/runner.cpp

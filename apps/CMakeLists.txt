@@ -1,4 +1,4 @@
-add_executable(mcnn_cli mcnn/main.cpp mcnn/learn_command.cpp mcnn/cross_demo_command.cpp mcnn/replay_command.cpp mcnn/run_command.cpp
+add_executable(mcnn_cli mcnn/main.cpp mcnn/learn_command.cpp mcnn/dataset_command.cpp mcnn/cross_demo_command.cpp mcnn/replay_command.cpp mcnn/run_command.cpp
                         mcnn/compare_command.cpp mcnn/reproduce_command.cpp mcnn/progress.cpp mcnn/shared_files.cpp)
 set_target_properties(mcnn_cli PROPERTIES OUTPUT_NAME mcnn)
 target_link_libraries(mcnn_cli PRIVATE mcnn::mcnn CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json mcnn_warnings)

@@ -29,6 +29,7 @@ add_executable(mcnn_unit_tests
   plants/mujoco_plant_test.cpp
   plants/icub_model_test.cpp
   experiments/experiment_test.cpp
+  experiments/inverse_dynamics_dataset_test.cpp
   extending/extending_test.cpp
 )
 target_include_directories(mcnn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
@@ -65,6 +66,32 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.learn_rejects_unknown_config_key
            COMMAND mcnn_cli learn --train ${ICUB}/icubdyn_hyper.dat --inputs 1-2 --outputs 13 --config ${CMAKE_CURRENT_BINARY_DIR}/bad_config.yaml)
   set_tests_properties(cli.learn_rejects_unknown_config_key PROPERTIES PASS_REGULAR_EXPRESSION "bad_config.yaml:3: key 'wgen': unknown key")
+  # The random-feature layer through `mcnn learn`, and the inverse-dynamics data set generator.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/rff.yaml "features: 100\ncalibration: 100\nnoise: 0.1\n")
+  add_test(NAME cli.learn_rff_rls_json
+           COMMAND mcnn_cli learn --model rff_rls --train ${ICUB}/icubdyn_hyper.dat --test ${ICUB}/icubdyn_hyper.dat
+                   --inputs 1-12 --outputs 13-15 --config ${CMAKE_CURRENT_BINARY_DIR}/rff.yaml --json)
+  set_tests_properties(cli.learn_rff_rls_json PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"features\":100,\"length_scale\":\\[[0-9.e+-]+,[0-9.e+-]+,[^]]+\\].*\"model\":\"rff_rls\".*\"test_nmse\":\\[0\\.[0-9]+,0\\.[0-9]+,0\\.[0-9]+\\]")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/rff_bad.yaml "features: 101\n")
+  add_test(NAME cli.learn_rff_rls_rejects_odd_features
+           COMMAND mcnn_cli learn --model rff_rls --train ${ICUB}/icubdyn_hyper.dat --inputs 1-12 --outputs 13
+                   --config ${CMAKE_CURRENT_BINARY_DIR}/rff_bad.yaml)
+  set_tests_properties(cli.learn_rff_rls_rejects_odd_features PROPERTIES PASS_REGULAR_EXPRESSION
+    "rff_bad.yaml: rff_rls features must be even")
+  add_test(NAME cli.learn_rff_rls_calibration_longer_than_the_file
+           COMMAND mcnn_cli learn --model rff_rls --train ${ICUB}/icubdyn_hyper.dat --inputs 1-12 --outputs 13)
+  set_tests_properties(cli.learn_rff_rls_calibration_longer_than_the_file PROPERTIES PASS_REGULAR_EXPRESSION
+    "calibration: 500 samples asked, but .*icubdyn_hyper.dat' has 500 rows; the model learns from the rows after them")
+  add_test(NAME cli.dataset_inverse_dynamics
+           COMMAND mcnn_cli dataset inverse-dynamics --out ${CMAKE_CURRENT_BINARY_DIR}/id_small --train-rows 300
+                   --test-rows 40 --seed 3)
+  set_tests_properties(cli.dataset_inverse_dynamics PROPERTIES PASS_REGULAR_EXPRESSION
+    "train.dat \\(300 rows\\) and .*test.dat \\(40 rows\\): 21 inputs .* and 7 torques")
+  add_test(NAME cli.dataset_rejects_a_frequency_above_nyquist
+           COMMAND mcnn_cli dataset inverse-dynamics --out ${CMAKE_CURRENT_BINARY_DIR}/id_bad --max-frequency 70)
+  set_tests_properties(cli.dataset_rejects_a_frequency_above_nyquist PROPERTIES PASS_REGULAR_EXPRESSION
+    "frequencies must satisfy 0 < min <= max < Nyquist 50 Hz")
   set(CEREB ${CMAKE_CURRENT_SOURCE_DIR}/data/cerebellum)
   add_test(NAME cli.replay COMMAND mcnn_cli replay --config ${CEREB}/circuit_2x2_external.yaml --input ${CEREB}/stream_2x2.csv
                                    --output ${CMAKE_CURRENT_BINARY_DIR}/replay_out.csv)
@@ -105,7 +132,7 @@ if(TARGET mcnn_cli)
     PASS_REGULAR_EXPRESSION "--outputs '12-14': column 12 is also an input \\(--inputs '1-12'\\)")
   add_test(NAME cli.unknown_command_is_named COMMAND mcnn_cli bogus)
   set_tests_properties(cli.unknown_command_is_named PROPERTIES
-    PASS_REGULAR_EXPRESSION "mcnn: unknown command 'bogus' \\(known: learn, demo-cross, replay, run, compare, reproduce")
+    PASS_REGULAR_EXPRESSION "mcnn: unknown command 'bogus' \\(known: learn, dataset, demo-cross, replay, run, compare, reproduce")
   add_test(NAME cli.bad_count_says_what_is_expected COMMAND mcnn_cli run ${PROJECT_SOURCE_DIR}/examples/arm2_IV.yaml
                                                     --out ${CMAKE_CURRENT_BINARY_DIR}/x --reps 0)
   set_tests_properties(cli.bad_count_says_what_is_expected PROPERTIES

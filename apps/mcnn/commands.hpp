@@ -29,6 +29,9 @@ inline CLI::Validator at_least(double min) {
 /// `mcnn learn`: stream a numeric text file through an LWPR model (predict, then update) and report.
 std::function<int()> add_learn_command(CLI::App& app);
 
+/// `mcnn dataset inverse-dynamics`: write a SARCOS-like inverse-dynamics data set of a MuJoCo arm.
+std::function<int()> add_dataset_command(CLI::App& app);
+
 /// `mcnn demo-cross`: train LWPR on the 2-D cross function and write the learned surface and the
 /// receptive fields as CSV files (scripts/plot_cross.py turns them into a picture).
 std::function<int()> add_cross_demo_command(CLI::App& app);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("mcnn ") + MCNN_VERSION_STRING);
   app.require_subcommand(1);
   const auto learn = mcnn::apps::add_learn_command(app);
+  const auto dataset = mcnn::apps::add_dataset_command(app);
   const auto demo = mcnn::apps::add_cross_demo_command(app);
   const auto replay = mcnn::apps::add_replay_command(app);
   const auto run = mcnn::apps::add_run_command(app);
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     for (const CLI::App* sub : app.get_subcommands()) {
       command = sub->get_name();
       if (sub->get_name() == "learn") return learn();
+      if (sub->get_name() == "dataset") return dataset();
       if (sub->get_name() == "demo-cross") return demo();
       if (sub->get_name() == "replay") return replay();
       if (sub->get_name() == "run") return run();

@@ -62,6 +62,11 @@ std::string find_example(const std::string& relative) {
                         std::string(MCNN_INSTALLED_DATA_DIR "/examples/") + relative);
 }
 
+std::string find_model(const std::string& name) {
+  return first_existing(std::string(MCNN_SOURCE_DIR "/models/") + name,
+                        std::string(MCNN_INSTALLED_DATA_DIR "/models/") + name);
+}
+
 void refuse_output_over_input(const std::string& option, const std::string& output,
                               const std::vector<std::string>& inputs) {
   std::error_code ec;

@@ -16,6 +16,9 @@ std::string find_script(const std::string& name);
 /// The path of examples/<relative> (source tree first, then share/mcnn/examples); empty if neither exists.
 std::string find_example(const std::string& relative);
 
+/// The path of models/<name> (source tree first, then share/mcnn/models); empty if neither exists.
+std::string find_model(const std::string& name);
+
 /// Throws std::invalid_argument "OPTION: 'PATH' is also the input 'INPUT'" when the output path names
 /// the same file as one of the inputs (so that writing it would destroy what is being read).
 void refuse_output_over_input(const std::string& option, const std::string& output,

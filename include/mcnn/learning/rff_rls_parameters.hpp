@@ -16,8 +16,8 @@ namespace mcnn::learning {
 
 /// How the regularised least-squares solution is tracked (docs/model.md §2.3).
 enum class RlsSolver : std::uint8_t {
-  cholesky,    ///< square-root information form: A = L Lᵀ, a rank-1 Cholesky update per sample (stable)
-  covariance,  ///< covariance form: P = A⁻¹ updated by the matrix-inversion lemma (cheaper, drifts in long runs)
+  cholesky,  ///< square-root form: A = L Lᵀ, a rank-1 Cholesky update per sample (positive definite by construction)
+  covariance,  ///< covariance form: P = A⁻¹ by the matrix-inversion lemma on its lower triangle (2–3× faster)
 };
 
 /// Random-Fourier-feature RLS settings. The feature map, for z = x ⊘ ℓ and Ω ~ N(0, I) (F/2 × D):
@@ -31,9 +31,9 @@ struct RffRlsParameters {
   double noise = 0.2;
   double forgetting = 1.0;
   int calibration = 500;
-  double median_factor = 1.0;
+  double median_factor = 2.0;
   int seed = 1;
-  RlsSolver solver = RlsSolver::cholesky;
+  RlsSolver solver = RlsSolver::covariance;
 
   static int inputs(const RffRlsParameters& p) { return p.n_in; }
 
@@ -70,7 +70,9 @@ struct RffRlsParameters {
                         "", io::non_negative));
   }
 
-  /// Defaults for D = n_in inputs and N = n_out outputs: F = 500, every length scale calibrated.
+  /// Defaults for D = n_in inputs and N = n_out outputs: F = 500, noise 0.2, no forgetting, every length
+  /// scale calibrated on 500 samples with median_factor 2, covariance solver (docs/benchmarks.md § Granular
+  /// layers measures these choices).
   static RffRlsParameters defaults(int n_in, int n_out);
 
   /// Throws std::invalid_argument naming the member and the value when a setting is out of range: the
