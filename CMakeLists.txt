@@ -70,6 +70,7 @@ add_library(mcnn
   src/cerebellum/circuit_state.cpp
   src/cerebellum/lwpr_granular_layer.cpp
   src/cerebellum/rff_rls_granular_layer.cpp
+  src/cerebellum/per_joint_granular_layer.cpp
   src/cerebellum/granular_layer_registry.cpp
   src/cerebellum/circuit_config_yaml.cpp
   src/cerebellum/circuit_serialization.cpp

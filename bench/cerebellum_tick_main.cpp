@@ -2,8 +2,11 @@
 // its LWPR granular layer; docs/model.md §5): N joints, C = 2 channels, D = 2N mossy fibres per circuit,
 // fed with 0.25 Hz sinusoidal joint signals sampled at 50 Hz. Each tick of the network is one tick
 // of the forward circuit followed by one of the inverse circuit, as in scheme IV.
-// Reports median, 99th percentile and mean over `ticks` timed ticks after a warm-up.
-// Usage: mcnn_bench_cerebellum [ticks=20000] [--json]
+// Reports median, 99th percentile and mean over `ticks` timed ticks after a warm-up, for each granular
+// layout (all_inputs: one layer sees all 2N inputs; per_joint: joint n's layer sees inputs n and N + n)
+// and regressor (lwpr; rff_rls with F features per layer, default rule).
+// Usage: mcnn_bench_cerebellum [ticks=20000] [--json] [--joints 3,7,14] [--layout all_inputs|per_joint|both]
+//                              [--granular lwpr|rff_rls|both] [--features 100]
 #include "mcnn/cerebellum/network.hpp"
 
 #include <fmt/format.h>
@@ -12,20 +15,31 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 using namespace mcnn::cerebellum;
 
 namespace {
 
+struct Setup {
+  GranularLayout layout = GranularLayout::all_inputs;
+  std::string granular = "lwpr";
+  int features = 100;
+};
+
 struct Result {
+  Setup setup;
   int joints;
   double median_us, p99_us, mean_us;
   int fields_forward, fields_inverse;
 };
 
-Result run(int N, int ticks) {
+Result run(int N, int ticks, const Setup& setup) {
   CircuitParameters forward = CircuitParameters::make(N, 2, 2 * N);
+  forward.granular = setup.granular;
+  forward.granular_layout = setup.layout;
+  if (setup.granular == "rff_rls") forward.granular_settings = fmt::format(R"({{"features": {}}})", setup.features);
   // Input scale and metric chosen so that each output grows ≈ 30 receptive fields on this stream.
   forward.lwpr.set_init_D_spherical(90.0);
   forward.lwpr.capacity = 128;
@@ -70,7 +84,8 @@ Result run(int N, int ticks) {
   double mean = 0.0;
   for (double v : us) mean += v;
   mean /= static_cast<double>(us.size());
-  return {N,
+  return {setup,
+          N,
           sorted[sorted.size() / 2],
           sorted[static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1))],
           mean,
@@ -78,39 +93,76 @@ Result run(int N, int ticks) {
           net.circuit(1).state().units.maxCoeff()};
 }
 
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    out.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int ticks = 20000;
+  int ticks = 20000, features = 100;
   bool json = false;
+  std::string joints = "3,7,14", layouts = "all_inputs", granulars = "lwpr";
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--json") == 0) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--json") {
       json = true;
+    } else if (a == "--joints" && has_value) {
+      joints = argv[++i];
+    } else if (a == "--layout" && has_value) {
+      layouts = argv[++i];
+      if (layouts == "both") layouts = "all_inputs,per_joint";
+    } else if (a == "--granular" && has_value) {
+      granulars = argv[++i];
+      if (granulars == "both") granulars = "lwpr,rff_rls";
+    } else if (a == "--features" && has_value) {
+      features = std::max(2, std::atoi(argv[++i]) / 2 * 2);
     } else {
       ticks = std::max(100, std::atoi(argv[i]));
     }
   }
   std::vector<Result> results;
-  for (int N : {3, 7, 14}) results.push_back(run(N, ticks));
+  for (const std::string& g : split(granulars)) {
+    for (const std::string& l : split(layouts)) {
+      Setup setup;
+      setup.granular = g;
+      setup.features = features;
+      if (!mcnn::io::enum_from_name(l, setup.layout)) {
+        fmt::print(stderr, "--layout: expected all_inputs, per_joint or both (got {})\n", l);
+        return 2;
+      }
+      for (const std::string& n : split(joints))
+        results.push_back(run(std::max(1, std::atoi(n.c_str())), ticks, setup));
+    }
+  }
   if (json) {
     fmt::print("[");
     for (std::size_t i = 0; i < results.size(); ++i) {
       const Result& r = results[i];
       fmt::print(
-          "{}{{\"joints\": {}, \"median_us\": {:.3f}, \"p99_us\": {:.3f}, \"mean_us\": {:.3f}, \"fields_forward\": {}, "
-          "\"fields_inverse\": {}}}",
-          i ? ", " : "", r.joints, r.median_us, r.p99_us, r.mean_us, r.fields_forward, r.fields_inverse);
+          "{}{{\"granular\": \"{}\", \"layout\": \"{}\", \"features\": {}, \"joints\": {}, \"median_us\": {:.3f}, "
+          "\"p99_us\": {:.3f}, \"mean_us\": {:.3f}, \"units_forward\": {}, \"units_inverse\": {}}}",
+          i ? ", " : "", r.setup.granular, mcnn::io::enum_name(r.setup.layout), r.setup.features, r.joints, r.median_us,
+          r.p99_us, r.mean_us, r.fields_forward, r.fields_inverse);
     }
     fmt::print("]\n");
     return 0;
   }
-  fmt::print("tandem network tick (forward + inverse circuit, C = 2, D = 2N, LWPR granular layers), {} timed ticks\n",
-             ticks);
-  fmt::print("{:>6} {:>12} {:>10} {:>10} {:>22}\n", "joints", "median µs", "p99 µs", "mean µs",
-             "fields/output fwd, inv");
+  fmt::print("tandem network tick (forward + inverse circuit, C = 2, D = 2N), {} timed ticks\n", ticks);
+  fmt::print("{:>8} {:>11} {:>6} {:>12} {:>10} {:>10} {:>22}\n", "granular", "layout", "joints", "median µs", "p99 µs",
+             "mean µs", "units/output fwd, inv");
   for (const Result& r : results) {
-    fmt::print("{:>6} {:>12.2f} {:>10.2f} {:>10.2f} {:>14}, {}\n", r.joints, r.median_us, r.p99_us, r.mean_us,
-               r.fields_forward, r.fields_inverse);
+    fmt::print("{:>8} {:>11} {:>6} {:>12.2f} {:>10.2f} {:>10.2f} {:>14}, {}\n", r.setup.granular,
+               mcnn::io::enum_name(r.setup.layout), r.joints, r.median_us, r.p99_us, r.mean_us, r.fields_forward,
+               r.fields_inverse);
   }
   return 0;
 }

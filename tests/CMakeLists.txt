@@ -19,6 +19,7 @@ add_executable(mcnn_unit_tests
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp
   cerebellum/user_granular_layer_test.cpp
+  cerebellum/per_joint_granular_layer_test.cpp
   control/pid_test.cpp
   control/planner_test.cpp
   control/cerebellar_controller_test.cpp
@@ -83,6 +84,11 @@ if(TARGET mcnn_cli)
            COMMAND mcnn_cli learn --model rff_rls --train ${ICUB}/icubdyn_hyper.dat --inputs 1-12 --outputs 13)
   set_tests_properties(cli.learn_rff_rls_calibration_longer_than_the_file PROPERTIES PASS_REGULAR_EXPRESSION
     "calibration: 500 samples asked, but .*icubdyn_hyper.dat' has 500 rows; the model learns from the rows after them")
+  add_test(NAME cli.run_30_joints_per_joint_layout
+           COMMAND mcnn_cli run ${PROJECT_SOURCE_DIR}/examples/granular/chain30_IV_per_joint.yaml
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/chain30 --csv none)
+  set_tests_properties(cli.run_30_joints_per_joint_layout PROPERTIES PASS_REGULAR_EXPRESSION
+    "chain30_IV_per_joint: 1 of 1 repetitions completed .*x real time per thread")
   add_test(NAME cli.dataset_inverse_dynamics
            COMMAND mcnn_cli dataset inverse-dynamics --out ${CMAKE_CURRENT_BINARY_DIR}/id_small --train-rows 300
                    --test-rows 40 --seed 3)

@@ -115,6 +115,13 @@ void CircuitParameters::validate() const {
             fmt::format("clip: weight_min must be < weight_max (got [{}, {}])", weight_min, weight_max));
   }
   require(!granular.empty(), "granular: must name a layer (lwpr, external or a registered one)");
+  if (granular_layout == GranularLayout::per_joint) {
+    require(granular != kExternalGranular, "granular_layout: per_joint needs a granular layer (not external)");
+    require(inputs % joints == 0,
+            fmt::format("granular_layout: per_joint needs the inputs to be a multiple of the joints (joint n's are "
+                        "n, N + n, 2N + n, ...; got {} inputs for {} joints)",
+                        inputs, joints));
+  }
   if (granular == kLwprGranular) {
     require(lwpr.n_in == inputs && lwpr.n_out == joints,
             fmt::format("lwpr: must have n_in = inputs = {} and n_out = joints = {} (got {} and {})", inputs, joints,

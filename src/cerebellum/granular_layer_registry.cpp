@@ -1,6 +1,7 @@
 #include "mcnn/cerebellum/granular_layer_registry.hpp"
 
 #include "mcnn/cerebellum/lwpr_granular_layer.hpp"
+#include "mcnn/cerebellum/per_joint_granular_layer.hpp"
 #include "mcnn/cerebellum/rff_rls_granular_layer.hpp"
 #include "mcnn/io/named_registry.hpp"
 
@@ -41,6 +42,8 @@ std::vector<std::string> granular_layer_names() { return registry().names(); }
 
 std::unique_ptr<GranularLayer> make_granular_layer(const CircuitParameters& params) {
   if (params.granular == kExternalGranular) return nullptr;
+  if (params.granular_layout == GranularLayout::per_joint && params.joints > 1)
+    return std::make_unique<PerJointGranularLayer>(params);
   const std::optional<GranularLayerFactory> make = registry().find(params.granular);
   if (!make) {
     std::string known = kExternalGranular;

@@ -198,6 +198,33 @@ TEST(CircuitRealTime, TickWithTheRandomFeatureLayerAllocatesNothingThroughCalibr
   }
 }
 
+TEST(CircuitRealTime, TickWithThePerJointLayoutAllocatesNothingAfterWarmUp) {
+  for (const char* granular : {"lwpr", "rff_rls"}) {
+    cerebellum::CircuitParameters p = cerebellum::CircuitParameters::make(4, 2, 8);
+    p.granular = granular;
+    p.granular_layout = cerebellum::GranularLayout::per_joint;
+    p.granular_neighbours = 1;
+    p.lwpr.set_init_D_spherical(5.0);
+    if (std::string(granular) == "rff_rls") p.granular_settings = R"({"features": 40, "calibration": 100})";
+    cerebellum::Circuit circuit(p);
+    Eigen::VectorXd mf(8), teach(4), y(4);
+    Eigen::MatrixXd e = Eigen::MatrixXd::Constant(4, 2, 0.05);
+    const auto tick = [&](int t) {
+      for (int i = 0; i < 8; ++i) mf[i] = std::sin(0.01 * t + i);
+      teach = mf.head(4).cwiseProduct(mf.tail(4));
+      return circuit.tick(mf, teach, e, y);
+    };
+    for (int t = 0; t < 3000; ++t) ASSERT_TRUE(cerebellum::succeeded(tick(t)));  // LWPR grows its fields
+    g_allocations = 0;
+    g_counting = true;
+    bool all_ok = true;
+    for (int t = 3000; t < 6000; ++t) all_ok &= tick(t) == cerebellum::CircuitStatus::ok;
+    g_counting = false;
+    EXPECT_TRUE(all_ok) << granular;
+    EXPECT_EQ(g_allocations.load(), 0) << granular;
+  }
+}
+
 TEST(ControllerRealTime, UpdateAndPlantStepAllocateNothingAfterWarmUp) {
   plants::TwoLinkArm arm(control::arm2_spec_plant());
   control::CerebellarController c(control::arm2_spec_setting(control::Architecture::tandem),

@@ -39,6 +39,12 @@ struct JointParameters {
   }
 };
 
+/// Which mossy fibres the granular layer's outputs see (docs/model.md §2.4).
+enum class GranularLayout {
+  all_inputs,  ///< one layer: every output sees all D inputs (the thesis's)
+  per_joint,   ///< one layer per joint n, seeing inputs n, N + n, 2N + n, ... (and its neighbours'); cost linear in N
+};
+
 /// The known parameter sets of the thesis.
 enum class PlasticityPreset {
   appendix_b,  ///< Appendix B footnotes: PF–PC 1e−3/1e−3/170, PC–DCN and MF–DCN 1e−4/1e−4/2, IO–DCN 1e−4/1e−5/100
@@ -66,6 +72,8 @@ struct CircuitParameters {
   bool io_on = true;
   bool learn_granular = true;
   bool learn_synapses = true;
+  GranularLayout granular_layout = GranularLayout::all_inputs;
+  int granular_neighbours = 0;  ///< per_joint: joints n − k … n + k feed joint n's layer
 
   bool clip_weights = false;  ///< clip all four weights to [weight_min, weight_max] after each change (`clip`)
   double weight_min = -std::numeric_limits<double>::infinity();
@@ -87,7 +95,13 @@ struct CircuitParameters {
                            field("mf_on", &P::mf_on, "include the mossy-fibre (MF–DCN) term"),
                            field("io_on", &P::io_on, "include the inferior-olive (IO–DCN) term"),
                            field("learn_granular", &P::learn_granular, "update the granular layer every tick"),
-                           field("learn_synapses", &P::learn_synapses, "apply the plasticity rules every tick"));
+                           field("learn_synapses", &P::learn_synapses, "apply the plasticity rules every tick"),
+                           field("granular_layout", &P::granular_layout,
+                                 "all_inputs: one granular layer sees every mossy fibre; per_joint: joint n's own "
+                                 "layer sees inputs n, N + n, 2N + n, ... (docs/model.md §2.4)"),
+                           field("granular_neighbours", &P::granular_neighbours,
+                                 "per_joint layout: joint n's layer also sees the inputs of joints n − k … n + k",
+                                 "joints", io::Bounds{0.0, 100000.0}));
   }
 
   std::vector<JointParameters> joint;      ///< N entries
@@ -120,6 +134,11 @@ template <>
 struct mcnn::io::EnumNames<mcnn::cerebellum::DcnKind> {
   static constexpr std::array<std::pair<std::string_view, cerebellum::DcnKind>, 2> values{
       {{"nested_tanh", cerebellum::DcnKind::nested_tanh}, {"plain_sum", cerebellum::DcnKind::plain_sum}}};
+};
+template <>
+struct mcnn::io::EnumNames<mcnn::cerebellum::GranularLayout> {
+  static constexpr std::array<std::pair<std::string_view, cerebellum::GranularLayout>, 2> values{
+      {{"all_inputs", cerebellum::GranularLayout::all_inputs}, {"per_joint", cerebellum::GranularLayout::per_joint}}};
 };
 template <>
 struct mcnn::io::EnumNames<mcnn::cerebellum::PlasticityPreset> {
