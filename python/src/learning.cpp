@@ -4,6 +4,8 @@
 
 #include "mcnn/learning/lwpr.hpp"
 #include "mcnn/learning/lwpr_config_yaml.hpp"
+#include "mcnn/learning/rff_rls.hpp"
+#include "mcnn/learning/rff_rls_config_yaml.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
@@ -33,10 +35,110 @@ LwprParameters parameters_from(int n_in, int n_out, py::handle settings) {
   return p;
 }
 
+/// Random-feature RLS parameters for n_in → n_out with the settings of a dict or YAML file applied.
+learning::RffRlsParameters rff_parameters_from(int n_in, int n_out, py::handle settings) {
+  if (n_in < 1 || n_out < 1)
+    throw py::value_error(fmt::format("n_in and n_out must be >= 1 (got {}, {})", n_in, n_out));
+  learning::RffRlsParameters p = learning::RffRlsParameters::defaults(n_in, n_out);
+  if (!settings.is_none()) {
+    const ConfigSource c = config_source(settings, "settings");
+    learning::apply_rff_rls_yaml(c.root, p, c.where);
+  }
+  return p;
+}
+
+/// Raises ValueError for a rejected RffRls call.
+void check_rff(LwprStatus s, const char* call) {
+  if (!learning::succeeded(s)) throw py::value_error(fmt::format("RffRls.{}: {}", call, learning::describe(s)));
+}
+
+void bind_rff_rls(py::module_& m) {
+  using learning::RffRls;
+  using learning::RffRlsParameters;
+  py::class_<RffRlsParameters> params(m, "RffRlsParameters", R"doc(
+Configuration of a random-feature RLS model (docs/model.md §2.3): F random Fourier features of a
+Gaussian kernel with per-input length scales, exact recursive least squares with forgetting, and the
+calibration rule for what is left at 0. Attributes are the fields of the C++ table (bounds checked).
+
+RffRlsParameters(n_in, n_out, settings=None): defaults, then the keys of `settings` (a dict or a YAML
+file with the keys of `mcnn learn --model rff_rls --config`, e.g. {"features": 200}).)doc");
+  params.def(py::init(&rff_parameters_from), py::arg("n_in"), py::arg("n_out"), py::arg("settings") = py::none())
+      .def("validate", &RffRlsParameters::validate, "Raises ValueError naming the first setting out of range.")
+      .def("__copy__", [](const RffRlsParameters& p) { return p; })
+      .def("__deepcopy__", [](const RffRlsParameters& p, py::dict) { return p; });
+  def_fields<RffRlsParameters>(params, {"n_in", "n_out"});
+
+  py::class_<RffRls>(m, "RffRls", R"doc(
+A random-feature RLS model (after I-SSGP, Gijsberts & Metta 2013; docs/model.md §2.3): ŷ(x) = μ + σ ⊙ Wᵀφ(x)
+with φ the random Fourier features shared by all outputs and W the exact regularised least-squares
+solution, updated one sample at a time at a constant cost.
+
+RffRls(n_in, n_out, settings=None) or RffRls(parameters). Wrong shapes, NaN or inf are ValueErrors and
+leave the model unchanged.)doc")
+      .def(py::init([](int n_in, int n_out, py::handle settings) {
+             return RffRls(rff_parameters_from(n_in, n_out, settings));
+           }),
+           py::arg("n_in"), py::arg("n_out"), py::arg("settings") = py::none())
+      .def(py::init<RffRlsParameters>(), py::arg("parameters"))
+      .def_property_readonly("n_in", &RffRls::n_in, "number of inputs")
+      .def_property_readonly("n_out", &RffRls::n_out, "number of outputs")
+      .def_property_readonly("parameters", &RffRls::parameters, "a copy of the settings in use")
+      .def_property_readonly("calibrated", &RffRls::calibrated, "whether the calibration samples are in")
+      .def_property_readonly("length_scale", &RffRls::length_scale, "the length scales in use (0: not yet set)")
+      .def_property_readonly("output_mean", &RffRls::output_mean, "μ")
+      .def_property_readonly("output_scale", &RffRls::output_scale, "σ")
+      .def_property_readonly("samples_learned", &RffRls::samples_learned, "samples in W so far")
+      .def_property_readonly("weights", &RffRls::weights, "W (F × n_out)")
+      .def(
+          "features",
+          [](const RffRls& r, py::handle x) {
+            const auto xa = vector_arg(x, r.n_in(), "x");
+            return r.features(map_vector(xa));
+          },
+          py::arg("x"), "φ(x) (F entries) of a calibrated model.")
+      .def(
+          "update",
+          [](RffRls& r, py::handle x, py::handle y) {
+            const auto xa = vector_arg(x, r.n_in(), "x");
+            const auto ya = vector_arg(y, r.n_out(), "y");
+            check_rff(r.update(map_vector(xa), map_vector(ya)), "update");
+          },
+          py::arg("x"), py::arg("y"), "One online learning step on the sample (x, y).")
+      .def(
+          "predict",
+          [](const RffRls& r, py::handle x) {
+            const auto xa = vector_arg(x, r.n_in(), "x");
+            py::array_t<double> y(r.n_out());
+            Eigen::Map<Eigen::VectorXd> ym(y.mutable_data(), r.n_out());
+            check_rff(r.predict(map_vector(xa), ym), "predict");
+            return y;
+          },
+          py::arg("x"), "ŷ(x) (the running mean of the outputs while calibrating).")
+      .def(
+          "save", [](const RffRls& r, const std::string& path) { r.save(path); }, py::arg("path"),
+          "Writes the model atomically (versioned, checksummed binary format).")
+      .def_static("load", &RffRls::load, py::arg("path"), "Reads a model written by save.")
+      .def(
+          "to_bytes", [](const RffRls& r) { return to_bytes(r.to_binary()); }, "The binary format as bytes.")
+      .def_static(
+          "from_bytes", [](const py::bytes& b) { return RffRls::from_binary(std::string(b), "<bytes>"); },
+          py::arg("data"), "A model from to_bytes() (OSError for damaged data).")
+      .def(py::pickle([](const RffRls& r) { return to_bytes(r.to_binary()); },
+                      [](const py::bytes& b) { return RffRls::from_binary(std::string(b), "<pickle>"); }))
+      .def("__copy__", [](const RffRls& r) { return r; })
+      .def("__deepcopy__", [](const RffRls& r, py::dict) { return r; })
+      .def("__repr__", [](const RffRls& r) {
+        return fmt::format("<mcnn.learning.RffRls {} -> {}, {} features, {} samples learned>", r.n_in(), r.n_out(),
+                           r.parameters().features, r.samples_learned());
+      });
+}
+
 }  // namespace
 
 void bind_learning(py::module_& root) {
-  py::module_ m = root.def_submodule("learning", "LWPR, the granular layer's regressor (docs/model.md §1).");
+  py::module_ m = root.def_submodule(
+      "learning", "The granular layer's regressors: LWPR (docs/model.md §1) and random-feature RLS (§2.3).");
+  bind_rff_rls(m);
 
   py::class_<LwprParameters> params(m, "LwprParameters", R"doc(
 Configuration of an LWPR model with n_in inputs and n_out outputs, with the reference library's names

@@ -1,0 +1,59 @@
+"""mcnn.learning.RffRls: the Python face of the random-feature RLS regressor (docs/model.md §2.3)."""
+import pickle
+
+import numpy as np
+import pytest
+
+from mcnn.learning import RffRls, RffRlsParameters
+
+
+def stream(rows, seed=3):
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(-1, 1, size=(rows, 2))
+    Y = np.c_[np.sin(2 * X[:, 0]) + 0.5 * X[:, 1], 3 + np.cos(X[:, 0] * X[:, 1])]
+    return X, Y
+
+
+def test_parameters_come_from_a_dict_and_are_checked():
+    p = RffRlsParameters(2, 2, {"features": 100, "length_scale": [0.5, 0.7]})
+    assert p.features == 100 and list(p.length_scale) == [0.5, 0.7] and p.solver == "covariance"
+    with pytest.raises(ValueError, match="features must be even"):
+        RffRls(RffRlsParameters(2, 2, {"features": 101}))
+    with pytest.raises(ValueError, match=r"features must be in \[2, 20000\] \(got 0"):
+        p.features = 0
+
+
+def test_it_learns_and_the_weights_are_the_ridge_solution():
+    m = RffRls(2, 2, {"features": 60, "calibration": 0, "length_scale": 0.8, "noise": 0.3})
+    X, Y = stream(400)
+    for x, y in zip(X, Y):
+        m.update(x, y)
+    Phi = np.array([m.features(x) for x in X])
+    W = np.linalg.solve(Phi.T @ Phi + 0.09 * np.eye(60), Phi.T @ Y)  # independently, from the normal equations
+    assert np.allclose(m.weights, W, rtol=0, atol=1e-8 * np.abs(W).max())
+    assert np.allclose(m.predict(X[0]), Phi[0] @ W, atol=1e-9)
+
+
+def test_bad_input_is_a_value_error_and_changes_nothing():
+    m = RffRls(2, 1, {"features": 20, "calibration": 0, "length_scale": 1.0})
+    before = m.to_bytes()
+    with pytest.raises(ValueError, match="RffRls.update: .*NaN"):
+        m.update([np.nan, 0.0], [1.0])
+    with pytest.raises(ValueError):
+        m.update([0.0, 0.0, 0.0], [1.0])
+    assert m.to_bytes() == before
+
+
+def test_pickle_and_bytes_continue_bit_for_bit():
+    m = RffRls(2, 2, {"features": 24, "calibration": 30})
+    X, Y = stream(80)
+    for x, y in zip(X[:50], Y[:50]):
+        m.update(x, y)
+    copy = pickle.loads(pickle.dumps(m))
+    again = RffRls.from_bytes(m.to_bytes())
+    for x, y in zip(X[50:], Y[50:]):
+        for model in (m, copy, again):
+            model.update(x, y)
+    assert np.array_equal(m.predict(X[0]), copy.predict(X[0]))
+    assert np.array_equal(m.predict(X[0]), again.predict(X[0]))
+    assert m.calibrated and m.samples_learned == 80
