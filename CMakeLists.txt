@@ -81,6 +81,7 @@ add_library(mcnn
   src/control/planner_registry.cpp
   src/control/pid.cpp
   src/control/architecture.cpp
+  src/control/auto_scaling.cpp
   src/control/cerebellar_controller.cpp
   src/control/controller_config_yaml.cpp
   src/control/presets.cpp

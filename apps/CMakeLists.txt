@@ -16,10 +16,11 @@ else()
   message(STATUS "mcnn: EGL not found, building without `mcnn render`")
 endif()
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/compare.py
-              ${PROJECT_SOURCE_DIR}/scripts/reproduction_report.py ${PROJECT_SOURCE_DIR}/scripts/frames_to_animation.py
+              ${PROJECT_SOURCE_DIR}/scripts/reproduction_report.py ${PROJECT_SOURCE_DIR}/scripts/suite_report.py
+              ${PROJECT_SOURCE_DIR}/scripts/frames_to_animation.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn/scripts)
 # The shipped iCub experiment files and the model they load (examples/icub/task.yaml refers to
 # ../../models/), so that `mcnn reproduce` works from an installed tree too.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/icub DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn/examples)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/icub ${PROJECT_SOURCE_DIR}/examples/suite DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn/examples)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models DESTINATION ${CMAKE_INSTALL_DATADIR}/mcnn)
 install(TARGETS mcnn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -25,6 +25,7 @@ add_executable(mcnn_unit_tests
   control/cerebellar_controller_test.cpp
   control/controller_lifecycle_test.cpp
   control/closed_loop_test.cpp
+  control/auto_scaling_test.cpp
   plants/plants_test.cpp
   plants/sensing_and_disturbance_test.cpp
   plants/mujoco_plant_test.cpp
@@ -128,8 +129,21 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.reproduce_appendix_c COMMAND mcnn_cli reproduce appendix-c --reps 1 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_out)
   set_tests_properties(cli.reproduce_appendix_c PROPERTIES TIMEOUT 900
     PASS_REGULAR_EXPRESSION "archIV_caseB: 1 repetitions.*8 experiments in .*report: .*reproduce_out/report/report.md")
+  # The plant suite, small: every shipped plant file loads (auto and thesis), two of them run I–IV
+  # for 30 s and the report lists them.
+  add_test(NAME cli.reproduce_suite_small COMMAND mcnn_cli reproduce suite --plants pendulum_delay,mujoco_arm4_gripper
+           --duration 30 --reps 1 --csv none --out ${CMAKE_CURRENT_BINARY_DIR}/suite_out)
+  set_tests_properties(cli.reproduce_suite_small PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "8 experiments in .*report: .*suite_out/report/report.md")
+  add_test(NAME cli.reproduce_suite_thesis_mode COMMAND mcnn_cli reproduce suite --mode thesis --plants chain5_coulomb
+           --duration 30 --reps 1 --csv none --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/suite_thesis_out)
+  set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "4 experiments in")
+  add_test(NAME cli.reproduce_suite_rejects_unknown_plant COMMAND mcnn_cli reproduce suite --plants moon_lander
+           --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  set_tests_properties(cli.reproduce_suite_rejects_unknown_plant PROPERTIES
+                       PASS_REGULAR_EXPRESSION "no suite plant 'moon_lander' \\(known: arm2, arm2_heavy_payload")
   add_test(NAME cli.reproduce_rejects_unknown_appendix COMMAND mcnn_cli reproduce appendix-d --out ${CMAKE_CURRENT_BINARY_DIR}/x)
-  set_tests_properties(cli.reproduce_rejects_unknown_appendix PROPERTIES PASS_REGULAR_EXPRESSION "expected appendix-b or appendix-c \\(got 'appendix-d'\\)")
+  set_tests_properties(cli.reproduce_rejects_unknown_appendix PROPERTIES PASS_REGULAR_EXPRESSION "expected appendix-b, appendix-c or suite \\(got 'appendix-d'\\)")
   # Messages (issue: reliability): an unknown command is named; a range is not 309 digits long.
   add_test(NAME cli.learn_refuses_outputs_among_the_inputs COMMAND mcnn_cli learn
            --train ${PROJECT_SOURCE_DIR}/data/icubdyn/icubdyn_test.dat --test ${PROJECT_SOURCE_DIR}/data/icubdyn/icubdyn_test.dat

@@ -20,9 +20,12 @@ namespace mcnn::apps {
 namespace {
 
 struct ReproduceOptions {
-  std::string appendix;  // appendix-b | appendix-c
+  std::string appendix;  // appendix-b | appendix-c | suite
   std::string out = "out/reproduce";
   std::string preset = "quarter_ranges";
+  std::string mode = "auto";        ///< suite: auto | thesis
+  double duration = 0.0;            ///< suite: > 0 overrides the files' duration
+  std::vector<std::string> plants;  ///< suite: a subset of examples/suite/ by name
   int reps = 0, jobs = 0;
   std::string csv = "1";  ///< none | N | all
   bool studies = false, no_report = false;
@@ -31,7 +34,50 @@ struct ReproduceOptions {
 /// One experiment of a reproduction: a shipped variant file plus optional overrides (YAML text).
 struct Experiment {
   std::string name, variant, overrides;
+  int joints = 0;  ///< suite: the plant's joint count (for the thesis setting's per-joint ranges)
 };
+
+/// The 2-link-arm setting of docs/model.md §7 on every one of N joints (the suite's `--mode thesis`):
+/// error ranges ±0.2 rad / ±0.8 rad/s, inverse signal range ±10 and gain 5 N·m, forward ±1 and 3 rad/s.
+std::string thesis_setting(int joints) {
+  std::vector<std::string> ranges(static_cast<std::size_t>(joints), "[[-0.2, 0.2], [-0.8, 0.8]]");
+  const std::string r = fmt::format("[{}]", fmt::join(ranges, ", "));
+  return fmt::format(
+      "  mode: thesis\n  inverse: {{range_io: {0}, range_signal: [-10, 10], output_gain: 5}}\n"
+      "  forward: {{range_io: {0}, range_signal: [-1, 1], output_gain: 3}}\n",
+      r);
+}
+
+/// The plant suite (docs/model.md §9): every examples/suite/*.yaml (or the named ones) under each of
+/// the architectures I–IV.
+std::vector<Experiment> suite(const ReproduceOptions& o) {
+  const std::string dir = find_example("suite");
+  if (dir.empty()) throw std::runtime_error("reproduce: the shipped suite folder examples/suite not found");
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& wanted : o.plants) {
+    if (std::find(names.begin(), names.end(), wanted) == names.end())
+      throw std::invalid_argument(
+          fmt::format("reproduce: --plants: no suite plant '{}' (known: {})", wanted, fmt::join(names, ", ")));
+  }
+  std::vector<Experiment> list;
+  for (const std::string& plant : names) {
+    // Every file is read, the unselected too, so that a broken suite file is reported at once.
+    const std::string file = "suite/" + plant + ".yaml";
+    const int joints = experiments::load_experiment(find_example(file)).joints;
+    if (!o.plants.empty() && std::find(o.plants.begin(), o.plants.end(), plant) == o.plants.end()) continue;
+    for (const char* a : {"I", "II", "III", "IV"}) {
+      std::string controller = fmt::format("controller:\n  architecture: {}\n", a);
+      controller += o.mode == "thesis" ? thesis_setting(joints) : "  mode: auto\n";
+      if (o.duration > 0.0) controller += fmt::format("duration: {}\n", o.duration);
+      list.push_back({fmt::format("{}_{}", plant, a), file, controller, joints});
+    }
+  }
+  return list;
+}
 
 std::vector<Experiment> appendix_b() {
   std::vector<Experiment> list;
@@ -69,16 +115,24 @@ std::vector<Experiment> appendix_c(bool studies) {
 }
 
 int reproduce(const ReproduceOptions& o) {
-  if (o.appendix != "appendix-b" && o.appendix != "appendix-c") {
-    throw std::invalid_argument(fmt::format("reproduce: expected appendix-b or appendix-c (got '{}')", o.appendix));
+  if (o.appendix != "appendix-b" && o.appendix != "appendix-c" && o.appendix != "suite") {
+    throw std::invalid_argument(
+        fmt::format("reproduce: expected appendix-b, appendix-c or suite (got '{}')", o.appendix));
   }
-  const std::string preset = find_example(fmt::format("icub/presets/{}.yaml", o.preset));
-  if (preset.empty())
+  const bool is_suite = o.appendix == "suite";
+  const std::string preset = is_suite ? "" : find_example(fmt::format("icub/presets/{}.yaml", o.preset));
+  if (!is_suite && preset.empty())
     throw std::invalid_argument(
         fmt::format("reproduce: no preset '{}' (expected quarter_ranges or thesis_ranges)", o.preset));
   if (o.studies && o.appendix != "appendix-c")
-    throw std::invalid_argument("reproduce: --studies applies to appendix-c only (appendix-b has no studies)");
-  const std::vector<Experiment> list = o.appendix == "appendix-b" ? appendix_b() : appendix_c(o.studies);
+    throw std::invalid_argument("reproduce: --studies applies to appendix-c only");
+  if (!is_suite && (o.duration > 0.0 || !o.plants.empty()))
+    throw std::invalid_argument("reproduce: --duration and --plants apply to the suite only");
+  if (o.mode != "auto" && o.mode != "thesis")
+    throw std::invalid_argument(fmt::format("reproduce: --mode must be auto or thesis (got '{}')", o.mode));
+  const std::vector<Experiment> list = is_suite                     ? suite(o)
+                                       : o.appendix == "appendix-b" ? appendix_b()
+                                                                    : appendix_c(o.studies);
   std::filesystem::create_directories(o.out);
   const InterruptScope interrupt;
   double wall = 0.0;
@@ -90,10 +144,11 @@ int reproduce(const ReproduceOptions& o) {
     const std::string dir = o.out + "/" + e.name;
     std::filesystem::create_directories(dir);
     const std::string file = dir + "/experiment.yaml";
-    io::write_file_atomically(
-        file, fmt::format("# written by `mcnn reproduce {}`\nextends: ['{}', '{}']\nname: {}\n{}", o.appendix,
-                          std::filesystem::absolute(variant).lexically_normal().string(),
-                          std::filesystem::absolute(preset).lexically_normal().string(), e.name, e.overrides));
+    const auto absolute = [](const std::string& f) { return std::filesystem::absolute(f).lexically_normal().string(); };
+    const std::string extends = is_suite ? fmt::format("['{}']", absolute(variant))
+                                         : fmt::format("['{}', '{}']", absolute(variant), absolute(preset));
+    io::write_file_atomically(file, fmt::format("# written by `mcnn reproduce {}`\nextends: {}\nname: {}\n{}",
+                                                o.appendix, extends, e.name, e.overrides));
     const experiments::ExperimentConfig x = experiments::load_experiment(file);
     experiments::RunOptions ro;
     ro.repetitions = o.reps;
@@ -117,7 +172,8 @@ int reproduce(const ReproduceOptions& o) {
   }
   fmt::print("{} experiments in {:.1f} s of wall time; results in {}\n", list.size(), wall, o.out);
   if (o.no_report) return 0;
-  const ScriptResult report = run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset});
+  const ScriptResult report = is_suite ? run_python_script("suite_report.py", {o.out, o.mode})
+                                       : run_python_script("reproduction_report.py", {o.appendix, o.out, o.preset});
   if (!report.ok()) {
     fmt::print(stderr, "mcnn: no report: {}\n", report.problem);
     return 1;
@@ -130,11 +186,19 @@ int reproduce(const ReproduceOptions& o) {
 
 std::function<int()> add_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "reproduce", "Run the thesis's experiments on the MuJoCo iCub task and write a reproduction report");
+  CLI::App* cmd = app.add_subcommand("reproduce",
+                                     "Run the thesis's experiments on the MuJoCo iCub task, or the plant suite, and "
+                                     "write a report");
   cmd->add_option("appendix", o->appendix,
-                  "appendix-b (experiments I-IV, architecture II) or appendix-c (architectures I-IV x cases A, B)")
+                  "appendix-b (experiments I-IV, architecture II), appendix-c (architectures I-IV x cases A, B) or "
+                  "suite (examples/suite/ x architectures I-IV)")
       ->required();
+  cmd->add_option("--mode", o->mode, "suite: auto (derived settings) or thesis (the 2-link-arm setting on every joint)")
+      ->capture_default_str();
+  cmd->add_option("--duration", o->duration, "suite: run every plant for this long [s] instead of the files' 1200 s")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--plants", o->plants, "suite: only these plants (file names in examples/suite/ without .yaml)")
+      ->delimiter(',');
   cmd->add_option("--out", o->out, "Output folder: one result folder per experiment, and report/")
       ->capture_default_str();
   cmd->add_option("--reps", o->reps, "Repetitions per experiment (default: as in the files, 20)")->check(at_least(1));

@@ -58,6 +58,15 @@ void ControllerParameters::validate() const {
   if (torque_limit.size() != 0 && (torque_limit.size() != N || !(torque_limit.minCoeff() > 0.0))) {
     throw std::invalid_argument(fmt::format("controller: torque_limit needs {} entries > 0, or none", N));
   }
+  if (automatic && w.circuits > 0) {
+    automatic->validate(N);
+    if (!(learn_start > 0.0)) {
+      throw std::invalid_argument(fmt::format(
+          "controller: automatic settings need a PID-only phase to measure the reference, errors and torques: "
+          "learn_start must be > 0 (got {}){}",
+          learn_start, automatic->effort_limit.size() == 0 ? ", and the plant reports no effort limits" : ""));
+    }
+  }
 }
 
 namespace {
@@ -75,7 +84,7 @@ std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameter
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 1;
+constexpr std::int32_t kVersion = 2;  // 2: the automatic settings' statistics
 
 }  // namespace
 
@@ -97,6 +106,7 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   tau_prev_ = Eigen::VectorXd::Zero(N);
   e_pid_ = Eigen::VectorXd::Zero(N);
   errors_ = Eigen::MatrixXd::Zero(N, 2);
+  auto_ = params_.automatic ? AutoScaling(N, *params_.automatic) : AutoScaling(N, AutoScalingParameters{});
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
@@ -146,6 +156,8 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   s.dqdot_c.setZero();
   s.dtau_c.setZero();
   s.e_tot = s.e_fb + s.dqdot_c;
+  const bool automatic = params_.automatic.has_value();
+  if (automatic && s.learning) auto_.finalise();  // the PID-only phase ends: the scales are fixed
   ControllerStatus status = ControllerStatus::ok;
   // The circuits in the order of the wiring table (docs/model.md §5).
   for (int i = 0; i < wiring_.circuits; ++i) {
@@ -155,9 +167,17 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     teach_ = value(w.teach);
     errors_.col(0) = value(w.errors[0]);
     errors_.col(1) = value(w.errors[1]);
+    if (automatic) {  // unit-scale circuit signals (auto_scaling.hpp)
+      mf_.head(N).array() /= auto_.scale(w.mossy[0]).array();
+      mf_.tail(N).array() /= auto_.scale(w.mossy[1]).array();
+      teach_.array() /= auto_.scale(w.teach).array();
+      errors_.col(0).array() /= auto_.scale(w.errors[0]).array();
+      errors_.col(1).array() /= auto_.scale(w.errors[1]).array();
+    }
     cerebellum::Circuit& c = network_.circuit(i);
     c.set_learning(s.learning);
     const cerebellum::CircuitStatus cs = c.tick(mf_, teach_, errors_, out_);
+    if (automatic) out_.array() *= auto_.output_gain(w.output).array();
     if (!cerebellum::succeeded(cs)) {
       failure_ = {to_string(w.role), cs};
       return ControllerStatus::circuit_rejected;
@@ -173,6 +193,7 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     s.tau_tot = s.tau_tot.cwiseMax(-params_.torque_limit).cwiseMin(params_.torque_limit);
   tau_prev_ = s.tau_tot;
   tau = s.tau_tot;
+  if (automatic && t < params_.learn_start) auto_.observe(s.q_r, s.qdot_r, s.epsilon, s.e_fb, qdot_, s.tau_fb);
   return status;
 }
 
@@ -182,6 +203,7 @@ void CerebellarController::reset() {
   for (const ControllerSignals::Signal& f : ControllerSignals::fields()) (signals_.*f.member).setZero();
   qdot_.setZero();
   tau_prev_.setZero();
+  auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
   signals_.learning = signals_.correcting = false;
   failure_ = {};
 }
@@ -193,6 +215,7 @@ struct ControllerStateRecord {
   Eigen::VectorXd tau_prev, qdot;
   ControllerSignals signals;
   std::string pid, network;
+  AutoScaling automatic;
 
   template <class A>
   void describe(A& a, int N) {
@@ -203,6 +226,7 @@ struct ControllerStateRecord {
     a.scalar("correcting", signals.correcting);
     a.scalar("pid", pid);
     a.scalar("network", network);
+    automatic.describe(a);
   }
 };
 }  // namespace
@@ -211,7 +235,7 @@ std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  ControllerStateRecord record{tau_prev_, qdot_, signals_, pid_.save_state(), network_.state_bytes()};
+  ControllerStateRecord record{tau_prev_, qdot_, signals_, pid_.save_state(), network_.state_bytes(), auto_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -229,7 +253,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{tau_prev_, qdot_, signals_, "", ""};
+    ControllerStateRecord record{tau_prev_, qdot_, signals_, "", "", auto_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
@@ -240,6 +264,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     tau_prev_ = record.tau_prev;
     qdot_ = record.qdot;
     signals_ = record.signals;
+    auto_ = record.automatic;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());
@@ -267,6 +292,14 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["learn_stop"] = time(p.learn_stop);
   j["correct_start"] = time(p.correct_start);
   j["torque_limit"] = vec(p.torque_limit);
+  if (p.automatic) {
+    const AutoScalingParameters& a = *p.automatic;
+    j["automatic"] = {{"effort_limit", vec(a.effort_limit)},
+                      {"error_fraction", a.error_fraction},
+                      {"forward_gain", a.forward_gain},
+                      {"torque_from_pid", a.torque_from_pid},
+                      {"min_scale", a.min_scale}};
+  }
   const ArchitectureWiring& w = p.effective_wiring();
   if (p.custom_wiring) {
     nlohmann::json rows = nlohmann::json::array();

@@ -1,6 +1,7 @@
 #include "mcnn/control/controller_config_yaml.hpp"
 
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
+#include "mcnn/io/field_yaml.hpp"
 
 #include <fmt/format.h>
 
@@ -8,6 +9,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace mcnn::control {
 
@@ -33,28 +35,40 @@ cerebellum::CircuitParameters parse_circuit(const io::YamlReader& rd, const YAML
 
 }  // namespace
 
-ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N,
-                                                     double dt) {
+ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N, double dt,
+                                                     const Eigen::VectorXd& effort_limit) {
   ControllerParameters c;
   c.pid.dt = dt;
   c.pid.kp = c.pid.ki = c.pid.kd = Eigen::VectorXd::Zero(N);
   c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, "controller.inverse");
   c.forward_circuit = c.inverse_circuit;
   bool have_pid = false;
-  rd.for_each_key(
-      node, "controller",
-      {"architecture", "pid", "learn_start", "correct_start", "learn_stop", "torque_limit", "inverse", "forward"},
-      [&](const std::string& k, const YAML::Node& v) {
-        const std::string key = "controller." + k;
-        if (k == "architecture") {
-          c.architecture = rd.choice<Architecture>(v, key,
-                                                   {{"I", Architecture::feedback_only},
-                                                    {"II", Architecture::inverse},
-                                                    {"III", Architecture::forward},
-                                                    {"IV", Architecture::tandem}});
-        } else if (k == "pid") {
-          have_pid = true;
-          rd.for_each_key(v, key, {"kp", "ki", "kd", "window", "limit"},
+  std::string mode;
+  YAML::Node auto_node;
+  bool have_auto = false;
+  AutoScalingParameters automatic;
+  std::vector<std::pair<std::string, YAML::Node>> circuit_nodes;
+  rd.for_each_key(node, "controller",
+                  {"architecture", "mode", "auto", "pid", "learn_start", "correct_start", "learn_stop", "torque_limit",
+                   "inverse", "forward"},
+                  [&](const std::string& k, const YAML::Node& v) {
+                    const std::string key = "controller." + k;
+                    if (k == "mode") {
+                      mode = rd.choice<std::string>(v, key, {{"thesis", "thesis"}, {"auto", "auto"}});
+                    } else if (k == "auto") {
+                      io::read_fields(rd, v, key + ".", automatic);
+                      auto_node = v;
+                      have_auto = true;
+                    } else if (k == "architecture") {
+                      c.architecture = rd.choice<Architecture>(v, key,
+                                                               {{"I", Architecture::feedback_only},
+                                                                {"II", Architecture::inverse},
+                                                                {"III", Architecture::forward},
+                                                                {"IV", Architecture::tandem}});
+                    } else if (k == "pid") {
+                      have_pid = true;
+                      rd.for_each_key(
+                          v, key, {"kp", "ki", "kd", "window", "limit"},
                           [&](const std::string& pk, const YAML::Node& pv) {
                             const std::string pkey = key + "." + pk;
                             if (pk == "window") {
@@ -73,18 +87,34 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                                             : c.pid.limit) = rd.vector(pv, pkey, N);
                             }
                           });
-        } else if (k == "learn_start") {
-          c.learn_start = rd.number(v, key);
-        } else if (k == "correct_start") {
-          c.correct_start = rd.number(v, key);
-        } else if (k == "learn_stop") {
-          c.learn_stop = rd.number(v, key);
-        } else if (k == "torque_limit") {
-          c.torque_limit = rd.vector(v, key, N);
-        } else {
-          (k == "inverse" ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, key);
-        }
-      });
+                    } else if (k == "learn_start") {
+                      c.learn_start = rd.number(v, key);
+                    } else if (k == "correct_start") {
+                      c.correct_start = rd.number(v, key);
+                    } else if (k == "learn_stop") {
+                      c.learn_stop = rd.number(v, key);
+                    } else if (k == "torque_limit") {
+                      c.torque_limit = rd.vector(v, key, N);
+                    } else {
+                      (k == "inverse" ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, key);
+                      circuit_nodes.emplace_back(key, v);
+                    }
+                  });
+  // docs/model.md §9.2: without circuit keys (or with mode: auto) the settings are derived.
+  if (mode.empty()) mode = circuit_nodes.empty() ? "auto" : "thesis";
+  if (mode == "auto") {
+    for (const auto& [key, v] : circuit_nodes) {
+      for (const char* derived : {"range_io", "range_signal", "output_gain"}) {
+        if (v.IsMap() && v[derived])
+          rd.fail(v[derived], key + "." + derived,
+                  "is derived in automatic mode (docs/model.md §9.2); remove it, or set controller.mode: thesis");
+      }
+    }
+    automatic.effort_limit = effort_limit;
+    c.automatic = automatic;
+  } else if (have_auto) {
+    rd.fail(auto_node, "controller.auto", "applies to mode: auto only");
+  }
   if (!have_pid) rd.fail(node, "controller.pid", "missing: the PID gains kp, ki, kd are required");
   try {
     c.validate();

@@ -29,12 +29,29 @@ SinusoidPlanner::SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Ei
   }
 }
 
+void SinusoidPlanner::set_change(double time, double amplitude_scale, double frequency_scale) {
+  if (!std::isfinite(time) || !(amplitude_scale >= 0.0) || !std::isfinite(amplitude_scale) ||
+      !(frequency_scale > 0.0) || !std::isfinite(frequency_scale)) {
+    throw std::invalid_argument(
+        fmt::format("sinusoid planner: change needs a finite time, amplitude_scale >= 0 and frequency_scale > 0 (got "
+                    "{}, {}, {})",
+                    time, amplitude_scale, frequency_scale));
+  }
+  change_time_ = time;
+  amplitude_scale_ = amplitude_scale;
+  frequency_scale_ = frequency_scale;
+}
+
 void SinusoidPlanner::sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
-  const double w = 2.0 * std::numbers::pi * frequency_;
+  const double w0 = 2.0 * std::numbers::pi * frequency_;
+  const bool changed = t >= change_time_;
+  const double w = changed ? w0 * frequency_scale_ : w0;
+  const double gain = changed ? amplitude_scale_ : 1.0;
+  const double angle = changed ? w * (t - change_time_) + w0 * change_time_ : w * t;
   for (Eigen::Index n = 0; n < amplitude_.size(); ++n) {
-    const double a = w * t + phase_[n];
-    q[n] = offset_[n] + amplitude_[n] * std::sin(a);
-    qdot[n] = w * amplitude_[n] * std::cos(a);
+    const double a = angle + phase_[n];
+    q[n] = offset_[n] + gain * amplitude_[n] * std::sin(a);
+    qdot[n] = w * gain * amplitude_[n] * std::cos(a);
   }
 }
 
@@ -121,14 +138,41 @@ std::shared_ptr<const Planner> SinusoidPlanner::from_yaml(const io::YamlReader& 
                                                           const std::string&) {
   Eigen::VectorXd amplitude = Eigen::VectorXd::Zero(N), phase = amplitude, offset = amplitude;
   double f = 0.25;
-  rd.for_each_key(node, "reference", {"type", "amplitude", "frequency", "phase", "offset"},
+  double change_time = std::numeric_limits<double>::infinity(), amplitude_scale = 1.0, frequency_scale = 1.0;
+  YAML::Node change_node;
+  bool have_change = false;
+  rd.for_each_key(node, "reference", {"type", "amplitude", "frequency", "phase", "offset", "change"},
                   [&](const std::string& k, const YAML::Node& v) {
                     if (k == "amplitude") amplitude = rd.vector(v, "reference.amplitude", N);
                     if (k == "phase") phase = rd.vector(v, "reference.phase", N);
                     if (k == "offset") offset = rd.vector(v, "reference.offset", N);
                     if (k == "frequency") f = rd.number(v, "reference.frequency");
+                    if (k == "change") {
+                      change_node = v;
+                      have_change = true;
+                      bool have_time = false;
+                      rd.for_each_key(v, "reference.change", {"time", "amplitude_scale", "frequency_scale"},
+                                      [&](const std::string& ck, const YAML::Node& cv) {
+                                        const double x = rd.number(cv, "reference.change." + ck);
+                                        if (ck == "time") {
+                                          change_time = x;
+                                          have_time = true;
+                                        }
+                                        if (ck == "amplitude_scale") amplitude_scale = x;
+                                        if (ck == "frequency_scale") frequency_scale = x;
+                                      });
+                      if (!have_time) rd.fail(v, "reference.change.time", "missing: when the reference changes");
+                    }
                   });
-  return std::make_shared<SinusoidPlanner>(amplitude, f, phase, offset);
+  auto planner = std::make_shared<SinusoidPlanner>(amplitude, f, phase, offset);
+  if (have_change) {
+    try {
+      planner->set_change(change_time, amplitude_scale, frequency_scale);
+    } catch (const std::invalid_argument& e) {
+      rd.fail(change_node, "reference.change", e.what());
+    }
+  }
+  return planner;
 }
 
 std::shared_ptr<const Planner> MinimumJerkPlanner::from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N,

@@ -88,7 +88,7 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
     rd.fail(
         root["period"], "period",
         fmt::format("gives {:.3g} MAE periods over the duration (at most {:g})", x.duration / x.period, kMaxPeriods));
-  x.controller = control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt);
+  x.controller = control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt, x.effort_limit);
   x.sensors = root["sensors"] ? plants::SensorParameters::from_yaml(rd, root["sensors"]) : plants::SensorParameters{};
   const plants::TorqueDisturbance disturbance =
       root["disturbance"] ? plants::TorqueDisturbance::from_yaml(rd, root["disturbance"], x.joints)

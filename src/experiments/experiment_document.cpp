@@ -92,7 +92,11 @@ YAML::Node resolve_extends(const std::string& path, std::vector<std::string> anc
 
 void make_file_names_absolute(YAML::Node doc, const std::string& path) {
   for (const auto& [section, key] : {std::pair{"plant", "model"}, std::pair{"reference", "file"}}) {
-    if (!doc.IsMap() || !doc[section] || !doc[section].IsMap() || !doc[section][key] || !doc[section][key].IsScalar())
+    // Const lookups only: yaml-cpp's non-const operator[] leaves an undefined entry for a missing key,
+    // which hides the pair a later merge inserts (a base file without `plant:` lost the plant).
+    const YAML::Node& view = doc;
+    if (!view.IsMap() || !view[section] || !view[section].IsMap() || !view[section][key] ||
+        !view[section][key].IsScalar())
       continue;
     const std::filesystem::path file = doc[section][key].as<std::string>();
     if (file.is_relative())

@@ -356,6 +356,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     if (!circuit) continue;
     for (int n = 0; n < N; ++n) fields->push_back(circuit->state().units[n]);
   }
+  if (x.controller.automatic) r.auto_settings = controller.auto_scaling().report_json();
   plant->signals(plant_signals);
   for (std::size_t i = 0; i < signal_names.size(); ++i)
     r.plant_signals.emplace_back(signal_names[i], plant_signals[static_cast<Eigen::Index>(i)]);
@@ -519,15 +520,17 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   for (const auto& rep : r.repetitions) {
     nlohmann::json signals = nlohmann::json::object();
     for (const auto& [name, value] : rep.plant_signals) signals[name] = value;
-    reps.push_back({{"index", rep.index},
-                    {"seed", rep.seed},
-                    {"completed", rep.completed},
-                    {"diverged", rep.diverged},
-                    {"stopped_early", rep.stopped_early},
-                    {"message", rep.message},
-                    {"wall_s", rep.wall_s},
-                    {"realtime_factor", rep.completed && rep.wall_s > 0.0 ? x.duration / rep.wall_s : 0.0},
-                    {"plant_final", signals}});
+    reps.push_back(
+        {{"index", rep.index},
+         {"auto_settings", rep.auto_settings.empty() ? nlohmann::json() : nlohmann::json::parse(rep.auto_settings)},
+         {"seed", rep.seed},
+         {"completed", rep.completed},
+         {"diverged", rep.diverged},
+         {"stopped_early", rep.stopped_early},
+         {"message", rep.message},
+         {"wall_s", rep.wall_s},
+         {"realtime_factor", rep.completed && rep.wall_s > 0.0 ? x.duration / rep.wall_s : 0.0},
+         {"plant_final", signals}});
   }
   j["repetitions"] = reps;
   j["interrupted"] = r.interrupted;
@@ -538,6 +541,7 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   cfg["file"] = x.source;
   cfg["yaml"] = x.resolved_yaml;
   cfg["architecture"] = control::to_string(x.controller.architecture);
+  cfg["mode"] = x.controller.automatic ? "auto" : "thesis";
   cfg["duration"] = x.duration;
   cfg["dt"] = x.dt;
   cfg["period"] = x.period;

@@ -95,6 +95,18 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     if (id < 0) fail(fmt::format("no body named '{}'", name));
     bodies_.push_back(id);
   }
+  for (const auto& c : p.changes) {
+    const int id = mj_name2id(model_, mjOBJ_BODY, c.body.c_str());
+    if (id <= 0) fail(fmt::format("mass change: no body named '{}'", c.body));
+    if (!(c.mass > 0.0) || !std::isfinite(c.mass) || !std::isfinite(c.time))
+      fail(fmt::format("mass change of '{}': mass must be finite and > 0, time finite", c.body));
+    changes_.push_back({c.time, c.mass, id});
+  }
+  std::stable_sort(changes_.begin(), changes_.end(), [](const Change& a, const Change& b) { return a.time < b.time; });
+  for (const Change& c : changes_) {
+    original_mass_.push_back(model_->body_mass[c.body]);
+    for (int k = 0; k < 3; ++k) original_inertia_.push_back(model_->body_inertia[3 * c.body + k]);
+  }
   data_ = mj_makeData(model_);
   q_ = Eigen::VectorXd::Zero(joints());
   qdot_ = Eigen::VectorXd::Zero(joints());
@@ -106,8 +118,26 @@ MujocoPlant::~MujocoPlant() {
   if (model_) mj_deleteModel(model_);
 }
 
+void MujocoPlant::apply_mass_changes(double t) noexcept {
+  // Back to the model's values (newest first, so a body changed twice ends at its original), then
+  // forward through the changes that are due.
+  for (std::size_t i = changes_.size(); i-- > 0;) {
+    model_->body_mass[changes_[i].body] = original_mass_[i];
+    for (int k = 0; k < 3; ++k) model_->body_inertia[3 * changes_[i].body + k] = original_inertia_[3 * i + k];
+  }
+  applied_changes_ = 0;
+  while (applied_changes_ < changes_.size() && changes_[applied_changes_].time <= t + 1e-12) {
+    const Change& c = changes_[applied_changes_];
+    const double factor = c.mass / model_->body_mass[c.body];
+    model_->body_mass[c.body] = c.mass;
+    for (int k = 0; k < 3; ++k) model_->body_inertia[3 * c.body + k] *= factor;
+    ++applied_changes_;
+  }
+}
+
 void MujocoPlant::reset(std::uint64_t seed) {
   mj_resetData(model_, data_);
+  apply_mass_changes(data_->time);
   rng_.seed(seed);
   drops_ = 0;
   if (p_.initial_spread > 0.0) {
@@ -155,6 +185,8 @@ void MujocoPlant::read_state() noexcept {
 void MujocoPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double duration) noexcept {
   const int steps = std::max(1, static_cast<int>(std::lround(duration / model_->opt.timestep)));
   for (int s = 0; s < steps; ++s) {
+    if (applied_changes_ < changes_.size() && changes_[applied_changes_].time <= data_->time + 1e-12)
+      apply_mass_changes(data_->time);
     const bool torque_on = data_->time >= p_.torque_start - 1e-12;
     for (int n = 0; n < joints(); ++n) {
       double u = torque_on ? tau[n] : 0.0;
@@ -287,6 +319,7 @@ void MujocoPlant::restore_state(const std::string& bytes, const std::string& whe
       drops_ = drops;
       rng_ = rng;
       for (std::size_t i = 0; i < held_.size(); ++i) held_[i].offset = offsets[i];
+      apply_mass_changes(data_->time);  // the masses follow from the time
       read_state();
     } catch (...) {
       mj_deleteData(scratch);

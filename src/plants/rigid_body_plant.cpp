@@ -24,7 +24,7 @@ RigidBodyPlant::RigidBodyPlant(int joints, double substep, Eigen::VectorXd q0, E
   }
   q_ = q0_;
   qdot_ = qdot0_;
-  for (Eigen::VectorXd* v : {&k1q_, &k1v_, &k2q_, &k2v_, &k3q_, &k3v_, &k4q_, &k4v_, &tq_, &tv_, &acc_}) {
+  for (Eigen::VectorXd* v : {&tau_, &k1q_, &k1v_, &k2q_, &k2v_, &k3q_, &k3v_, &k4q_, &k4v_, &tq_, &tv_, &acc_}) {
     *v = Eigen::VectorXd::Zero(joints_);
   }
 }
@@ -33,6 +33,13 @@ void RigidBodyPlant::set_initial_spread(double q_spread, double qdot_spread) {
   if (!(q_spread >= 0.0) || !(qdot_spread >= 0.0)) throw std::invalid_argument("plant: initial spreads must be >= 0");
   q_spread_ = q_spread;
   qdot_spread_ = qdot_spread;
+}
+
+void RigidBodyPlant::set_effort_limit(Eigen::VectorXd limit) {
+  if (limit.size() != 0 && (limit.size() != joints_ || !(limit.minCoeff() > 0.0) || !limit.allFinite())) {
+    throw std::invalid_argument(fmt::format("plant: effort_limit needs {} finite entries > 0, or none", joints_));
+  }
+  effort_limit_ = std::move(limit);
 }
 
 void RigidBodyPlant::schedule_change(double t, const std::string& name, double value) {
@@ -74,26 +81,28 @@ void RigidBodyPlant::reset(std::uint64_t seed) {
 
 void RigidBodyPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double duration) noexcept {
   if (!(duration > 0.0)) return;
+  tau_ = tau;
+  if (effort_limit_.size() != 0) tau_ = tau_.cwiseMax(-effort_limit_).cwiseMin(effort_limit_);
   const int steps = std::max(1, static_cast<int>(std::ceil(duration / substep_ - 1e-9)));
   const double h = duration / steps;
   for (int s = 0; s < steps; ++s) {
     // Classical RK4 on (q, q̇).
-    acceleration(q_, qdot_, tau, acc_);
+    acceleration(q_, qdot_, tau_, acc_);
     k1q_ = qdot_;
     k1v_ = acc_;
     tq_ = q_ + 0.5 * h * k1q_;
     tv_ = qdot_ + 0.5 * h * k1v_;
-    acceleration(tq_, tv_, tau, acc_);
+    acceleration(tq_, tv_, tau_, acc_);
     k2q_ = tv_;
     k2v_ = acc_;
     tq_ = q_ + 0.5 * h * k2q_;
     tv_ = qdot_ + 0.5 * h * k2v_;
-    acceleration(tq_, tv_, tau, acc_);
+    acceleration(tq_, tv_, tau_, acc_);
     k3q_ = tv_;
     k3v_ = acc_;
     tq_ = q_ + h * k3q_;
     tv_ = qdot_ + h * k3v_;
-    acceleration(tq_, tv_, tau, acc_);
+    acceleration(tq_, tv_, tau_, acc_);
     k4q_ = tv_;
     k4v_ = acc_;
     q_ += (h / 6.0) * (k1q_ + 2.0 * k2q_ + 2.0 * k3q_ + k4q_);
@@ -160,7 +169,7 @@ void RigidBodyPlant::restore_state(const std::string& bytes, const std::string& 
 }
 
 const std::set<std::string>& RigidBodyPlant::common_keys() {
-  static const std::set<std::string> keys = {"type", "initial_spread", "changes"};
+  static const std::set<std::string> keys = {"type", "initial_spread", "effort_limit", "changes"};
   return keys;
 }
 
@@ -209,6 +218,9 @@ PlantFactory RigidBodyPlant::factory_from_yaml(const io::YamlReader& rd, const Y
       c.change_nodes.push_back(item);
     }
   }
+  Eigen::VectorXd effort_limit;
+  if (const YAML::Node v = section["effort_limit"])
+    effort_limit = io::read_value<Eigen::VectorXd>(rd, v, "plant.effort_limit", io::positive, joints);
   // One plant now, so that bad parameter values and unknown change parameters are reported at load time.
   std::unique_ptr<RigidBodyPlant> probe;
   try {
@@ -217,6 +229,7 @@ PlantFactory RigidBodyPlant::factory_from_yaml(const io::YamlReader& rd, const Y
     rd.fail(section, "plant", e.what());
   }
   probe->set_initial_spread(c.q_spread, c.qdot_spread);
+  probe->set_effort_limit(effort_limit);
   for (std::size_t i = 0; i < c.changes.size(); ++i) {
     try {
       probe->schedule_change(c.changes[i].time, c.changes[i].parameter, c.changes[i].value);
@@ -226,9 +239,11 @@ PlantFactory RigidBodyPlant::factory_from_yaml(const io::YamlReader& rd, const Y
   }
   PlantFactory f;
   f.joints = joints;
-  f.make = [make, q = c.q_spread, v = c.qdot_spread, changes = c.changes]() -> std::unique_ptr<Plant> {
+  f.effort_limit = effort_limit;
+  f.make = [make, q = c.q_spread, v = c.qdot_spread, changes = c.changes, effort_limit]() -> std::unique_ptr<Plant> {
     std::unique_ptr<RigidBodyPlant> p = make();
     p->set_initial_spread(q, v);
+    p->set_effort_limit(effort_limit);
     for (const Common::Change& ch : changes) p->schedule_change(ch.time, ch.parameter, ch.value);
     return p;
   };

@@ -27,6 +27,26 @@ TEST(SinusoidPlanner, ValuesAndDerivativeOfTheThesisReference) {
                std::invalid_argument);
 }
 
+TEST(SinusoidPlanner, AChangeScalesAmplitudeAndFrequencyWithAContinuousPhase) {
+  SinusoidPlanner p(Eigen::VectorXd::Constant(1, 0.4), 0.25, Eigen::VectorXd::Zero(1),
+                    Eigen::VectorXd::Constant(1, 1.0));
+  p.set_change(4.0, 1.5, 2.0);
+  Eigen::VectorXd q(1), v(1), q2(1), v2(1);
+  p.sample(3.0, q, v);  // before: 1 + 0.4 sin(1.5π) = 0.6
+  EXPECT_NEAR(q[0], 0.6, 1e-12);
+  p.sample(4.0 - 1e-9, q, v);
+  p.sample(4.0, q2, v2);
+  EXPECT_NEAR(q[0], q2[0], 1e-8) << "continuous at the change (a zero crossing here)";
+  // After: 1 + 0.6 sin(π (t − 4) + 2π); at t = 4.5: 1 + 0.6, speed 0.
+  p.sample(4.5, q, v);
+  EXPECT_NEAR(q[0], 1.6, 1e-12);
+  EXPECT_NEAR(v[0], 0.0, 1e-12);
+  p.sample(5.0, q, v);  // q̇ = 0.6 π cos(3π) = −0.6 π
+  EXPECT_NEAR(v[0], -0.6 * std::numbers::pi, 1e-12);
+  EXPECT_THROW(p.set_change(1.0, -1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(p.set_change(1.0, 1.0, 0.0), std::invalid_argument);
+}
+
 TEST(MinimumJerkPlanner, StartsAndEndsAtRestAndIsHalfwayAtMidTime) {
   const MinimumJerkPlanner p(Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, -1.0), 2.0, 4.0);
   Eigen::VectorXd q(2), v(2);

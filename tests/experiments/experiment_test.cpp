@@ -239,7 +239,7 @@ std::string chain(const std::string& name, int joints, const std::string& archit
   io::write_file_atomically(
       path, fmt::format("duration: 1\ndt: 0.02\nplant: {{type: joint_chain, joints: {}, inertia: 0.1, load: 0.5}}\n"
                         "reference: {{type: sinusoid, amplitude: 0.3, frequency: 0.25}}\n"
-                        "controller:\n  architecture: {}\n  pid: {{kp: 2, ki: 1, kd: 0.01}}\n{}",
+                        "controller:\n  architecture: {}\n  mode: thesis\n  pid: {{kp: 2, ki: 1, kd: 0.01}}\n{}",
                         joints, architecture, extra));
   return path;
 }
@@ -261,13 +261,13 @@ TEST(ExperimentConfig, MemoryIsEstimatedBeforeAllocatingAndRefusedAtTheKeyToBlam
   // Without circuits, a long delay line of many joints is what is too large.
   e = error_of(chain("m2.yaml", 300, "I", "sensors: {delay: 1000000}\n"));
   EXPECT_TRUE(has(e,
-                  "m2.yaml:8: key 'sensors.delay': the experiment would need 4.81 GB per repetition (a delay line "
+                  "m2.yaml:9: key 'sensors.delay': the experiment would need 4.81 GB per repetition (a delay line "
                   "of 1000001 ticks × 600 signals: 4.8 GB); at most 4 GB"))
       << e;
   // Results: repetitions × joints × periods.
   e = error_of(chain("m3.yaml", 3, "I", "repetitions: 100000\nperiod: 0.0001\n"));
   EXPECT_TRUE(has(e,
-                  "m3.yaml:8: key 'repetitions': 100000 repetitions of 3 joints × 10000 MAE periods would keep "
+                  "m3.yaml:9: key 'repetitions': 100000 repetitions of 3 joints × 10000 MAE periods would keep "
                   "48 GB of results; at most 2 GB"))
       << e;
 }

@@ -79,6 +79,43 @@ TEST(MujocoPlant, EffortLimitsTorqueStartHeldJointsAndLoggedBodies) {
   EXPECT_EQ(plant.q()[0], 0.0);
 }
 
+TEST(MujocoPlant, AMassChangeMovesTheStaticAngleAndAResetRestoresTheModel) {
+  MujocoPlantParameters p = params();
+  p.changes = {{0.5, "link", 2.0}};  // the 1 kg mass doubles at 0.5 s
+  MujocoPlant plant(p);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Constant(1, 0.05);
+  plant.step(tau, 0.4);
+  const double before = plant.q()[0];
+  for (int k = 0; k < 1500; ++k) plant.step(tau, 0.02);
+  // Static balance τ = m g l sin q with m = 2 kg, l = 0.5 m.
+  EXPECT_NEAR(plant.q()[0], std::asin(0.05 / (2.0 * 9.81 * 0.5)), 1e-5);
+  EXPECT_NEAR(plant.model()->body_mass[1], 2.0, 1e-12);
+  plant.reset(0);
+  EXPECT_NEAR(plant.model()->body_mass[1], 1.0, 1e-12) << "reset restores the model's mass";
+  plant.step(tau, 0.4);
+  EXPECT_EQ(plant.q()[0], before) << "the same run before the change";
+  // A checkpoint after the change restores the changed mass with the time.
+  for (int k = 0; k < 50; ++k) plant.step(tau, 0.02);
+  const std::string saved = plant.save_state();
+  MujocoPlant copy(p);
+  copy.restore_state(saved, "memory");
+  EXPECT_NEAR(copy.model()->body_mass[1], 2.0, 1e-12);
+  plant.step(tau, 0.02);
+  copy.step(tau, 0.02);
+  EXPECT_EQ(plant.q()[0], copy.q()[0]);
+  p.changes = {{1.0, "nothing", 1.0}};
+  EXPECT_THROW(
+      {
+        try {
+          MujocoPlant bad(p);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("mass change: no body named 'nothing'"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
 TEST(MujocoPlant, ErrorsNameTheFileTheJointAndMuJoCosMessage) {
   const auto message = [](const MujocoPlantParameters& p) {
     try {

@@ -24,6 +24,21 @@ TEST(Pendulum, EnergyIsConservedWithoutFrictionOrTorque) {
   EXPECT_GT(std::abs(pend.q()[0]), 0.0);
 }
 
+TEST(Pendulum, AnEffortLimitSaturatesTheCommandAsTheLimitItselfWould) {
+  PendulumParameters p;
+  p.damping = 0.3;
+  Pendulum limited(p), at_limit(p);
+  limited.set_effort_limit(Eigen::VectorXd::Constant(1, 2.0));
+  for (int k = 0; k < 50; ++k) {
+    limited.step(Eigen::VectorXd::Constant(1, k % 2 == 0 ? 50.0 : -7.0), 0.02);
+    at_limit.step(Eigen::VectorXd::Constant(1, k % 2 == 0 ? 2.0 : -2.0), 0.02);
+  }
+  EXPECT_EQ(limited.q()[0], at_limit.q()[0]);
+  EXPECT_EQ(limited.qdot()[0], at_limit.qdot()[0]);
+  EXPECT_THROW(limited.set_effort_limit(Eigen::VectorXd::Constant(1, 0.0)), std::invalid_argument);
+  EXPECT_THROW(limited.set_effort_limit(Eigen::VectorXd::Constant(2, 1.0)), std::invalid_argument);
+}
+
 TEST(Pendulum, SmallOscillationsHaveThePeriodTwoPiSqrtLOverG) {
   PendulumParameters p;
   p.q0 = 1e-3;

@@ -18,6 +18,7 @@
 
 #include "mcnn/cerebellum/network.hpp"
 #include "mcnn/control/architecture.hpp"
+#include "mcnn/control/auto_scaling.hpp"
 #include "mcnn/control/pid.hpp"
 #include "mcnn/control/planner.hpp"
 
@@ -47,6 +48,10 @@ struct ControllerParameters {
   /// A scheme of the user's own instead of the architecture's row of the wiring table
   /// (docs/extending.md, "A new architecture"); `architecture` then only names it in results.
   std::optional<ArchitectureWiring> custom_wiring;
+  /// Automatic settings (docs/model.md §9.2, auto_scaling.hpp): the circuits work on signals scaled
+  /// by what the PID-only phase before learn_start showed, so their own ranges stay [−1, 1] and their
+  /// gains 1. Empty: the thesis's hand-set ranges and gains (the default).
+  std::optional<AutoScalingParameters> automatic;
 
   /// The wiring in use: custom_wiring, or wiring(architecture).
   const ArchitectureWiring& effective_wiring() const noexcept {
@@ -57,7 +62,8 @@ struct ControllerParameters {
 
   /// Throws std::invalid_argument naming the problem: joint counts that differ between PID and circuits,
   /// circuits without 2 channels or 2N inputs, NaN times, a bad torque limit, a custom wiring with more
-  /// than two circuits or two in the same role.
+  /// than two circuits or two in the same role, automatic settings without a PID-only phase
+  /// (learn_start ≤ 0) or with bad effort limits.
   void validate() const;
   int joints() const { return pid.joints(); }
 };
@@ -146,6 +152,8 @@ class CerebellarController {
   /// The circuits by role (nullptr when the architecture does not use them).
   const cerebellum::Circuit* inverse_circuit() const noexcept { return circuit_named("inverse"); }
   const cerebellum::Circuit* forward_circuit() const noexcept { return circuit_named("forward"); }
+  /// The automatic settings' statistics and scales (meaningful with parameters().automatic).
+  const AutoScaling& auto_scaling() const noexcept { return auto_; }
 
  private:
   const cerebellum::Circuit* circuit_named(const char* name) const noexcept;
@@ -158,6 +166,7 @@ class CerebellarController {
   cerebellum::Network network_;
   ControllerSignals signals_;
   ControllerFailure failure_;
+  AutoScaling auto_;
   // preallocated circuit inputs
   Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, e_pid_;
   Eigen::MatrixXd errors_;

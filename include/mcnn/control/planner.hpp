@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,9 @@ class Planner {
 };
 
 /// q_r,n(t) = offset_n + A_n sin(2π f t + φ_n), q̇_r,n(t) = 2π f A_n cos(2π f t + φ_n) (docs/model.md §5, II.3.1–2).
+/// An optional change at time T (a reference outside the range learned first): from T on the
+/// amplitudes are a·A and the frequency b·f, with the phase continuous at T:
+/// q_r,n(t) = offset_n + a A_n sin(2π b f (t − T) + 2π f T + φ_n).
 class SinusoidPlanner final : public Planner {
  public:
   /// Reads a `reference: {type, amplitude, frequency, phase, offset}` section for `joints` joints
@@ -34,13 +38,19 @@ class SinusoidPlanner final : public Planner {
   /// One entry per joint in amplitude, phase and offset; f > 0 in Hz shared by all joints.
   /// Throws std::invalid_argument for size mismatches or a non-positive or non-finite frequency.
   SinusoidPlanner(Eigen::VectorXd amplitude, double frequency, Eigen::VectorXd phase, Eigen::VectorXd offset);
+  /// The change of the class comment: from `time` [s] on, amplitudes × amplitude_scale (≥ 0) and
+  /// frequency × frequency_scale (> 0). Throws std::invalid_argument for non-finite or bad values.
+  void set_change(double time, double amplitude_scale, double frequency_scale);
   int joints() const noexcept override { return static_cast<int>(amplitude_.size()); }
   void sample(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept override;
+  /// 1/f (the period before the change).
   double period() const noexcept override { return 1.0 / frequency_; }
 
  private:
   Eigen::VectorXd amplitude_, phase_, offset_;
   double frequency_;
+  double change_time_ = std::numeric_limits<double>::infinity();
+  double amplitude_scale_ = 1.0, frequency_scale_ = 1.0;
 };
 
 /// Minimum-jerk point-to-point move from `start` to `goal` over [t0, t0 + duration]:

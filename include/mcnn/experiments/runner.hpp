@@ -66,6 +66,8 @@ struct RepetitionResult {
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
   std::vector<std::pair<std::string, double>>
       plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)
+  /// With automatic settings: the scales derived and their sources (AutoScaling::report_json), else empty.
+  std::string auto_settings;
   double wall_s = 0.0;
 };
 
@@ -87,7 +89,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const std::strin
 /// summary.json: periods, mae (joint → period → list over completed repetitions), mae_mean, mae_std,
 /// mae_ci95 (joint → period), dtau_c and dtau_c_mean (mean |Δτ_c|, the same shapes), receptive_fields, wall_s,
 /// realtime_factor, repetitions (per repetition: seed, completed, diverged, message, wall_s, realtime_factor =
-/// simulated / wall seconds, plant_final = the plant's extra signals at the end, e.g. ball drops), interrupted, config
+/// simulated / wall seconds, plant_final = the plant's extra signals at the end, e.g. ball drops, auto_settings = the
+/// automatic settings' scales or null), interrupted, config (with mode: thesis or auto)
 /// (the experiment file as given, and every circuit fully resolved).
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result);
 

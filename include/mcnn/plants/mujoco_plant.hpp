@@ -92,6 +92,23 @@ struct MujocoPlantParameters {
     }
   };
   std::optional<DroppedBody> dropped;
+  /// A body whose mass becomes `mass` at `time` (e.g. a payload picked up by a gripper); its inertia
+  /// tensor is scaled by the same factor (same shape, same density). Applied at the first physics step
+  /// that starts at or after `time`; a reset restores the model's masses.
+  struct MassChange {
+    double time = 0.0;
+    std::string body;
+    double mass = 0.0;
+
+    static constexpr auto fields() {
+      using M = MassChange;
+      using io::field;
+      return std::make_tuple(field("time", &M::time, "when the mass changes", "s"),
+                             field("body", &M::body, "the body's name in the model"),
+                             field("mass", &M::mass, "its new mass (> 0)", "kg", io::positive));
+    }
+  };
+  std::vector<MassChange> changes;
 
   static int joint_count(const MujocoPlantParameters& p) { return static_cast<int>(p.joints.size()); }
   /// Keys of a `plant: {type: mujoco, ...}` section (the model path is relative to the experiment file).
@@ -113,7 +130,8 @@ struct MujocoPlantParameters {
               io::non_negative),
         field("held_spread", &P::held_spread, "U(−s, s) added to each held joint's targets at reset", "rad",
               io::non_negative),
-        field("dropped_body", &P::dropped, "a free body dropped onto a site, again whenever it falls off"));
+        field("dropped_body", &P::dropped, "a free body dropped onto a site, again whenever it falls off"),
+        field("changes", &P::changes, "body mass changes: list of {time, body, mass}"));
   }
 };
 
@@ -157,6 +175,8 @@ class MujocoPlant final : public Plant {
 
  private:
   void read_state() noexcept;
+  /// The model's masses and inertias with every change whose time is ≤ t applied (no allocation).
+  void apply_mass_changes(double t) noexcept;
   void drop_body() noexcept;
   MujocoPlantParameters p_;
   mjModel_* model_ = nullptr;
@@ -169,6 +189,14 @@ class MujocoPlant final : public Plant {
   };
   std::vector<Held> held_;
   std::vector<int> bodies_;
+  struct Change {
+    double time, mass;
+    int body;
+  };
+  std::vector<Change> changes_;           // sorted by time
+  std::vector<double> original_mass_;     // per change: the body's mass in the model
+  std::vector<double> original_inertia_;  // per change: its 3 principal inertias
+  std::size_t applied_changes_ = 0;
   int drop_qpos_ = -1, drop_dof_ = -1, drop_body_ = -1, drop_site_ = -1;
   int drops_ = 0;
   std::mt19937_64 rng_;

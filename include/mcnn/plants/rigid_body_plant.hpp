@@ -33,19 +33,24 @@ class RigidBodyPlant : public Plant {
 
   /// Uniform perturbation of the initial state at reset: q0 + U(±q_spread), q̇0 + U(±qdot_spread).
   void set_initial_spread(double q_spread, double qdot_spread);
+  /// Actuator saturation: every step applies clamp(τ_n, −limit_n, limit_n), as a real motor's effort
+  /// limit does. Empty: none. Throws std::invalid_argument unless it has N entries > 0 (or none).
+  void set_effort_limit(Eigen::VectorXd limit);
+  const Eigen::VectorXd& effort_limit() const noexcept { return effort_limit_; }
   /// At time `t` (the first RK4 step that ends at or after it), parameter `name` becomes `value`.
   /// Throws std::invalid_argument naming the parameter when the plant has none of that name.
   void schedule_change(double t, const std::string& name, double value);
   /// Names of the parameters that can be scheduled.
   virtual std::vector<std::string> parameter_names() const = 0;
 
-  /// For the `from_yaml` of analytic plants: reads `initial_spread: {q, qdot}` and
+  /// For the `from_yaml` of analytic plants: reads `initial_spread: {q, qdot}`, `effort_limit` (N·m, one
+  /// number or one per joint) and
   /// `changes: [{time, parameter, value}]` of `section`, checks the plant's parameters and the changes
   /// on one plant built by `make` (errors name their key), and returns a factory whose plants all get
   /// them. The plant's own keys are the section without common_keys().
   static PlantFactory factory_from_yaml(const io::YamlReader& rd, const YAML::Node& section, int joints,
                                         std::function<std::unique_ptr<RigidBodyPlant>()> make);
-  /// "type", "initial_spread", "changes".
+  /// "type", "initial_spread", "effort_limit", "changes".
   static const std::set<std::string>& common_keys();
   /// The section without common_keys(), for reading the plant's own fields.
   static YAML::Node own_keys(const YAML::Node& section);
@@ -74,7 +79,9 @@ class RigidBodyPlant : public Plant {
   Eigen::VectorXd q0_, qdot0_, q_, qdot_;
   double t_ = 0.0;
   double q_spread_ = 0.0, qdot_spread_ = 0.0;
-  std::vector<Change> changes_;  // sorted by time
+  Eigen::VectorXd effort_limit_;  // empty: no saturation
+  Eigen::VectorXd tau_;           // the saturated command of the current step
+  std::vector<Change> changes_;   // sorted by time
   std::size_t next_change_ = 0;
   // RK4 scratch
   Eigen::VectorXd k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, tq_, tv_, acc_;

@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// Automatic settings (`mode: auto`, docs/model.md §9.2): the scales a user would otherwise write by
+/// hand per joint (error ranges, signal ranges, output gains, granular input scaling) derived from
+/// what a real robot reports: its effort limits, where it has them, the reference it is asked to
+/// follow, and the errors and PID torques of the PID-only phase before learn_start.
+///
+/// During [0, learn_start) it observes, per joint n: the reference's range (A_n = half of
+/// max q_r − min q_r) and peak speed V_n = max |q̇_r|, the RMS of ε and e_fb, and max |τ_fb|.
+/// At the first tick at or after learn_start it fixes the scales (each floored at a small positive
+/// value so that a flat reference cannot make one zero):
+///   s_ε,n = f · A_n      (or RMS ε_n when A_n = 0)     position-error range
+///   s_e,n = f · V_n      (or RMS e_fb,n when V_n = 0)  velocity-error range
+///   v_n   = V_n          (or max |q̇_n| when V_n = 0)   velocity scale of mossy fibres and teaching signal
+///   T_n   = effort limit (or g · max |τ_fb,n| without one)  torque scale and inverse output gain
+///   G_n   = k · v_n                                      forward output gain [rad/s]
+/// The controller then feeds its circuits signals divided by these scales (mossy fibres, teaching
+/// signal, errors: every circuit works on unit-scale signals with range_io = range_signal = [−1, 1])
+/// and multiplies their outputs by T_n (inverse) or G_n (forward). Nsym(x / s; [−1, 1]) =
+/// Nsym(x; [−s, s]): the error ranges are exactly ±s. Real-time safe after construction.
+
+#include "mcnn/control/architecture.hpp"
+#include "mcnn/io/field_table.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+
+namespace mcnn::control {
+
+struct AutoScalingParameters {
+  /// |τ_n| limits the robot reports (N entries > 0), or empty when it reports none.
+  Eigen::VectorXd effort_limit;
+  double error_fraction = 0.5;   ///< f: error ranges as a fraction of the reference's amplitude and speed
+  double forward_gain = 2.0;     ///< k: the forward output gain in units of the reference's peak speed
+  double torque_from_pid = 3.0;  ///< g: torque scale from the PID-only torques when no effort limit is known
+  double min_scale = 1e-3;       ///< floor of every scale (rad, rad/s or N·m)
+
+  static constexpr auto fields() {
+    using P = AutoScalingParameters;
+    using io::field;
+    return std::make_tuple(
+        field("error_fraction", &P::error_fraction, "error ranges as a fraction of the reference's amplitude and speed",
+              "", io::positive),
+        field("forward_gain", &P::forward_gain, "forward output gain per unit of the reference's peak speed", "",
+              io::positive),
+        field("torque_from_pid", &P::torque_from_pid,
+              "torque scale per unit of the largest PID-only torque, without effort limits", "", io::positive),
+        field("min_scale", &P::min_scale, "floor of every derived scale", "", io::positive));
+  }
+  /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0).
+  void validate(int joints) const;
+};
+
+/// The observed statistics and the scales derived from them (one instance per controller).
+class AutoScaling {
+ public:
+  AutoScaling() = default;
+  AutoScaling(int joints, AutoScalingParameters p);
+
+  /// Adds one PID-only tick: the reference, the errors, the measured velocity and the PID torque.
+  void observe(const Eigen::Ref<const Eigen::VectorXd>& q_r, const Eigen::Ref<const Eigen::VectorXd>& qdot_r,
+               const Eigen::Ref<const Eigen::VectorXd>& epsilon, const Eigen::Ref<const Eigen::VectorXd>& e_fb,
+               const Eigen::Ref<const Eigen::VectorXd>& qdot, const Eigen::Ref<const Eigen::VectorXd>& tau_fb) noexcept;
+  /// Fixes the scales from what was observed (the rule of the file comment). Real-time safe.
+  void finalise() noexcept;
+  bool finalised() const noexcept { return finalised_; }
+  /// Ticks observed.
+  std::int64_t observed() const noexcept { return count_; }
+  /// The scale a circuit input of this signal is divided by (1 before finalise()).
+  const Eigen::VectorXd& scale(LoopSignal s) const noexcept;
+  /// The factor a circuit output of this kind is multiplied by: T (dtau_c) or G (dqdot_c); 1 before finalise().
+  const Eigen::VectorXd& output_gain(LoopSignal output) const noexcept;
+  /// The derived numbers and where each came from, as a JSON object (summary.json's `auto_settings`).
+  std::string report_json() const;
+
+  /// The statistics and scales in the order a state file holds them (A: io::detail binary writer/reader).
+  template <class A>
+  void describe(A& a) {
+    a.scalar("auto count", count_);
+    a.scalar("auto finalised", finalised_);
+    for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_, &s_eps_,
+                               &s_efb_, &s_vel_, &s_tau_, &g_fwd_})
+      a.vector("auto scaling", *v, static_cast<int>(ones_.size()));
+  }
+
+ private:
+  AutoScalingParameters p_;
+  std::int64_t count_ = 0;
+  bool finalised_ = false;
+  Eigen::VectorXd qr_min_, qr_max_, qdotr_max_, eps_sq_, efb_sq_, qdot_max_, tau_max_;
+  Eigen::VectorXd s_eps_, s_efb_, s_vel_, s_tau_, g_fwd_, ones_;
+};
+
+}  // namespace mcnn::control

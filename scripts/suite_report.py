@@ -1,0 +1,107 @@
+#!/usr/bin/env python3
+"""Report of `mcnn reproduce suite`: architectures I-IV on every plant of examples/suite/.
+
+Usage: suite_report.py RESULT_DIR MODE
+
+Reads RESULT_DIR/<plant>_<I|II|III|IV>/summary.json and writes RESULT_DIR/report/report.md with one
+long-run figure per plant (MAE per period of I and IV, every joint) and one JSON of the tabled
+numbers. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
+IV against I, whether IV meets the suite's target (at least 70 % lower than I wherever I's error
+exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's MAE over the MAE of the
+period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from reproduction_report import load  # noqa: E402  (a result folder's summary.json, or None)
+
+ARCHS = ["I", "II", "III", "IV"]
+TARGET_DROP = 0.70       # IV at least 70 % below I ...
+TARGET_WHERE = 0.05      # ... on joints whose I error exceeds this [rad]
+CREEP_TIME = 100.0       # s
+CREEP_LIMIT = 1.2
+
+
+def period_at(summary, t):
+    """Index of the MAE period that contains time t (the last one if t is past the end)."""
+    periods = summary["periods"]
+    index = 0
+    for i, start in enumerate(periods):
+        if start <= t:
+            index = i
+    return index
+
+
+def main():
+    result_dir, mode = sys.argv[1], sys.argv[2]
+    plants = sorted({d.rsplit("_", 1)[0] for d in os.listdir(result_dir)
+                     if os.path.isdir(os.path.join(result_dir, d)) and d.rsplit("_", 1)[-1] in ARCHS})
+    out = os.path.join(result_dir, "report")
+    os.makedirs(out, exist_ok=True)
+    lines = [f"# Plant suite, mode `{mode}`", "",
+             "Final-period MAE [rad], mean ± 95 % CI over the repetitions. *IV vs I*: change of IV against I. "
+             f"*target*: IV at least {TARGET_DROP:.0%} below I where I exceeds {TARGET_WHERE} rad (n/a elsewhere). "
+             f"*creep*: IV's final-period MAE over its MAE at {CREEP_TIME:.0f} s (target ≤ {CREEP_LIMIT}).", ""]
+    table = {}
+    met = missed = 0
+    for plant in plants:
+        s = {a: load(result_dir, f"{plant}_{a}") for a in ARCHS}
+        if any(v is None for v in s.values()):
+            lines += [f"## {plant}", "", "incomplete: some architectures have no summary.json", ""]
+            continue
+        joints = len(s["I"]["mae_mean"])
+        reps = len(s["IV"]["mae"][0][-1])
+        lines += [f"## {plant}", "", f"{joints} joints, {reps} repetitions, {s['IV']['config']['duration']:.0f} s.", "",
+                  "| joint | I | II | III | IV | IV vs I | target | creep |", "|---|---|---|---|---|---|---|---|"]
+        table[plant] = []
+        fig, axes = plt.subplots(1, joints, figsize=(3.2 * joints, 2.8), squeeze=False)
+        for n in range(joints):
+            cells = [f"{s[a]['mae_mean'][n][-1]:.4f} ± {s[a]['mae_ci95'][n][-1]:.4f}" for a in ARCHS]
+            i_final, iv_final = s["I"]["mae_mean"][n][-1], s["IV"]["mae_mean"][n][-1]
+            change = (iv_final - i_final) / i_final if i_final > 0 else float("nan")
+            if i_final > TARGET_WHERE:
+                ok = change <= -TARGET_DROP
+                met += ok
+                missed += not ok
+                verdict = "met" if ok else "**missed**"
+            else:
+                verdict = "n/a"
+            at = s["IV"]["mae_mean"][n][period_at(s["IV"], CREEP_TIME)]
+            creep = iv_final / at if at > 0 else float("nan")
+            creep_cell = f"{creep:.2f}" if creep <= CREEP_LIMIT else f"**{creep:.2f}**"
+            lines.append(f"| {n + 1} | " + " | ".join(cells) + f" | {change:+.0%} | {verdict} | {creep_cell} |")
+            table[plant].append({"final": {a: s[a]["mae_mean"][n][-1] for a in ARCHS}, "iv_vs_i": change,
+                                 "target": verdict.strip("*"), "creep": creep})
+            ax = axes[0][n]
+            for a, colour in (("I", "tab:gray"), ("IV", "tab:green")):
+                ax.plot(s[a]["periods"], s[a]["mae_mean"][n], color=colour, label=a)
+            ax.set_yscale("log")
+            ax.set_title(f"joint {n + 1}", fontsize=9)
+            ax.set_xlabel("t [s]")
+        axes[0][0].set_ylabel("MAE [rad]")
+        axes[0][0].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, f"{plant}.png"), dpi=90)
+        plt.close(fig)
+        settings = s["IV"]["repetitions"][0].get("auto_settings")
+        lines += ["", f"![{plant}]({plant}.png)", ""]
+        if settings:
+            lines += ["Derived settings (repetition 0): " + ", ".join(
+                f"{k} {[round(v, 4) for v in settings[k]]}" for k in
+                ("position_error_range", "velocity_error_range", "inverse_output_gain", "forward_output_gain")) +
+                f" (torque from {settings['torque_source']}).", ""]
+    lines.insert(4, f"IV meets the target on {met} of {met + missed} joints where it applies.")
+    lines.insert(5, "")
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(out, "suite.json"), "w") as f:
+        json.dump({"mode": mode, "plants": table}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()

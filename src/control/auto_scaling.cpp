@@ -1,0 +1,103 @@
+#include "mcnn/control/auto_scaling.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace mcnn::control {
+
+void AutoScalingParameters::validate(int joints) const {
+  io::check_bounds(*this, "controller.auto.");
+  if (effort_limit.size() != 0 &&
+      (effort_limit.size() != joints || !(effort_limit.minCoeff() > 0.0) || !effort_limit.allFinite())) {
+    throw std::invalid_argument(
+        fmt::format("controller.auto: effort limits need {} finite entries > 0, or none", joints));
+  }
+}
+
+AutoScaling::AutoScaling(int joints, AutoScalingParameters p) : p_(std::move(p)) {
+  p_.validate(joints);
+  for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_})
+    *v = Eigen::VectorXd::Zero(joints);
+  ones_ = Eigen::VectorXd::Ones(joints);
+  for (Eigen::VectorXd* v : {&s_eps_, &s_efb_, &s_vel_, &s_tau_, &g_fwd_}) *v = ones_;
+}
+
+void AutoScaling::observe(const Eigen::Ref<const Eigen::VectorXd>& q_r, const Eigen::Ref<const Eigen::VectorXd>& qdot_r,
+                          const Eigen::Ref<const Eigen::VectorXd>& epsilon,
+                          const Eigen::Ref<const Eigen::VectorXd>& e_fb, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                          const Eigen::Ref<const Eigen::VectorXd>& tau_fb) noexcept {
+  if (finalised_) return;
+  qr_min_ = count_ == 0 ? q_r : qr_min_.cwiseMin(q_r);
+  qr_max_ = count_ == 0 ? q_r : qr_max_.cwiseMax(q_r);
+  qdotr_max_ = qdotr_max_.cwiseMax(qdot_r.cwiseAbs());
+  eps_sq_ += epsilon.cwiseAbs2();
+  efb_sq_ += e_fb.cwiseAbs2();
+  qdot_max_ = qdot_max_.cwiseMax(qdot.cwiseAbs());
+  tau_max_ = tau_max_.cwiseMax(tau_fb.cwiseAbs());
+  ++count_;
+}
+
+void AutoScaling::finalise() noexcept {
+  if (finalised_) return;
+  const double n = count_ > 0 ? static_cast<double>(count_) : 1.0;
+  const double floor = p_.min_scale;
+  for (Eigen::Index j = 0; j < ones_.size(); ++j) {
+    const double amplitude = count_ > 0 ? 0.5 * (qr_max_[j] - qr_min_[j]) : 0.0;
+    const double speed = qdotr_max_[j];
+    s_eps_[j] = std::max(floor, amplitude > 0.0 ? p_.error_fraction * amplitude : std::sqrt(eps_sq_[j] / n));
+    s_efb_[j] = std::max(floor, speed > 0.0 ? p_.error_fraction * speed : std::sqrt(efb_sq_[j] / n));
+    s_vel_[j] = std::max(floor, speed > 0.0 ? speed : qdot_max_[j]);
+    s_tau_[j] = std::max(floor, p_.effort_limit.size() != 0 ? p_.effort_limit[j] : p_.torque_from_pid * tau_max_[j]);
+    g_fwd_[j] = p_.forward_gain * s_vel_[j];
+  }
+  finalised_ = true;
+}
+
+const Eigen::VectorXd& AutoScaling::scale(LoopSignal s) const noexcept {
+  if (!finalised_) return ones_;
+  switch (s) {
+    case LoopSignal::qdot_r:
+    case LoopSignal::qdot:
+    case LoopSignal::dqdot_c:
+      return s_vel_;
+    case LoopSignal::tau_prev:
+    case LoopSignal::dtau_c:
+      return s_tau_;
+    case LoopSignal::epsilon:
+      return s_eps_;
+    case LoopSignal::e_fb:
+    case LoopSignal::e_tot:
+      return s_efb_;
+  }
+  return ones_;
+}
+
+const Eigen::VectorXd& AutoScaling::output_gain(LoopSignal output) const noexcept {
+  if (!finalised_) return ones_;
+  return output == LoopSignal::dqdot_c ? g_fwd_ : s_tau_;
+}
+
+std::string AutoScaling::report_json() const {
+  const auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  nlohmann::json j;
+  j["finalised"] = finalised_;
+  j["pid_only_ticks"] = count_;
+  j["position_error_range"] = vec(s_eps_);
+  j["velocity_error_range"] = vec(s_efb_);
+  j["velocity_scale"] = vec(s_vel_);
+  j["torque_scale"] = vec(s_tau_);
+  j["inverse_output_gain"] = vec(s_tau_);
+  j["forward_output_gain"] = vec(g_fwd_);
+  j["torque_source"] = p_.effort_limit.size() != 0 ? "effort limits" : "PID-only torques";
+  j["parameters"] = {{"error_fraction", p_.error_fraction},
+                     {"forward_gain", p_.forward_gain},
+                     {"torque_from_pid", p_.torque_from_pid},
+                     {"min_scale", p_.min_scale}};
+  return j.dump();
+}
+
+}  // namespace mcnn::control

@@ -1,0 +1,178 @@
+// Automatic settings (docs/model.md §9.2): the scales derived from a PID-only phase whose reference,
+// errors and torques are known by hand, the controller that uses them, its checkpoints, and the
+// errors for what cannot be derived.
+#include "mcnn/control/auto_scaling.hpp"
+#include "mcnn/control/cerebellar_controller.hpp"
+#include "mcnn/control/controller_config_yaml.hpp"
+#include "mcnn/control/presets.hpp"
+#include "mcnn/io/yaml_reader.hpp"
+#include "mcnn/plants/two_link_arm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace mcnn::control {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// 4 s of one joint at 50 Hz: q_r = 0.3 + 0.4 sin(π t / 2) (peaks at t = 1 s and 3 s are samples),
+/// ε = 0.1, e_fb = −0.2, q̇ = 0.5 cos(π t / 2), τ_fb alternating ±2 N·m.
+AutoScaling observed_sinusoid(const AutoScalingParameters& p) {
+  AutoScaling a(1, p);
+  Eigen::VectorXd q_r(1), qdot_r(1), eps(1), efb(1), qdot(1), tau(1);
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 0.02 * k;
+    q_r << 0.3 + 0.4 * std::sin(kPi * t / 2);
+    qdot_r << 0.4 * kPi / 2 * std::cos(kPi * t / 2);
+    eps << 0.1;
+    efb << -0.2;
+    qdot << 0.5 * std::cos(kPi * t / 2);
+    tau << (k % 2 == 0 ? 2.0 : -2.0);
+    a.observe(q_r, qdot_r, eps, efb, qdot, tau);
+  }
+  return a;
+}
+
+TEST(AutoScaling, ScalesFollowTheReferenceAndTheEffortLimit) {
+  AutoScalingParameters p;
+  p.effort_limit = Eigen::VectorXd::Constant(1, 8.0);
+  AutoScaling a = observed_sinusoid(p);
+  EXPECT_EQ(a.observed(), 201);
+  EXPECT_DOUBLE_EQ(a.scale(LoopSignal::epsilon)[0], 1.0) << "unit scales until the phase ends";
+  a.finalise();
+  const double V = 0.4 * kPi / 2;                                  // peak reference speed, at t = 0
+  EXPECT_NEAR(a.scale(LoopSignal::epsilon)[0], 0.5 * 0.4, 1e-12);  // f · A
+  EXPECT_NEAR(a.scale(LoopSignal::e_fb)[0], 0.5 * V, 1e-12);       // f · V
+  EXPECT_NEAR(a.scale(LoopSignal::e_tot)[0], 0.5 * V, 1e-12);
+  EXPECT_NEAR(a.scale(LoopSignal::qdot_r)[0], V, 1e-12);
+  EXPECT_NEAR(a.scale(LoopSignal::qdot)[0], V, 1e-12);
+  EXPECT_DOUBLE_EQ(a.scale(LoopSignal::tau_prev)[0], 8.0);
+  EXPECT_DOUBLE_EQ(a.output_gain(LoopSignal::dtau_c)[0], 8.0);
+  EXPECT_NEAR(a.output_gain(LoopSignal::dqdot_c)[0], 2.0 * V, 1e-12);  // k · V
+  EXPECT_NE(a.report_json().find("\"torque_source\":\"effort limits\""), std::string::npos) << a.report_json();
+}
+
+TEST(AutoScaling, WithoutEffortLimitsTheTorqueScaleComesFromThePidOnlyTorques) {
+  AutoScaling a = observed_sinusoid({});
+  a.finalise();
+  EXPECT_DOUBLE_EQ(a.scale(LoopSignal::tau_prev)[0], 3.0 * 2.0);  // g · max |τ_fb|
+  EXPECT_NE(a.report_json().find("PID-only torques"), std::string::npos);
+}
+
+TEST(AutoScaling, AFlatReferenceFallsBackToTheMeasuredErrorsAndVelocities) {
+  AutoScaling a(1, {});
+  Eigen::VectorXd q_r = Eigen::VectorXd::Constant(1, 0.7), zero = Eigen::VectorXd::Zero(1), eps(1), efb(1), qdot(1);
+  for (int k = 0; k < 4; ++k) {
+    eps << (k % 2 == 0 ? 0.3 : -0.1);  // RMS √((0.09 + 0.01) / 2)
+    efb << (k < 2 ? 0.4 : 0.0);        // RMS √(0.16 / 2)
+    qdot << -0.25 * k;                 // max |q̇| = 0.75
+    a.observe(q_r, zero, eps, efb, qdot, zero);
+  }
+  a.finalise();
+  EXPECT_NEAR(a.scale(LoopSignal::epsilon)[0], std::sqrt(0.05), 1e-12);
+  EXPECT_NEAR(a.scale(LoopSignal::e_fb)[0], std::sqrt(0.08), 1e-12);
+  EXPECT_NEAR(a.scale(LoopSignal::qdot)[0], 0.75, 1e-12);
+  EXPECT_DOUBLE_EQ(a.scale(LoopSignal::tau_prev)[0], 1e-3) << "no torque seen: the floor, not zero";
+}
+
+ControllerParameters automatic_arm2(double learn_start) {
+  ControllerParameters p = arm2_spec_setting(Architecture::tandem);
+  p.inverse_circuit = p.forward_circuit = cerebellum::CircuitParameters::make(2, 2, 4);
+  p.automatic = AutoScalingParameters{};
+  p.automatic->effort_limit = Eigen::Vector2d(8.0, 3.0);
+  p.learn_start = learn_start;
+  p.correct_start = learn_start + 1.0;
+  return p;
+}
+
+TEST(AutoScaling, TheControllerFixesItsScalesAtLearnStartAndItsCheckpointsAreExact) {
+  plants::TwoLinkArm arm(arm2_spec_plant());
+  CerebellarController c(automatic_arm2(2.0), arm2_spec_reference());
+  Eigen::VectorXd tau(2);
+  const auto tick = [&](CerebellarController& ctl, plants::TwoLinkArm& plant, int k) {
+    EXPECT_TRUE(succeeded(ctl.update(0.02 * k, 0.02, plant.q(), plant.qdot(), tau)));
+    plant.step(tau, 0.02);
+    return tau;
+  };
+  for (int k = 0; k < 100; ++k) tick(c, arm, k);  // t < 2 s: PID only
+  EXPECT_FALSE(c.auto_scaling().finalised());
+  EXPECT_EQ(c.auto_scaling().observed(), 100);
+  for (int k = 100; k < 250; ++k) tick(c, arm, k);
+  ASSERT_TRUE(c.auto_scaling().finalised());
+  // The reference of arm2_spec_reference is offset + [0.4, 0.5] sin(π t / 2): 2 s cover its rise
+  // from t = 0 to the peak at t = 1 s, then back to the offset, so A = half the 0 → peak range.
+  EXPECT_NEAR(c.auto_scaling().scale(LoopSignal::epsilon)[1], 0.5 * 0.5 * 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(c.auto_scaling().output_gain(LoopSignal::dtau_c)[0], 8.0);
+  EXPECT_GT(c.signals().dtau_c.cwiseAbs().maxCoeff(), 0.0) << "the inverse circuit corrects";
+  // A checkpoint continues bit for bit, scales included.
+  const std::string saved = c.save_state();
+  const std::string plant_saved = arm.save_state();
+  CerebellarController d(automatic_arm2(2.0), arm2_spec_reference());
+  d.restore_state(saved, "memory");
+  plants::TwoLinkArm arm_copy(arm2_spec_plant());
+  arm_copy.restore_state(plant_saved, "memory");
+  for (int k = 250; k < 300; ++k) {
+    const Eigen::VectorXd a = tick(c, arm, k);
+    const Eigen::VectorXd b = tick(d, arm_copy, k);
+    ASSERT_EQ(a, b) << "tick " << k;
+  }
+}
+
+TEST(AutoScaling, NoPidOnlyPhaseIsAnErrorNamingWhatIsMissing) {
+  ControllerParameters p = automatic_arm2(0.0);
+  p.automatic->effort_limit.resize(0);
+  try {
+    p.validate();
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("learn_start must be > 0 (got 0)"), std::string::npos) << m;
+    EXPECT_NE(m.find("reports no effort limits"), std::string::npos) << m;
+  }
+  p = automatic_arm2(1.0);
+  p.automatic->effort_limit = Eigen::Vector3d(1, 2, 3);
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+std::string config_error(const std::string& yaml, const Eigen::VectorXd& limits = {}) {
+  try {
+    (void)controller_parameters_from_yaml(io::YamlReader("c.yaml"), YAML::Load(yaml), 2, 0.02, limits);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
+  const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
+  const ControllerParameters a =
+      controller_parameters_from_yaml(io::YamlReader("c.yaml"), YAML::Load(base + "}"), 2, 0.02, Eigen::Vector2d(8, 3));
+  ASSERT_TRUE(a.automatic.has_value());
+  EXPECT_EQ(a.automatic->effort_limit, Eigen::Vector2d(8, 3));
+  const ControllerParameters t = controller_parameters_from_yaml(
+      io::YamlReader("c.yaml"), YAML::Load(base + ", inverse: {output_gain: 5}}"), 2, 0.02);
+  EXPECT_FALSE(t.automatic.has_value()) << "circuit keys: the thesis's hand-set mode";
+  const ControllerParameters m = controller_parameters_from_yaml(
+      io::YamlReader("c.yaml"),
+      YAML::Load(base + ", mode: auto, auto: {error_fraction: 0.3}, inverse: {preset: appendix_b}}"), 2, 0.02);
+  ASSERT_TRUE(m.automatic.has_value());
+  EXPECT_DOUBLE_EQ(m.automatic->error_fraction, 0.3);
+  std::string e = config_error(base + ", mode: auto, forward: {range_io: [-1, 1]}}");
+  EXPECT_NE(e.find("key 'controller.forward.range_io': is derived in automatic mode"), std::string::npos) << e;
+  e = config_error(base + ", mode: thesis, auto: {error_fraction: 0.3}}");
+  EXPECT_NE(e.find("key 'controller.auto': applies to mode: auto only"), std::string::npos) << e;
+  e = config_error(base + ", mode: automatic}");
+  EXPECT_NE(e.find("expected thesis or auto"), std::string::npos) << e;
+  e = config_error("{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 0}");
+  EXPECT_NE(e.find("learn_start must be > 0"), std::string::npos) << e;
+  e = config_error(base + ", auto: {forward_gain: -1}}");
+  EXPECT_NE(e.find("controller.auto.forward_gain"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace mcnn::control
