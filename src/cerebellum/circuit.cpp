@@ -126,7 +126,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     if (g == GranularStatus::grew) status = CircuitStatus::granular_capacity_grown;
   }
 
-  const WeightBounds bound{P.clip_weights, P.weight_min, P.weight_max};
+  const WeightBounds bound{P.clip_weights, P.weight_min, P.weight_max, P.leak, P.leak_rate};
 
   // (2) Unit learning machines: the C microcircuits of each joint in order, then its DCN (docs/model.md §3).
   for (int n = 0; n < N; ++n) {

@@ -23,7 +23,7 @@ AutoScaling::AutoScaling(int joints, AutoScalingParameters p) : p_(std::move(p))
   for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_})
     *v = Eigen::VectorXd::Zero(joints);
   ones_ = Eigen::VectorXd::Ones(joints);
-  for (Eigen::VectorXd* v : {&s_eps_, &s_efb_, &s_vel_, &s_tau_, &g_fwd_}) *v = ones_;
+  for (Eigen::VectorXd* v : {&s_eps_, &s_efb_, &s_vel_, &s_tau_, &g_fwd_, &t_vel_, &t_tau_}) *v = ones_;
 }
 
 void AutoScaling::observe(const Eigen::Ref<const Eigen::VectorXd>& q_r, const Eigen::Ref<const Eigen::VectorXd>& qdot_r,
@@ -53,6 +53,8 @@ void AutoScaling::finalise() noexcept {
     s_vel_[j] = std::max(floor, speed > 0.0 ? speed : qdot_max_[j]);
     s_tau_[j] = std::max(floor, p_.effort_limit.size() != 0 ? p_.effort_limit[j] : p_.torque_from_pid * tau_max_[j]);
     g_fwd_[j] = p_.forward_gain * s_vel_[j];
+    t_vel_[j] = p_.teach_factor * s_vel_[j];
+    t_tau_[j] = p_.teach_factor * s_tau_[j];
   }
   finalised_ = true;
 }
@@ -76,6 +78,13 @@ const Eigen::VectorXd& AutoScaling::scale(LoopSignal s) const noexcept {
   return ones_;
 }
 
+const Eigen::VectorXd& AutoScaling::teach_scale(LoopSignal s) const noexcept {
+  if (!finalised_) return ones_;
+  return s == LoopSignal::tau_prev || s == LoopSignal::dtau_c                           ? t_tau_
+         : s == LoopSignal::qdot || s == LoopSignal::qdot_r || s == LoopSignal::dqdot_c ? t_vel_
+                                                                                        : scale(s);
+}
+
 const Eigen::VectorXd& AutoScaling::output_gain(LoopSignal output) const noexcept {
   if (!finalised_) return ones_;
   return output == LoopSignal::dqdot_c ? g_fwd_ : s_tau_;
@@ -96,7 +105,8 @@ std::string AutoScaling::report_json() const {
   j["parameters"] = {{"error_fraction", p_.error_fraction},
                      {"forward_gain", p_.forward_gain},
                      {"torque_from_pid", p_.torque_from_pid},
-                     {"min_scale", p_.min_scale}};
+                     {"min_scale", p_.min_scale},
+                     {"teach_factor", p_.teach_factor}};
   return j.dump();
 }
 

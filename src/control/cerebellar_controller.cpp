@@ -170,7 +170,7 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     if (automatic) {  // unit-scale circuit signals (auto_scaling.hpp)
       mf_.head(N).array() /= auto_.scale(w.mossy[0]).array();
       mf_.tail(N).array() /= auto_.scale(w.mossy[1]).array();
-      teach_.array() /= auto_.scale(w.teach).array();
+      teach_.array() /= auto_.teach_scale(w.teach).array();
       errors_.col(0).array() /= auto_.scale(w.errors[0]).array();
       errors_.col(1).array() /= auto_.scale(w.errors[1]).array();
     }
@@ -294,11 +294,9 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["torque_limit"] = vec(p.torque_limit);
   if (p.automatic) {
     const AutoScalingParameters& a = *p.automatic;
-    j["automatic"] = {{"effort_limit", vec(a.effort_limit)},
-                      {"error_fraction", a.error_fraction},
-                      {"forward_gain", a.forward_gain},
-                      {"torque_from_pid", a.torque_from_pid},
-                      {"min_scale", a.min_scale}};
+    j["automatic"] = {
+        {"effort_limit", vec(a.effort_limit)},  {"error_fraction", a.error_fraction}, {"forward_gain", a.forward_gain},
+        {"torque_from_pid", a.torque_from_pid}, {"min_scale", a.min_scale},           {"teach_factor", a.teach_factor}};
   }
   const ArchitectureWiring& w = p.effective_wiring();
   if (p.custom_wiring) {

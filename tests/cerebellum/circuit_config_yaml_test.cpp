@@ -51,10 +51,12 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
 TEST(CircuitConfigYaml, ErrorsNameTheKey) {
   EXPECT_EQ(error_of("joints: 3\nchannels: 2\n"),
             "c.yaml:1: key 'inputs': missing required key");  // a whole section is not repeated
-  EXPECT_EQ(error_of(kHead + "gain: 2\n"),
-            "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
-            "learn_granular, learn_synapses, granular_layout, granular_neighbours, clip, granular, lwpr, output_gain, "
-            "plasticity, preset, range_io, range_signal) (got gain)");
+  EXPECT_EQ(
+      error_of(kHead + "gain: 2\n"),
+      "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
+      "learn_granular, learn_synapses, granular_layout, granular_neighbours, leak, leak_rate, clip, granular, lwpr, "
+      "output_gain, "
+      "plasticity, preset, range_io, range_signal) (got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");
   EXPECT_EQ(error_of(kHead + "range_io: [[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]]\n"),
             "c.yaml:4: key 'range_io': expected one value or 3 joints, each a list of 2 channels (got "

@@ -1,5 +1,6 @@
 // The four plasticity rules, Nsym and k(·) against values computed by hand from their formulas.
 #include "mcnn/cerebellum/io_dcn_rule.hpp"
+#include "mcnn/cerebellum/microcircuit.hpp"
 #include "mcnn/cerebellum/mf_dcn_rule.hpp"
 #include "mcnn/cerebellum/pc_dcn_rule.hpp"
 #include "mcnn/cerebellum/pf_pc_rule.hpp"
@@ -20,6 +21,34 @@ double root(const std::function<double(double)>& f, double a, double b) {
     (f(a) > 0) == (f(m) > 0) ? a = m : b = m;
   }
   return 0.5 * (a + b);
+}
+
+// docs/model.md §9.3: with a leak λ the weight of a rule whose Δw is constant converges to Δw / λ
+// (w ← w + Δw − λ w); without one it grows without bound. A constant error io = 0.5 makes the
+// PF–PC and IO–DCN changes constant; an x_pf of 0 keeps p = 0, so PC–DCN and MF–DCN are constant too.
+TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
+  ChannelParameters ch;
+  ch.rule<PfPcRule>() = PfPcRule{1e-3, 1e-3, 170};
+  ch.rule<PcDcnRule>() = PcDcnRule{1e-4, 1e-4, 2};
+  ch.rule<MfDcnRule>() = MfDcnRule{1e-4, 1e-4, 2};
+  ch.rule<IoDcnRule>() = IoDcnRule{1e-4, 1e-5, 100};
+  const double io = 0.5;
+  const double d_pfpc = 1e-3 / std::pow(1.5, 170) - 1e-3 * io;
+  const double d_pcdcn = -1e-4;  // p = 0: LTP·0 − LTD·(1 − 0)
+  const double d_mfdcn = 1e-4;   // p = 0: LTP / 1 − 0
+  const double d_iodcn = 1e-4 * io - 1e-5 / std::pow(1.5, 100);
+  for (const auto& [leak, lambda] : {std::pair{WeightLeak::sigma, 2e-3}, std::pair{WeightLeak::error, 4e-3 * io}}) {
+    const WeightBounds bound{false, 0.0, 0.0, leak, leak == WeightLeak::sigma ? 2e-3 : 4e-3};
+    MicrocircuitWeights w{};
+    for (int k = 0; k < 40000; ++k) (void)microcircuit_step(ch, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, w);
+    EXPECT_NEAR(w[0], d_pfpc / lambda, 1e-9);
+    EXPECT_NEAR(w[1], d_pcdcn / lambda, 1e-9);
+    EXPECT_NEAR(w[2], d_mfdcn / lambda, 1e-9);
+    EXPECT_NEAR(w[3], d_iodcn / lambda, 1e-9);
+  }
+  MicrocircuitWeights w{};
+  for (int k = 0; k < 40000; ++k) (void)microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, w);
+  EXPECT_NEAR(w[3], 40000 * d_iodcn, 1e-9) << "no leak: the thesis's rule integrates the error without bound";
 }
 
 TEST(Nsym, SymmetricRangeIsAClampedRatio) {

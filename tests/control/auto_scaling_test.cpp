@@ -55,6 +55,15 @@ TEST(AutoScaling, ScalesFollowTheReferenceAndTheEffortLimit) {
   EXPECT_DOUBLE_EQ(a.output_gain(LoopSignal::dtau_c)[0], 8.0);
   EXPECT_NEAR(a.output_gain(LoopSignal::dqdot_c)[0], 2.0 * V, 1e-12);  // k · V
   EXPECT_NE(a.report_json().find("\"torque_source\":\"effort limits\""), std::string::npos) << a.report_json();
+  // The teaching signals: c·T and c·v (c = teach_factor = 1 by default).
+  EXPECT_DOUBLE_EQ(a.teach_scale(LoopSignal::tau_prev)[0], 8.0);
+  EXPECT_NEAR(a.teach_scale(LoopSignal::qdot)[0], V, 1e-12);
+  p.teach_factor = 4.0;
+  AutoScaling b = observed_sinusoid(p);
+  b.finalise();
+  EXPECT_DOUBLE_EQ(b.teach_scale(LoopSignal::tau_prev)[0], 32.0);
+  EXPECT_NEAR(b.teach_scale(LoopSignal::qdot)[0], 4.0 * V, 1e-12);
+  EXPECT_DOUBLE_EQ(b.scale(LoopSignal::tau_prev)[0], 8.0) << "the mossy fibres keep T";
 }
 
 TEST(AutoScaling, WithoutEffortLimitsTheTorqueScaleComesFromThePidOnlyTorques) {

@@ -78,6 +78,8 @@ struct CircuitParameters {
   bool clip_weights = false;  ///< clip all four weights to [weight_min, weight_max] after each change (`clip`)
   double weight_min = -std::numeric_limits<double>::infinity();
   double weight_max = std::numeric_limits<double>::infinity();
+  WeightLeak leak = WeightLeak::none;  ///< docs/model.md §9.3 (`leak`, `leak_rate`)
+  double leak_rate = 0.0;              ///< σ per tick
 
   /// The scalar settings of a circuit. The structured ones are read and written beside the table:
   /// `lwpr` (LwprParameters' table), `clip` ([lo, hi]), `preset`, the per-joint fields of
@@ -101,7 +103,11 @@ struct CircuitParameters {
                                  "layer sees inputs n, N + n, 2N + n, ... (docs/model.md §2.4)"),
                            field("granular_neighbours", &P::granular_neighbours,
                                  "per_joint layout: joint n's layer also sees the inputs of joints n − k … n + k",
-                                 "joints", io::Bounds{0.0, 100000.0}));
+                                 "joints", io::Bounds{0.0, 100000.0}),
+                           field("leak", &P::leak,
+                                 "none (the thesis), sigma (w leaks at σ per tick) or error (at σ |io|): "
+                                 "docs/model.md §9.3"),
+                           field("leak_rate", &P::leak_rate, "σ of the leak", "1/tick", io::Bounds{0.0, 1.0}));
   }
 
   std::vector<JointParameters> joint;      ///< N entries
@@ -134,6 +140,13 @@ template <>
 struct mcnn::io::EnumNames<mcnn::cerebellum::DcnKind> {
   static constexpr std::array<std::pair<std::string_view, cerebellum::DcnKind>, 2> values{
       {{"nested_tanh", cerebellum::DcnKind::nested_tanh}, {"plain_sum", cerebellum::DcnKind::plain_sum}}};
+};
+template <>
+struct mcnn::io::EnumNames<mcnn::cerebellum::WeightLeak> {
+  static constexpr std::array<std::pair<std::string_view, cerebellum::WeightLeak>, 3> values{
+      {{"none", cerebellum::WeightLeak::none},
+       {"sigma", cerebellum::WeightLeak::sigma},
+       {"error", cerebellum::WeightLeak::error}}};
 };
 template <>
 struct mcnn::io::EnumNames<mcnn::cerebellum::GranularLayout> {

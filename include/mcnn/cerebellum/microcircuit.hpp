@@ -17,6 +17,7 @@
 #include "mcnn/cerebellum/signal_range.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstddef>
 #include <tuple>
@@ -82,11 +83,23 @@ struct MicrocircuitSignals {
   double x_iodcn = 0.0;  ///< w_iodcn · io
 };
 
-/// Weight bounds applied after every change (no bounds: ±∞).
+/// A leak on every weight, the σ- and e-modifications of adaptive control (docs/model.md §9.3):
+/// w ← w + Δw − λ w with λ = σ (`sigma`) or λ = σ |io| (`error`, leaking only while the microcircuit
+/// sees an error); `none` is the thesis's rule (λ = 0).
+enum class WeightLeak { none, sigma, error };
+
+/// Weight bounds applied after every change (no bounds: ±∞), and the leak.
 struct WeightBounds {
   bool enabled = false;
   double lo = 0.0, hi = 0.0;
+  WeightLeak leak = WeightLeak::none;
+  double sigma = 0.0;  ///< σ per tick
   double operator()(double w) const { return enabled ? std::clamp(w, lo, hi) : w; }
+  /// w + Δw − λ(io) w, then the bounds.
+  double update(double w, double delta, double io) const {
+    const double lambda = leak == WeightLeak::none ? 0.0 : leak == WeightLeak::sigma ? sigma : sigma * std::abs(io);
+    return (*this)(w + delta - lambda * w);
+  }
 };
 
 /// One tick of a microcircuit, in the order of docs/model.md §3: io; PF–PC change, x_pc; p and d;
@@ -101,15 +114,15 @@ inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const 
   double& w_iodcn = w[PlasticityRules::index<IoDcnRule>()];
   MicrocircuitSignals s;
   s.io = nsym(error, ch.range_io);
-  if (learn) w_pfpc = bound(w_pfpc + ch.rule<PfPcRule>().delta(s.io));
+  if (learn) w_pfpc = bound.update(w_pfpc, ch.rule<PfPcRule>().delta(s.io), s.io);
   s.x_pc = w_pfpc * x_pf;
   s.p = nsym(s.x_pc, range_signal);
   s.d = nsym(x_dcn_previous, range_signal);
-  if (learn) w_pcdcn = bound(w_pcdcn + ch.rule<PcDcnRule>().delta(s.p, s.d));
+  if (learn) w_pcdcn = bound.update(w_pcdcn, ch.rule<PcDcnRule>().delta(s.p, s.d), s.io);
   s.x_pcdcn = w_pcdcn * s.p;
-  if (learn) w_mfdcn = bound(w_mfdcn + ch.rule<MfDcnRule>().delta(s.p));
+  if (learn) w_mfdcn = bound.update(w_mfdcn, ch.rule<MfDcnRule>().delta(s.p), s.io);
   s.x_mfdcn = w_mfdcn * x_teach;
-  if (learn) w_iodcn = bound(w_iodcn + ch.rule<IoDcnRule>().delta(s.io));
+  if (learn) w_iodcn = bound.update(w_iodcn, ch.rule<IoDcnRule>().delta(s.io), s.io);
   s.x_iodcn = w_iodcn * s.io;
   return s;
 }

@@ -36,6 +36,7 @@ struct AutoScalingParameters {
   double forward_gain = 2.0;     ///< k: the forward output gain in units of the reference's peak speed
   double torque_from_pid = 3.0;  ///< g: torque scale from the PID-only torques when no effort limit is known
   double min_scale = 1e-3;       ///< floor of every scale (rad, rad/s or N·m)
+  double teach_factor = 1.0;     ///< c: the teaching signal is divided by c·T (inverse) or c·v (forward)
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -47,7 +48,9 @@ struct AutoScalingParameters {
               io::positive),
         field("torque_from_pid", &P::torque_from_pid,
               "torque scale per unit of the largest PID-only torque, without effort limits", "", io::positive),
-        field("min_scale", &P::min_scale, "floor of every derived scale", "", io::positive));
+        field("min_scale", &P::min_scale, "floor of every derived scale", "", io::positive),
+        field("teach_factor", &P::teach_factor, "teaching-signal scale per unit of the torque or velocity scale", "",
+              io::positive));
   }
   /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0).
   void validate(int joints) const;
@@ -70,6 +73,8 @@ class AutoScaling {
   std::int64_t observed() const noexcept { return count_; }
   /// The scale a circuit input of this signal is divided by (1 before finalise()).
   const Eigen::VectorXd& scale(LoopSignal s) const noexcept;
+  /// The scale a circuit's teaching signal of this kind is divided by: c·scale(s) (1 before finalise()).
+  const Eigen::VectorXd& teach_scale(LoopSignal s) const noexcept;
   /// The factor a circuit output of this kind is multiplied by: T (dtau_c) or G (dqdot_c); 1 before finalise().
   const Eigen::VectorXd& output_gain(LoopSignal output) const noexcept;
   /// The derived numbers and where each came from, as a JSON object (summary.json's `auto_settings`).
@@ -81,7 +86,7 @@ class AutoScaling {
     a.scalar("auto count", count_);
     a.scalar("auto finalised", finalised_);
     for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_, &s_eps_,
-                               &s_efb_, &s_vel_, &s_tau_, &g_fwd_})
+                               &s_efb_, &s_vel_, &s_tau_, &g_fwd_, &t_vel_, &t_tau_})
       a.vector("auto scaling", *v, static_cast<int>(ones_.size()));
   }
 
@@ -90,7 +95,7 @@ class AutoScaling {
   std::int64_t count_ = 0;
   bool finalised_ = false;
   Eigen::VectorXd qr_min_, qr_max_, qdotr_max_, eps_sq_, efb_sq_, qdot_max_, tau_max_;
-  Eigen::VectorXd s_eps_, s_efb_, s_vel_, s_tau_, g_fwd_, ones_;
+  Eigen::VectorXd s_eps_, s_efb_, s_vel_, s_tau_, g_fwd_, t_vel_, t_tau_, ones_;
 };
 
 }  // namespace mcnn::control
