@@ -21,6 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from reproduction_report import load  # noqa: E402  (a result folder's summary.json, or None)
 
 ARCHS = ["I", "II", "III", "IV"]
+BASELINES = ["CT"]  # computed torque with the exact model: the floor
 TARGET_DROP = 0.70       # IV at least 70 % below I ...
 TARGET_WHERE = 0.05      # ... on joints whose I error exceeds this [rad]
 CREEP_TIME = 100.0       # s
@@ -40,24 +41,26 @@ def period_at(summary, t):
 def main():
     result_dir, mode = sys.argv[1], sys.argv[2]
     plants = sorted({d.rsplit("_", 1)[0] for d in os.listdir(result_dir)
-                     if os.path.isdir(os.path.join(result_dir, d)) and d.rsplit("_", 1)[-1] in ARCHS})
+                     if os.path.isdir(os.path.join(result_dir, d)) and d.rsplit("_", 1)[-1] in ARCHS + BASELINES})
     out = os.path.join(result_dir, "report")
     os.makedirs(out, exist_ok=True)
     lines = [f"# Plant suite, mode `{mode}`", "",
              "Final-period MAE [rad], mean ± 95 % CI over the repetitions. *IV vs I*: change of IV against I. "
              f"*target*: IV at least {TARGET_DROP:.0%} below I where I exceeds {TARGET_WHERE} rad (n/a elsewhere). "
-             f"*creep*: IV's final-period MAE over its MAE at {CREEP_TIME:.0f} s (target ≤ {CREEP_LIMIT}).", ""]
+             f"*creep*: IV's final-period MAE over its MAE at {CREEP_TIME:.0f} s (target ≤ {CREEP_LIMIT}). "
+             "*CT*: computed torque with the plant's exact inverse dynamics, the floor (no weak PID).", ""]
     table = {}
     met = missed = 0
     for plant in plants:
         s = {a: load(result_dir, f"{plant}_{a}") for a in ARCHS}
+        baseline = {b: load(result_dir, f"{plant}_{b}") for b in BASELINES}
         if any(v is None for v in s.values()):
             lines += [f"## {plant}", "", "incomplete: some architectures have no summary.json", ""]
             continue
         joints = len(s["I"]["mae_mean"])
         reps = len(s["IV"]["mae"][0][-1])
         lines += [f"## {plant}", "", f"{joints} joints, {reps} repetitions, {s['IV']['config']['duration']:.0f} s.", "",
-                  "| joint | I | II | III | IV | IV vs I | target | creep |", "|---|---|---|---|---|---|---|---|"]
+                  "| joint | I | II | III | IV | IV vs I | target | creep | CT |", "|---|---|---|---|---|---|---|---|---|"]
         table[plant] = []
         fig, axes = plt.subplots(1, joints, figsize=(3.2 * joints, 2.8), squeeze=False)
         for n in range(joints):
@@ -74,8 +77,13 @@ def main():
             at = s["IV"]["mae_mean"][n][period_at(s["IV"], CREEP_TIME)]
             creep = iv_final / at if at > 0 else float("nan")
             creep_cell = f"{creep:.2f}" if creep <= CREEP_LIMIT else f"**{creep:.2f}**"
-            lines.append(f"| {n + 1} | " + " | ".join(cells) + f" | {change:+.0%} | {verdict} | {creep_cell} |")
-            table[plant].append({"final": {a: s[a]["mae_mean"][n][-1] for a in ARCHS}, "iv_vs_i": change,
+            ct = baseline["CT"]
+            ct_cell = f"{ct['mae_mean'][n][-1]:.4f} ± {ct['mae_ci95'][n][-1]:.4f}" if ct else "—"
+            lines.append(f"| {n + 1} | " + " | ".join(cells) + f" | {change:+.0%} | {verdict} | {creep_cell} | {ct_cell} |")
+            final = {a: s[a]["mae_mean"][n][-1] for a in ARCHS}
+            if ct:
+                final["CT"] = ct["mae_mean"][n][-1]
+            table[plant].append({"final": final, "iv_vs_i": change,
                                  "target": verdict.strip("*"), "creep": creep})
             ax = axes[0][n]
             for a, colour in (("I", "tab:gray"), ("IV", "tab:green")):

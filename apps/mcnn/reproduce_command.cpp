@@ -49,7 +49,7 @@ std::string thesis_setting(int joints) {
 }
 
 /// The plant suite (docs/model.md §9): every examples/suite/*.yaml (or the named ones) under each of
-/// the architectures I–IV.
+/// the architectures I–IV, and the computed-torque baseline (CT).
 std::vector<Experiment> suite(const ReproduceOptions& o) {
   const std::string dir = find_example("suite");
   if (dir.empty()) throw std::runtime_error("reproduce: the shipped suite folder examples/suite not found");
@@ -75,6 +75,10 @@ std::vector<Experiment> suite(const ReproduceOptions& o) {
       if (o.duration > 0.0) controller += fmt::format("duration: {}\n", o.duration);
       list.push_back({fmt::format("{}_{}", plant, a), file, controller, joints});
     }
+    // The floor: computed torque with the plant's exact inverse dynamics (docs/model.md §9.4).
+    std::string floor = "controller:\n  architecture: I\n  computed_torque: {bandwidth: 2}\n";
+    if (o.duration > 0.0) floor += fmt::format("duration: {}\n", o.duration);
+    list.push_back({fmt::format("{}_CT", plant), file, floor, joints});
   }
   return list;
 }

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <vector>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace mcnn::control {
@@ -29,6 +30,8 @@ const char* describe(ControllerStatus s) noexcept {
       return "the control period is not finite and > 0";
     case ControllerStatus::circuit_rejected:
       return "a cerebellar circuit rejected its tick";
+    case ControllerStatus::no_inverse_model:
+      return "computed torque needs the plant's inverse model, and it has none or it failed";
   }
   return "unknown status";
 }
@@ -106,6 +109,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   tau_prev_ = Eigen::VectorXd::Zero(N);
   e_pid_ = Eigen::VectorXd::Zero(N);
   errors_ = Eigen::MatrixXd::Zero(N, 2);
+  for (Eigen::VectorXd* v : {&qddot_des_, &q_scratch_, &qdot_plus_, &qdot_minus_, &tau_ct_})
+    *v = Eigen::VectorXd::Zero(N);
   auto_ = params_.automatic ? AutoScaling(N, *params_.automatic) : AutoScaling(N, AutoScalingParameters{});
 }
 
@@ -186,8 +191,22 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
     if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c;
   }
+  if (params_.computed_torque) {
+    // q̈_r by a central difference of the planner's q̇_r (h = 1 ms), then the critically damped error law.
+    constexpr double h = 1e-3;
+    planner_->sample(t + h, q_scratch_, qdot_plus_);
+    planner_->sample(t - h, q_scratch_, qdot_minus_);
+    const double w = 2.0 * std::numbers::pi * params_.computed_torque->bandwidth;
+    qddot_des_ = (qdot_plus_ - qdot_minus_) / (2.0 * h) + 2.0 * w * s.e_fb + w * w * s.epsilon;
+    if (!inverse_model_ || !inverse_model_(q, qdot, qddot_des_, tau_ct_)) return ControllerStatus::no_inverse_model;
+    s.dtau_c += tau_ct_;
+  }
   e_pid_ = value(wiring_.pid_error);
-  pid_.step(e_pid_, period, s.tau_fb);
+  if (params_.computed_torque) {
+    s.tau_fb.setZero();  // computed torque replaces the weak PID
+  } else {
+    pid_.step(e_pid_, period, s.tau_fb);
+  }
   s.tau_tot = s.tau_fb + s.dtau_c;
   if (params_.torque_limit.size() != 0)
     s.tau_tot = s.tau_tot.cwiseMax(-params_.torque_limit).cwiseMin(params_.torque_limit);
@@ -292,6 +311,7 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["learn_stop"] = time(p.learn_stop);
   j["correct_start"] = time(p.correct_start);
   j["torque_limit"] = vec(p.torque_limit);
+  if (p.computed_torque) j["computed_torque"] = {{"bandwidth", p.computed_torque->bandwidth}};
   if (p.automatic) {
     const AutoScalingParameters& a = *p.automatic;
     j["automatic"] = {

@@ -89,6 +89,13 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
         root["period"], "period",
         fmt::format("gives {:.3g} MAE periods over the duration (at most {:g})", x.duration / x.period, kMaxPeriods));
   x.controller = control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt, x.effort_limit);
+  if (x.controller.computed_torque) {
+    const std::unique_ptr<plants::Plant> probe = x.make_plant();
+    Eigen::VectorXd tau(x.joints);
+    if (!probe->inverse_dynamics(probe->q(), probe->qdot(), Eigen::VectorXd::Zero(x.joints), tau))
+      rd.fail(root["controller"]["computed_torque"], "controller.computed_torque",
+              "this plant has no inverse model (analytic and MuJoCo plants have one)");
+  }
   x.sensors = root["sensors"] ? plants::SensorParameters::from_yaml(rd, root["sensors"]) : plants::SensorParameters{};
   const plants::TorqueDisturbance disturbance =
       root["disturbance"] ? plants::TorqueDisturbance::from_yaml(rd, root["disturbance"], x.joints)

@@ -241,6 +241,13 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   plants::TorqueDisturbance disturbance = x.make_disturbance();
   disturbance.reset(mix(seed ^ 0xd15ULL));
   control::CerebellarController controller(x.controller, x.reference);
+  if (x.controller.computed_torque) {
+    plants::Plant* model = plant.get();  // the baseline's exact model: the plant of this repetition
+    controller.set_inverse_model(
+        [model](const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                const Eigen::Ref<const Eigen::VectorXd>& qddot,
+                Eigen::Ref<Eigen::VectorXd> tau) { return model->inverse_dynamics(q, qdot, qddot, tau); });
+  }
   r.mae.assign(static_cast<std::size_t>(N), std::vector<double>(static_cast<std::size_t>(periods), 0.0));
   r.dtau_c = r.mae;
   std::vector<int> counts(static_cast<std::size_t>(periods), 0);

@@ -108,12 +108,14 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     for (int k = 0; k < 3; ++k) original_inertia_.push_back(model_->body_inertia[3 * c.body + k]);
   }
   data_ = mj_makeData(model_);
+  inverse_data_ = mj_makeData(model_);
   q_ = Eigen::VectorXd::Zero(joints());
   qdot_ = Eigen::VectorXd::Zero(joints());
   reset(0);
 }
 
 MujocoPlant::~MujocoPlant() {
+  if (inverse_data_) mj_deleteData(inverse_data_);
   if (data_) mj_deleteData(data_);
   if (model_) mj_deleteModel(model_);
 }
@@ -211,6 +213,24 @@ void MujocoPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dura
     if (due && (drops_ == 0 || fell)) drop_body();
   }
   read_state();
+}
+
+bool MujocoPlant::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                                   const Eigen::Ref<const Eigen::VectorXd>& qddot,
+                                   Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+  const int N = joints();
+  if (q.size() != N || qdot.size() != N || qddot.size() != N || tau.size() != N) return false;
+  mj_copyData(inverse_data_, model_, data_);
+  for (int n = 0; n < N; ++n) {
+    const auto i = static_cast<std::size_t>(n);
+    inverse_data_->qpos[qpos_adr_[i]] = q[n];
+    inverse_data_->qvel[dof_adr_[i]] = qdot[n];
+    inverse_data_->qacc[dof_adr_[i]] = qddot[n];
+  }
+  mj_inverse(model_, inverse_data_);
+  for (int n = 0; n < N; ++n) tau[n] = inverse_data_->qfrc_inverse[dof_adr_[static_cast<std::size_t>(n)]];
+  return tau.allFinite();
 }
 
 double MujocoPlant::time() const noexcept { return data_->time; }

@@ -24,6 +24,9 @@ RigidBodyPlant::RigidBodyPlant(int joints, double substep, Eigen::VectorXd q0, E
   }
   q_ = q0_;
   qdot_ = qdot0_;
+  for (Eigen::VectorXd* v : {&id_q_, &id_v_, &id_tau_, &id_a0_, &id_a_}) *v = Eigen::VectorXd::Zero(joints_);
+  id_minv_ = Eigen::MatrixXd::Identity(joints_, joints_);
+  id_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(joints_);
   for (Eigen::VectorXd* v : {&tau_, &k1q_, &k1v_, &k2q_, &k2v_, &k3q_, &k3v_, &k4q_, &k4v_, &tq_, &tv_, &acc_}) {
     *v = Eigen::VectorXd::Zero(joints_);
   }
@@ -33,6 +36,27 @@ void RigidBodyPlant::set_initial_spread(double q_spread, double qdot_spread) {
   if (!(q_spread >= 0.0) || !(qdot_spread >= 0.0)) throw std::invalid_argument("plant: initial spreads must be >= 0");
   q_spread_ = q_spread;
   qdot_spread_ = qdot_spread;
+}
+
+bool RigidBodyPlant::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                      const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                                      const Eigen::Ref<const Eigen::VectorXd>& qddot,
+                                      Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+  if (q.size() != joints_ || qdot.size() != joints_ || qddot.size() != joints_ || tau.size() != joints_) return false;
+  id_q_ = q;
+  id_v_ = qdot;
+  id_tau_.setZero();
+  acceleration(id_q_, id_v_, id_tau_, id_a0_);
+  for (int i = 0; i < joints_; ++i) {
+    id_tau_[i] = 1.0;
+    acceleration(id_q_, id_v_, id_tau_, id_a_);
+    id_minv_.col(i) = id_a_ - id_a0_;
+    id_tau_[i] = 0.0;
+  }
+  id_lu_.compute(id_minv_);
+  id_a_ = qddot - id_a0_;
+  tau = id_lu_.solve(id_a_);
+  return tau.allFinite();
 }
 
 void RigidBodyPlant::set_effort_limit(Eigen::VectorXd limit) {

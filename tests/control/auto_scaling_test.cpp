@@ -185,3 +185,34 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
 
 }  // namespace
 }  // namespace mcnn::control
+
+namespace mcnn::control {
+namespace {
+
+// The computed-torque baseline (docs/model.md §9.4) on the 2-link arm: with the plant's exact inverse
+// dynamics the error decays as a critically damped system at ω = 2π·2 rad/s, so after 5 s it is far
+// below the weak PID's; without a model the controller refuses the tick.
+TEST(ComputedTorque, WithTheExactModelTheArmTracksTheReferenceAndWithoutOneTheTickIsRefused) {
+  ControllerParameters p = arm2_spec_setting(Architecture::feedback_only);
+  p.computed_torque = ComputedTorqueParameters{};
+  plants::TwoLinkArm arm(arm2_spec_plant());
+  CerebellarController c(p, arm2_spec_reference());
+  Eigen::VectorXd tau(2);
+  EXPECT_EQ(c.update(0.0, 0.02, arm.q(), arm.qdot(), tau), ControllerStatus::no_inverse_model);
+  c.set_inverse_model([&arm](const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+                             const Eigen::Ref<const Eigen::VectorXd>& a,
+                             Eigen::Ref<Eigen::VectorXd> t) { return arm.inverse_dynamics(q, v, a, t); });
+  double worst = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    ASSERT_EQ(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau), ControllerStatus::ok);
+    EXPECT_EQ(c.signals().tau_fb.norm(), 0.0) << "computed torque replaces the weak PID";
+    arm.step(tau, 0.02);
+    if (k >= 250) worst = std::max(worst, c.signals().epsilon.cwiseAbs().maxCoeff());
+  }
+  // The arm starts on the reference's offset; the remaining error comes from the zero-order hold of
+  // the 50 Hz command and the finite-difference q̈_r.
+  EXPECT_LT(worst, 2e-3);
+}
+
+}  // namespace
+}  // namespace mcnn::control

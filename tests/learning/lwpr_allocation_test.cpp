@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <cstdlib>
 #include <new>
@@ -275,6 +277,52 @@ TEST(ControllerRealTime, TandemSchemeOnTheMujocoIcubTaskWithBallDropsAllocatesNo
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(dynamic_cast<const plants::MujocoPlant&>(*plant).drops(),
             drops_before);  // the drop path ran while counting
+}
+
+/// Runs a suite file's controller on its plant: warm-up ticks, then counts allocations over `ticks`
+/// (the suite's automatic settings and the computed-torque baseline: both on the hot path).
+int suite_allocations(const std::string& file, const std::string& controller_yaml, int warm_up, int ticks) {
+  const std::string path = (std::filesystem::temp_directory_path() / "mcnn_alloc_suite.yaml").string();
+  {
+    std::ofstream out(path);
+    out << "extends: ['" << MCNN_SOURCE_DIR << "/examples/suite/" << file << "']\ncontroller: " << controller_yaml
+        << "\n";
+  }
+  const experiments::ExperimentConfig x = experiments::load_experiment(path);
+  auto plant = x.make_plant();
+  plant->reset(1);
+  control::CerebellarController c(x.controller, x.reference);
+  plants::Plant* model = plant.get();
+  c.set_inverse_model([model](const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+                              const Eigen::Ref<const Eigen::VectorXd>& a,
+                              Eigen::Ref<Eigen::VectorXd> t) { return model->inverse_dynamics(q, v, a, t); });
+  Eigen::VectorXd tau(x.joints);
+  int k = 0;
+  for (; k < warm_up; ++k) {
+    EXPECT_TRUE(control::succeeded(c.update(k * x.dt, plant->q(), plant->qdot(), tau)));
+    plant->step(tau, x.dt);
+  }
+  g_allocations = 0;
+  g_counting = true;
+  bool all_ok = true;
+  for (; k < warm_up + ticks; ++k) {
+    all_ok &= c.update(k * x.dt, plant->q(), plant->qdot(), tau) == control::ControllerStatus::ok;
+    plant->step(tau, x.dt);
+  }
+  g_counting = false;
+  EXPECT_TRUE(all_ok);
+  return static_cast<int>(g_allocations.load());
+}
+
+TEST(ControllerRealTime, AutomaticSettingsAllocateNothingAcrossTheEndOfThePidOnlyPhase) {
+  // Learning starts at 20 s (tick 1000): the scales are fixed inside the counted window.
+  EXPECT_EQ(suite_allocations("chain5_coulomb.yaml", "{architecture: IV, mode: auto}", 900, 1100), 0);
+}
+
+TEST(ControllerRealTime, ComputedTorqueAllocatesNothingOnAnalyticAndMujocoPlants) {
+  EXPECT_EQ(suite_allocations("arm2_heavy_payload.yaml", "{architecture: I, computed_torque: {bandwidth: 2}}", 10, 500),
+            0);
+  EXPECT_EQ(suite_allocations("mujoco_arm7.yaml", "{architecture: I, computed_torque: {bandwidth: 2}}", 10, 200), 0);
 }
 
 }  // namespace

@@ -116,6 +116,31 @@ TEST(MujocoPlant, AMassChangeMovesTheStaticAngleAndAResetRestoresTheModel) {
       std::invalid_argument);
 }
 
+// The suite's 3-DOF vertical arm (models/arm3_vertical.xml) held horizontal and at rest: the inverse
+// dynamics are the static gravity torques, by hand: shoulder 9.81 (1.5·0.175 + 1.0·0.5 + 0.5·0.725),
+// elbow 9.81 (1.0·0.15 + 0.5·0.375), wrist 9.81 · 0.5 · 0.075 (the arm extends along +x and a
+// positive rotation about +y lowers it, so holding it takes negative torques).
+TEST(MujocoPlant, InverseDynamicsOfTheVerticalArmAtRestAreItsGravityTorques) {
+  MujocoPlantParameters p;
+  p.model_path = MCNN_SOURCE_DIR "/models/arm3_vertical.xml";
+  p.joints = {"shoulder", "elbow", "wrist"};
+  MujocoPlant plant(p);
+  Eigen::VectorXd tau(3);
+  ASSERT_TRUE(
+      plant.inverse_dynamics(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), tau));
+  EXPECT_NEAR(tau[0], -9.81 * (1.5 * 0.175 + 1.0 * 0.5 + 0.5 * 0.725), 1e-9);
+  EXPECT_NEAR(tau[1], -9.81 * (1.0 * 0.15 + 0.5 * 0.375), 1e-9);
+  EXPECT_NEAR(tau[2], -9.81 * 0.5 * 0.075, 1e-9);
+  // With an acceleration: the extra torque is M q̈ (armature included); the same torque makes the
+  // forward simulation accelerate by q̈ (to 1 %: damping and the RK4 stages act within the step).
+  const Eigen::Vector3d qddot(0.5, -1.0, 2.0);
+  ASSERT_TRUE(plant.inverse_dynamics(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), qddot, tau));
+  plant.step(tau, 0.001);  // one physics step (RK4) from rest
+  EXPECT_NEAR(plant.qdot()[0] / 0.001, qddot[0], 0.01 * std::abs(qddot[0]));
+  EXPECT_NEAR(plant.qdot()[1] / 0.001, qddot[1], 0.01 * std::abs(qddot[1]));
+  EXPECT_NEAR(plant.qdot()[2] / 0.001, qddot[2], 0.01 * std::abs(qddot[2]));
+}
+
 TEST(MujocoPlant, ErrorsNameTheFileTheJointAndMuJoCosMessage) {
   const auto message = [](const MujocoPlantParameters& p) {
     try {

@@ -26,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -33,6 +34,23 @@
 #include <string_view>
 
 namespace mcnn::control {
+
+/// The computed-torque baseline (docs/model.md §9.4): τ_ff = ID(q, q̇, q̈_r + 2ω e_fb + ω² ε), the exact
+/// inverse dynamics of the plant around a critically damped error at ω = 2π·bandwidth. It replaces the
+/// weak PID (τ_fb = 0) and is reported as Δτ_c. The floor of what a model-based controller reaches.
+struct ComputedTorqueParameters {
+  double bandwidth = 2.0;  ///< [Hz]
+
+  static constexpr auto fields() {
+    return std::make_tuple(io::field("bandwidth", &ComputedTorqueParameters::bandwidth,
+                                     "error dynamics bandwidth ω / 2π", "Hz", io::positive));
+  }
+};
+
+/// The plant's inverse dynamics τ(q, q̇, q̈) (plants::Plant::inverse_dynamics); false: none.
+using InverseModel =
+    std::function<bool(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
+                       const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>)>;
 
 struct ControllerParameters {
   Architecture architecture = Architecture::tandem;
@@ -52,6 +70,8 @@ struct ControllerParameters {
   /// by what the PID-only phase before learn_start showed, so their own ranges stay [−1, 1] and their
   /// gains 1. Empty: the thesis's hand-set ranges and gains (the default).
   std::optional<AutoScalingParameters> automatic;
+  /// The computed-torque baseline; it needs an inverse model (CerebellarController::set_inverse_model).
+  std::optional<ComputedTorqueParameters> computed_torque;
 
   /// The wiring in use: custom_wiring, or wiring(architecture).
   const ArchitectureWiring& effective_wiring() const noexcept {
@@ -104,6 +124,7 @@ enum class ControllerStatus : std::uint8_t {
   non_finite_measurement,   ///< NaN or Inf in t, q or q̇
   bad_period,               ///< the period is not finite and > 0
   circuit_rejected,         ///< a circuit rejected its tick: `failure()` says which and why
+  no_inverse_model,         ///< computed torque without an inverse model, or the model failed
 };
 constexpr bool succeeded(ControllerStatus s) noexcept {
   return s == ControllerStatus::ok || s == ControllerStatus::granular_capacity_grown;
@@ -132,6 +153,9 @@ class CerebellarController {
                                         Eigen::Ref<Eigen::VectorXd> tau) noexcept {
     return update(t, params_.pid.dt, q, qdot, tau);
   }
+  /// The inverse model the computed-torque baseline calls every tick (must be real-time safe).
+  void set_inverse_model(InverseModel model) { inverse_model_ = std::move(model); }
+
   /// Back to the state after construction: PID history, circuits (weights, granular layers), the
   /// previous command and the signals. Not real-time (the granular layers may reallocate).
   void reset();
@@ -167,6 +191,8 @@ class CerebellarController {
   ControllerSignals signals_;
   ControllerFailure failure_;
   AutoScaling auto_;
+  InverseModel inverse_model_;
+  Eigen::VectorXd qddot_des_, q_scratch_, qdot_plus_, qdot_minus_, tau_ct_;
   // preallocated circuit inputs
   Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, e_pid_;
   Eigen::MatrixXd errors_;

@@ -163,6 +163,12 @@ class MujocoPlant final : public Plant {
   std::vector<std::string> signal_names() const override;
   void signals(Eigen::Ref<Eigen::VectorXd> values) const noexcept override;
 
+  /// MuJoCo's mj_inverse on a preallocated copy of the current mjData with the controlled joints'
+  /// q, q̇, q̈ replaced (every other degree of freedom keeps its state and acceleration): the
+  /// generalised forces qfrc_inverse of the controlled joints. Real-time safe.
+  bool inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                        const Eigen::Ref<const Eigen::VectorXd>& qddot,
+                        Eigen::Ref<Eigen::VectorXd> tau) noexcept override;
   /// The physics step in use [s].
   double timestep() const noexcept;
   /// How often the dropped body was dropped since reset (the first drop included); 0 without one.
@@ -181,6 +187,7 @@ class MujocoPlant final : public Plant {
   MujocoPlantParameters p_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
+  mjData_* inverse_data_ = nullptr;  // scratch of inverse_dynamics
   std::vector<int> qpos_adr_, dof_adr_;
   struct Held {
     int qpos, dof;

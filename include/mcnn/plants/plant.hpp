@@ -35,6 +35,17 @@ class Plant {
   virtual void restore_state(const std::string& /*bytes*/, const std::string& /*where*/) {
     throw std::logic_error("this plant cannot restore a state");
   }
+  /// The plant's exact inverse dynamics at the current time: the torques τ that give the joint
+  /// accelerations q̈ at the state (q, q̇) of the controlled joints, everything else as it is now
+  /// (parameters, payloads, other bodies). Ground truth for baselines (computed torque), not for a
+  /// controller of a real robot. Returns false when the plant has no model (the default). Real-time
+  /// safe where implemented.
+  virtual bool inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& /*q*/,
+                                const Eigen::Ref<const Eigen::VectorXd>& /*qdot*/,
+                                const Eigen::Ref<const Eigen::VectorXd>& /*qddot*/,
+                                Eigen::Ref<Eigen::VectorXd> /*tau*/) noexcept {
+    return false;
+  }
   /// Names and current values of extra ground-truth signals for logging (e.g. energy, a payload mass).
   virtual std::vector<std::string> signal_names() const { return {}; }
   virtual void signals(Eigen::Ref<Eigen::VectorXd> /*values*/) const noexcept {}

@@ -7,6 +7,8 @@
 #include "mcnn/plants/plant.hpp"
 #include "mcnn/plants/plant_factory.hpp"
 
+#include <Eigen/LU>
+
 #include <functional>
 #include <memory>
 #include <random>
@@ -40,6 +42,11 @@ class RigidBodyPlant : public Plant {
   /// At time `t` (the first RK4 step that ends at or after it), parameter `name` becomes `value`.
   /// Throws std::invalid_argument naming the parameter when the plant has none of that name.
   void schedule_change(double t, const std::string& name, double value);
+  /// q̈ = M⁻¹(q)(τ − h(q, q̇)) is affine in τ: a0 = q̈(τ = 0) and the columns of M⁻¹ = q̈(e_i) − a0
+  /// come from N + 1 calls of `acceleration`, then τ = M (q̈ − a0) by an LU solve (preallocated).
+  bool inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                        const Eigen::Ref<const Eigen::VectorXd>& qddot,
+                        Eigen::Ref<Eigen::VectorXd> tau) noexcept override;
   /// Names of the parameters that can be scheduled.
   virtual std::vector<std::string> parameter_names() const = 0;
 
@@ -83,6 +90,10 @@ class RigidBodyPlant : public Plant {
   Eigen::VectorXd tau_;           // the saturated command of the current step
   std::vector<Change> changes_;   // sorted by time
   std::size_t next_change_ = 0;
+  // inverse-dynamics scratch
+  Eigen::VectorXd id_q_, id_v_, id_tau_, id_a0_, id_a_;
+  Eigen::MatrixXd id_minv_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> id_lu_;
   // RK4 scratch
   Eigen::VectorXd k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, tq_, tv_, acc_;
 };
