@@ -11,6 +11,7 @@ exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's M
 period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
 """
 import json
+import math
 import os
 import sys
 
@@ -21,11 +22,27 @@ import matplotlib.pyplot as plt  # noqa: E402
 from reproduction_report import load  # noqa: E402  (a result folder's summary.json, or None)
 
 ARCHS = ["I", "II", "III", "IV"]
-BASELINES = ["CT"]  # computed torque with the exact model: the floor
+BASELINES = ["CT", "ILC"]  # computed torque with the exact model (the floor); iterative learning control
 TARGET_DROP = 0.70       # IV at least 70 % below I ...
 TARGET_WHERE = 0.05      # ... on joints whose I error exceeds this [rad]
 CREEP_TIME = 100.0       # s
 CREEP_LIMIT = 1.2
+
+
+def completed(summary):
+    """How many repetitions ran to the end (summary.json's MAE statistics cover only these)."""
+    return sum(1 for r in summary["repetitions"] if r["completed"])
+
+
+def cell(summary, n):
+    """Final-period MAE of joint n, mean ± 95 % CI, or why there is none."""
+    if completed(summary) == 0:
+        return f"diverged (0 of {len(summary['repetitions'])})"
+    return f"{summary['mae_mean'][n][-1]:.4f} ± {summary['mae_ci95'][n][-1]:.4f}"
+
+
+def final(summary, n):
+    return summary["mae_mean"][n][-1] if completed(summary) > 0 else float("nan")
 
 
 def period_at(summary, t):
@@ -48,7 +65,8 @@ def main():
              "Final-period MAE [rad], mean ± 95 % CI over the repetitions. *IV vs I*: change of IV against I. "
              f"*target*: IV at least {TARGET_DROP:.0%} below I where I exceeds {TARGET_WHERE} rad (n/a elsewhere). "
              f"*creep*: IV's final-period MAE over its MAE at {CREEP_TIME:.0f} s (target ≤ {CREEP_LIMIT}). "
-             "*CT*: computed torque with the plant's exact inverse dynamics, the floor (no weak PID).", ""]
+             "*CT*: computed torque with the plant's exact inverse dynamics, the floor (no weak PID). "
+             "*ILC*: iterative learning control on the weak PID.", ""]
     table = {}
     met = missed = 0
     for plant in plants:
@@ -60,30 +78,30 @@ def main():
         joints = len(s["I"]["mae_mean"])
         reps = len(s["IV"]["mae"][0][-1])
         lines += [f"## {plant}", "", f"{joints} joints, {reps} repetitions, {s['IV']['config']['duration']:.0f} s.", "",
-                  "| joint | I | II | III | IV | IV vs I | target | creep | CT |", "|---|---|---|---|---|---|---|---|---|"]
+                  "| joint | I | II | III | IV | IV vs I | target | creep | CT | ILC |", "|---|---|---|---|---|---|---|---|---|---|"]
         table[plant] = []
         fig, axes = plt.subplots(1, joints, figsize=(3.2 * joints, 2.8), squeeze=False)
         for n in range(joints):
-            cells = [f"{s[a]['mae_mean'][n][-1]:.4f} ± {s[a]['mae_ci95'][n][-1]:.4f}" for a in ARCHS]
-            i_final, iv_final = s["I"]["mae_mean"][n][-1], s["IV"]["mae_mean"][n][-1]
+            cells = [cell(s[a], n) for a in ARCHS]
+            i_final, iv_final = final(s["I"], n), final(s["IV"], n)
             change = (iv_final - i_final) / i_final if i_final > 0 else float("nan")
-            if i_final > TARGET_WHERE:
-                ok = change <= -TARGET_DROP
+            if i_final > TARGET_WHERE or math.isnan(i_final):
+                ok = change <= -TARGET_DROP  # False when either diverged (NaN)
                 met += ok
                 missed += not ok
                 verdict = "met" if ok else "**missed**"
             else:
                 verdict = "n/a"
-            at = s["IV"]["mae_mean"][n][period_at(s["IV"], CREEP_TIME)]
+            at = s["IV"]["mae_mean"][n][period_at(s["IV"], CREEP_TIME)] if completed(s["IV"]) else float("nan")
             creep = iv_final / at if at > 0 else float("nan")
-            creep_cell = f"{creep:.2f}" if creep <= CREEP_LIMIT else f"**{creep:.2f}**"
-            ct = baseline["CT"]
-            ct_cell = f"{ct['mae_mean'][n][-1]:.4f} ± {ct['mae_ci95'][n][-1]:.4f}" if ct else "—"
-            lines.append(f"| {n + 1} | " + " | ".join(cells) + f" | {change:+.0%} | {verdict} | {creep_cell} | {ct_cell} |")
-            final = {a: s[a]["mae_mean"][n][-1] for a in ARCHS}
-            if ct:
-                final["CT"] = ct["mae_mean"][n][-1]
-            table[plant].append({"final": final, "iv_vs_i": change,
+            creep_cell = f"{creep:.2f}" if creep <= CREEP_LIMIT else f"**{creep:.2f}**"  # NaN (diverged) in bold
+            extra = " | ".join(cell(baseline[b], n) if baseline[b] else "—" for b in BASELINES)
+            lines.append(f"| {n + 1} | " + " | ".join(cells) + f" | {change:+.0%} | {verdict} | {creep_cell} | {extra} |")
+            finals = {a: final(s[a], n) for a in ARCHS}
+            for b in BASELINES:
+                if baseline[b]:
+                    finals[b] = final(baseline[b], n)
+            table[plant].append({"final": finals, "iv_vs_i": change,
                                  "target": verdict.strip("*"), "creep": creep})
             ax = axes[0][n]
             for a, colour in (("I", "tab:gray"), ("IV", "tab:green")):

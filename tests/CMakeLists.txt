@@ -134,10 +134,10 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.reproduce_suite_small COMMAND mcnn_cli reproduce suite --plants pendulum_delay,mujoco_arm4_gripper
            --duration 30 --reps 1 --csv none --out ${CMAKE_CURRENT_BINARY_DIR}/suite_out)
   set_tests_properties(cli.reproduce_suite_small PROPERTIES TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "10 experiments in .*report: .*suite_out/report/report.md")
+                       PASS_REGULAR_EXPRESSION "12 experiments in .*report: .*suite_out/report/report.md")
   add_test(NAME cli.reproduce_suite_thesis_mode COMMAND mcnn_cli reproduce suite --mode thesis --plants chain5_coulomb
            --duration 30 --reps 1 --csv none --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/suite_thesis_out)
-  set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "5 experiments in")
+  set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "6 experiments in")
   add_test(NAME cli.reproduce_suite_rejects_unknown_plant COMMAND mcnn_cli reproduce suite --plants moon_lander
            --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.reproduce_suite_rejects_unknown_plant PROPERTIES

@@ -49,7 +49,7 @@ std::string thesis_setting(int joints) {
 }
 
 /// The plant suite (docs/model.md §9): every examples/suite/*.yaml (or the named ones) under each of
-/// the architectures I–IV, and the computed-torque baseline (CT).
+/// the architectures I–IV, the computed-torque floor (CT) and iterative learning control (ILC).
 std::vector<Experiment> suite(const ReproduceOptions& o) {
   const std::string dir = find_example("suite");
   if (dir.empty()) throw std::runtime_error("reproduce: the shipped suite folder examples/suite not found");
@@ -79,6 +79,10 @@ std::vector<Experiment> suite(const ReproduceOptions& o) {
     std::string floor = "controller:\n  architecture: I\n  computed_torque: {bandwidth: 2}\n";
     if (o.duration > 0.0) floor += fmt::format("duration: {}\n", o.duration);
     list.push_back({fmt::format("{}_CT", plant), file, floor, joints});
+    // Iterative learning control on the weak PID (docs/model.md §9.4), from learn_start.
+    std::string ilc = "controller:\n  architecture: I\n  ilc: {gain: 0.05, lead: 1}\n";
+    if (o.duration > 0.0) ilc += fmt::format("duration: {}\n", o.duration);
+    list.push_back({fmt::format("{}_ILC", plant), file, ilc, joints});
   }
   return list;
 }

@@ -112,6 +112,15 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   for (Eigen::VectorXd* v : {&qddot_des_, &q_scratch_, &qdot_plus_, &qdot_minus_, &tau_ct_})
     *v = Eigen::VectorXd::Zero(N);
   auto_ = params_.automatic ? AutoScaling(N, *params_.automatic) : AutoScaling(N, AutoScalingParameters{});
+  if (params_.ilc) {
+    const double period = planner_->period();
+    if (!(period > 0.0))
+      throw std::invalid_argument("controller: ilc needs a periodic reference (a sinusoid), this one has no period");
+    const auto ticks = static_cast<Eigen::Index>(std::lround(period / params_.pid.dt));
+    if (ticks < 2 || ticks > 10000000)
+      throw std::invalid_argument(fmt::format("controller: ilc: the reference period holds {} ticks", ticks));
+    ilc_table_ = Eigen::MatrixXd::Zero(ticks, N);
+  }
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
@@ -201,11 +210,27 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     if (!inverse_model_ || !inverse_model_(q, qdot, qddot_des_, tau_ct_)) return ControllerStatus::no_inverse_model;
     s.dtau_c += tau_ct_;
   }
+  Eigen::Index ilc_phase = 0;
+  if (params_.ilc) {
+    const Eigen::Index P = ilc_table_.rows();
+    ilc_phase = static_cast<Eigen::Index>(std::llround(t / params_.pid.dt)) % P;
+    if (s.correcting) s.dtau_c += ilc_table_.row(ilc_phase).transpose();
+  }
   e_pid_ = value(wiring_.pid_error);
   if (params_.computed_torque) {
     s.tau_fb.setZero();  // computed torque replaces the weak PID
   } else {
     pid_.step(e_pid_, period, s.tau_fb);
+  }
+  if (params_.ilc && s.learning) {
+    // Trial to trial: what the feedback did now, plus a position term, moves the feed-forward λ ticks earlier.
+    const Eigen::Index P = ilc_table_.rows();
+    const Eigen::Index row = ((ilc_phase - params_.ilc->lead) % P + P) % P;
+    const double w = 2.0 * std::numbers::pi / (static_cast<double>(P) * params_.pid.dt);
+    ilc_table_.row(row) += params_.ilc->gain * (s.tau_fb + w * params_.pid.kp.cwiseProduct(s.epsilon)).transpose();
+    if (params_.torque_limit.size() != 0)
+      ilc_table_.row(row) =
+          ilc_table_.row(row).cwiseMax(-params_.torque_limit.transpose()).cwiseMin(params_.torque_limit.transpose());
   }
   s.tau_tot = s.tau_fb + s.dtau_c;
   if (params_.torque_limit.size() != 0)
@@ -223,6 +248,7 @@ void CerebellarController::reset() {
   qdot_.setZero();
   tau_prev_.setZero();
   auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
+  ilc_table_.setZero();
   signals_.learning = signals_.correcting = false;
   failure_ = {};
 }
@@ -231,6 +257,7 @@ namespace {
 /// The controller state file's contents after its configuration, in order (one description for
 /// writing and reading).
 struct ControllerStateRecord {
+  Eigen::MatrixXd ilc;
   Eigen::VectorXd tau_prev, qdot;
   ControllerSignals signals;
   std::string pid, network;
@@ -246,6 +273,7 @@ struct ControllerStateRecord {
     a.scalar("pid", pid);
     a.scalar("network", network);
     automatic.describe(a);
+    a.matrix("ilc", ilc, static_cast<int>(ilc.rows()), N);
   }
 };
 }  // namespace
@@ -254,7 +282,8 @@ std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  ControllerStateRecord record{tau_prev_, qdot_, signals_, pid_.save_state(), network_.state_bytes(), auto_};
+  ControllerStateRecord record{ilc_table_, tau_prev_, qdot_, signals_, pid_.save_state(), network_.state_bytes(),
+                               auto_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -272,7 +301,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{tau_prev_, qdot_, signals_, "", "", auto_};
+    ControllerStateRecord record{ilc_table_, tau_prev_, qdot_, signals_, "", "", auto_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
@@ -284,6 +313,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     qdot_ = record.qdot;
     signals_ = record.signals;
     auto_ = record.automatic;
+    ilc_table_ = record.ilc;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());
@@ -312,6 +342,7 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["correct_start"] = time(p.correct_start);
   j["torque_limit"] = vec(p.torque_limit);
   if (p.computed_torque) j["computed_torque"] = {{"bandwidth", p.computed_torque->bandwidth}};
+  if (p.ilc) j["ilc"] = {{"gain", p.ilc->gain}, {"lead", p.ilc->lead}};
   if (p.automatic) {
     const AutoScalingParameters& a = *p.automatic;
     j["automatic"] = {

@@ -49,7 +49,7 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   AutoScalingParameters automatic;
   std::vector<std::pair<std::string, YAML::Node>> circuit_nodes;
   rd.for_each_key(node, "controller",
-                  {"architecture", "mode", "auto", "computed_torque", "pid", "learn_start", "correct_start",
+                  {"architecture", "mode", "auto", "computed_torque", "ilc", "pid", "learn_start", "correct_start",
                    "learn_stop", "torque_limit", "inverse", "forward"},
                   [&](const std::string& k, const YAML::Node& v) {
                     const std::string key = "controller." + k;
@@ -59,6 +59,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                       io::read_fields(rd, v, key + ".", automatic);
                       auto_node = v;
                       have_auto = true;
+                    } else if (k == "ilc") {
+                      c.ilc = io::read_value<IlcParameters>(rd, v, key);
                     } else if (k == "computed_torque") {
                       c.computed_torque = io::read_value<ComputedTorqueParameters>(rd, v, key);
                     } else if (k == "architecture") {

@@ -216,3 +216,43 @@ TEST(ComputedTorque, WithTheExactModelTheArmTracksTheReferenceAndWithoutOneTheTi
 
 }  // namespace
 }  // namespace mcnn::control
+
+namespace mcnn::control {
+namespace {
+
+// Iterative learning control (docs/model.md §9.4) on the 2-link arm: trial to trial the feed-forward
+// absorbs what the weak PID had to do, so the position offset the velocity PID leaves (≈ 0.5 rad)
+// falls below 0.05 rad within 75 periods of 4 s; a checkpoint carries the table; a reference without a
+// period is refused.
+TEST(IterativeLearningControl, TheFeedForwardRemovesTheWeakPidsErrorAndIsCheckpointed) {
+  ControllerParameters p = arm2_spec_setting(Architecture::feedback_only);
+  p.ilc = IlcParameters{};
+  p.learn_start = 0.0;
+  p.correct_start = 0.0;
+  plants::TwoLinkArm arm(arm2_spec_plant());
+  CerebellarController c(p, arm2_spec_reference());
+  Eigen::VectorXd tau(2);
+  double first = 0.0, last = 0.0;
+  int k = 0;
+  for (; k < 15000; ++k) {
+    ASSERT_EQ(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau), ControllerStatus::ok);
+    arm.step(tau, 0.02);
+    const double e = c.signals().epsilon.cwiseAbs().maxCoeff();
+    if (k >= 200 && k < 400) first = std::max(first, e);
+    if (k >= 14800) last = std::max(last, e);
+  }
+  EXPECT_GT(first, 0.3) << "the weak PID alone leaves a large error";
+  EXPECT_LT(last, 0.05);
+  const std::string saved = c.save_state();
+  CerebellarController d(p, arm2_spec_reference());
+  d.restore_state(saved, "memory");
+  Eigen::VectorXd tau_d(2);
+  ASSERT_EQ(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau), ControllerStatus::ok);
+  ASSERT_EQ(d.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau_d), ControllerStatus::ok);
+  EXPECT_EQ(tau, tau_d);
+  auto flat = std::make_shared<MinimumJerkPlanner>(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), 0.0, 1.0);
+  EXPECT_THROW(CerebellarController(p, flat), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mcnn::control

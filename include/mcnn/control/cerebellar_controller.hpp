@@ -47,6 +47,22 @@ struct ComputedTorqueParameters {
   }
 };
 
+/// The iterative-learning-control baseline (docs/model.md §9.4): a feed-forward table u over one period
+/// of the reference (P = period / dt ticks), added to the weak PID as Δτ_c while correcting and
+/// updated trial to trial while learning: u(i − λ) += γ [τ_fb(i) + 2π f KP ε(i)] at tick phase i, with
+/// λ = `lead` ticks, f the reference frequency and KP the weak PID's gains (what the feedback had to
+/// do, plus a position term the velocity PID lacks). Needs a periodic reference.
+struct IlcParameters {
+  double gain = 0.05;  ///< γ (0.05: stable on the suite's analytic plants, docs/benchmarks.md § Plant suite)
+  int lead = 1;        ///< λ [ticks]
+
+  static constexpr auto fields() {
+    using P = IlcParameters;
+    return std::make_tuple(io::field("gain", &P::gain, "learning gain γ", "", io::Bounds{0.0, 10.0, true}),
+                           io::field("lead", &P::lead, "phase lead λ", "ticks", io::Bounds{0.0, 1000.0}));
+  }
+};
+
 /// The plant's inverse dynamics τ(q, q̇, q̈) (plants::Plant::inverse_dynamics); false: none.
 using InverseModel =
     std::function<bool(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
@@ -72,6 +88,8 @@ struct ControllerParameters {
   std::optional<AutoScalingParameters> automatic;
   /// The computed-torque baseline; it needs an inverse model (CerebellarController::set_inverse_model).
   std::optional<ComputedTorqueParameters> computed_torque;
+  /// The iterative-learning-control baseline; it needs a reference with a period.
+  std::optional<IlcParameters> ilc;
 
   /// The wiring in use: custom_wiring, or wiring(architecture).
   const ArchitectureWiring& effective_wiring() const noexcept {
@@ -193,6 +211,7 @@ class CerebellarController {
   AutoScaling auto_;
   InverseModel inverse_model_;
   Eigen::VectorXd qddot_des_, q_scratch_, qdot_plus_, qdot_minus_, tau_ct_;
+  Eigen::MatrixXd ilc_table_;  // P × N feed-forward of the ILC baseline (empty without one)
   // preallocated circuit inputs
   Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, e_pid_;
   Eigen::MatrixXd errors_;
