@@ -82,6 +82,8 @@ add_library(mcnn
   src/control/pid.cpp
   src/control/architecture.cpp
   src/control/auto_scaling.cpp
+  src/control/inverse_model.cpp
+  src/control/position_pid.cpp
   src/control/cerebellar_controller.cpp
   src/control/controller_config_yaml.cpp
   src/control/presets.cpp

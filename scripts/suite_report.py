@@ -3,9 +3,9 @@
 
 Usage: suite_report.py RESULT_DIR MODE
 
-Reads RESULT_DIR/<plant>_<I|II|III|IV>/summary.json and writes RESULT_DIR/report/report.md with one
-long-run figure per plant (MAE per period of I and IV, every joint) and one JSON of the tabled
-numbers. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
+Reads RESULT_DIR/<plant>_<I|II|III|IV|CT|ILC|PID>/summary.json and writes RESULT_DIR/report/report.md
+with one long-run figure per plant (MAE per period of I, IV, ILC and the tuned PID, every joint) and
+one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
 IV against I, whether IV meets the suite's target (at least 70 % lower than I wherever I's error
 exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's MAE over the MAE of the
 period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from reproduction_report import load  # noqa: E402  (a result folder's summary.json, or None)
 
 ARCHS = ["I", "II", "III", "IV"]
-BASELINES = ["CT", "ILC"]  # computed torque with the exact model (the floor); iterative learning control
+BASELINES = ["CT", "ILC", "PID"]  # computed torque (the floor); iterative learning control; tuned position PID
 TARGET_DROP = 0.70       # IV at least 70 % below I ...
 TARGET_WHERE = 0.05      # ... on joints whose I error exceeds this [rad]
 CREEP_TIME = 100.0       # s
@@ -66,9 +66,12 @@ def main():
              f"*target*: IV at least {TARGET_DROP:.0%} below I where I exceeds {TARGET_WHERE} rad (n/a elsewhere). "
              f"*creep*: IV's final-period MAE over its MAE at {CREEP_TIME:.0f} s (target ≤ {CREEP_LIMIT}). "
              "*CT*: computed torque with the plant's exact inverse dynamics, the floor (no weak PID). "
-             "*ILC*: iterative learning control on the weak PID.", ""]
+             "*ILC*: iterative learning control on the weak PID. "
+             "*PID*: a position PID tuned per plant by the pole-placement rule of docs/model.md §9.4 "
+             "(it replaces the weak PID).", ""]
     table = {}
     met = missed = 0
+    losses = {b: [] for b in ("ILC", "PID")}  # joints where IV's final MAE is above the baseline's
     for plant in plants:
         s = {a: load(result_dir, f"{plant}_{a}") for a in ARCHS}
         baseline = {b: load(result_dir, f"{plant}_{b}") for b in BASELINES}
@@ -78,7 +81,8 @@ def main():
         joints = len(s["I"]["mae_mean"])
         reps = len(s["IV"]["mae"][0][-1])
         lines += [f"## {plant}", "", f"{joints} joints, {reps} repetitions, {s['IV']['config']['duration']:.0f} s.", "",
-                  "| joint | I | II | III | IV | IV vs I | target | creep | CT | ILC |", "|---|---|---|---|---|---|---|---|---|---|"]
+                  "| joint | I | II | III | IV | IV vs I | target | creep | CT | ILC | PID |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         table[plant] = []
         fig, axes = plt.subplots(1, joints, figsize=(3.2 * joints, 2.8), squeeze=False)
         for n in range(joints):
@@ -101,11 +105,17 @@ def main():
             for b in BASELINES:
                 if baseline[b]:
                     finals[b] = final(baseline[b], n)
+            for b in losses:
+                if b in finals and not finals[b] >= iv_final:  # NaN (IV diverged) counts as a loss
+                    losses[b].append(f"{plant} {n + 1}")
             table[plant].append({"final": finals, "iv_vs_i": change,
                                  "target": verdict.strip("*"), "creep": creep})
             ax = axes[0][n]
-            for a, colour in (("I", "tab:gray"), ("IV", "tab:green")):
-                ax.plot(s[a]["periods"], s[a]["mae_mean"][n], color=colour, label=a)
+            runs = [("I", s["I"], "tab:gray"), ("IV", s["IV"], "tab:green"),
+                    ("ILC", baseline["ILC"], "tab:orange"), ("PID", baseline["PID"], "tab:blue")]
+            for name, summary, colour in runs:
+                if summary and completed(summary):
+                    ax.plot(summary["periods"], summary["mae_mean"][n], color=colour, label=name, lw=1)
             ax.set_yscale("log")
             ax.set_title(f"joint {n + 1}", fontsize=9)
             ax.set_xlabel("t [s]")
@@ -122,7 +132,10 @@ def main():
                 ("position_error_range", "velocity_error_range", "inverse_output_gain", "forward_output_gain")) +
                 f" (torque from {settings['torque_source']}).", ""]
     lines.insert(4, f"IV meets the target on {met} of {met + missed} joints where it applies.")
-    lines.insert(5, "")
+    where = [f"IV is above the {b} baseline on {len(v)} joints: {', '.join(v) if v else 'none'}." for b, v in
+             losses.items()]
+    lines[5:5] = ["", *where]
+    lines.insert(len(where) + 6, "")
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(out, "suite.json"), "w") as f:

@@ -26,6 +26,7 @@ add_executable(mcnn_unit_tests
   control/controller_lifecycle_test.cpp
   control/closed_loop_test.cpp
   control/auto_scaling_test.cpp
+  control/position_pid_test.cpp
   plants/plants_test.cpp
   plants/sensing_and_disturbance_test.cpp
   plants/mujoco_plant_test.cpp
@@ -130,14 +131,14 @@ if(TARGET mcnn_cli)
   set_tests_properties(cli.reproduce_appendix_c PROPERTIES TIMEOUT 900
     PASS_REGULAR_EXPRESSION "archIV_caseB: 1 repetitions.*8 experiments in .*report: .*reproduce_out/report/report.md")
   # The plant suite, small: every shipped plant file loads (auto and thesis), two of them run I–IV
-  # for 30 s and the report lists them.
+  # and the baselines (CT, ILC, tuned PID) for 30 s and the report lists them.
   add_test(NAME cli.reproduce_suite_small COMMAND mcnn_cli reproduce suite --plants pendulum_delay,mujoco_arm4_gripper
            --duration 30 --reps 1 --csv none --out ${CMAKE_CURRENT_BINARY_DIR}/suite_out)
   set_tests_properties(cli.reproduce_suite_small PROPERTIES TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "12 experiments in .*report: .*suite_out/report/report.md")
+                       PASS_REGULAR_EXPRESSION "14 experiments in .*report: .*suite_out/report/report.md")
   add_test(NAME cli.reproduce_suite_thesis_mode COMMAND mcnn_cli reproduce suite --mode thesis --plants chain5_coulomb
            --duration 30 --reps 1 --csv none --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/suite_thesis_out)
-  set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "6 experiments in")
+  set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "7 experiments in")
   add_test(NAME cli.reproduce_suite_rejects_unknown_plant COMMAND mcnn_cli reproduce suite --plants moon_lander
            --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   set_tests_properties(cli.reproduce_suite_rejects_unknown_plant PROPERTIES

@@ -69,20 +69,20 @@ std::vector<Experiment> suite(const ReproduceOptions& o) {
     const std::string file = "suite/" + plant + ".yaml";
     const int joints = experiments::load_experiment(find_example(file)).joints;
     if (!o.plants.empty() && std::find(o.plants.begin(), o.plants.end(), plant) == o.plants.end()) continue;
-    for (const char* a : {"I", "II", "III", "IV"}) {
-      std::string controller = fmt::format("controller:\n  architecture: {}\n", a);
-      controller += o.mode == "thesis" ? thesis_setting(joints) : "  mode: auto\n";
-      if (o.duration > 0.0) controller += fmt::format("duration: {}\n", o.duration);
-      list.push_back({fmt::format("{}_{}", plant, a), file, controller, joints});
-    }
-    // The floor: computed torque with the plant's exact inverse dynamics (docs/model.md §9.4).
-    std::string floor = "controller:\n  architecture: I\n  computed_torque: {bandwidth: 2}\n";
-    if (o.duration > 0.0) floor += fmt::format("duration: {}\n", o.duration);
-    list.push_back({fmt::format("{}_CT", plant), file, floor, joints});
-    // Iterative learning control on the weak PID (docs/model.md §9.4), from learn_start.
-    std::string ilc = "controller:\n  architecture: I\n  ilc: {gain: 0.05, lead: 1}\n";
-    if (o.duration > 0.0) ilc += fmt::format("duration: {}\n", o.duration);
-    list.push_back({fmt::format("{}_ILC", plant), file, ilc, joints});
+    // One run of the plant: its controller section (architecture I for the baselines), the duration.
+    const auto add = [&](const std::string& name, const std::string& architecture, const std::string& settings) {
+      std::string text = fmt::format("controller:\n  architecture: {}\n{}", architecture, settings);
+      if (o.duration > 0.0) text += fmt::format("duration: {}\n", o.duration);
+      list.push_back({fmt::format("{}_{}", plant, name), file, text, joints});
+    };
+    for (const char* a : {"I", "II", "III", "IV"})
+      add(a, a, o.mode == "thesis" ? thesis_setting(joints) : "  mode: auto\n");
+    // The baselines of docs/model.md §9.4: computed torque with the plant's exact inverse dynamics
+    // (the floor), iterative learning control on the weak PID from learn_start, and a position PID
+    // tuned by its pole-placement rule.
+    add("CT", "I", "  computed_torque: {bandwidth: 2}\n");
+    add("ILC", "I", "  ilc: {gain: 0.05, lead: 1}\n");
+    add("PID", "I", "  position_pid: {phase_budget: 0.5}\n");
   }
   return list;
 }

@@ -3,6 +3,7 @@
 #include "io/binary_archive.hpp"
 #include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/io/atomic_file.hpp"
+#include "mcnn/io/field_json.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -19,35 +20,7 @@ namespace {
 
 nlohmann::json range_json(const SignalRange& r) { return nlohmann::json::array({r.lo, r.hi}); }
 
-/// The JSON object of a struct with a field table: numbers, booleans, enums by name, vectors as
-/// lists, matrices as lists of rows, ranges as [lo, hi].
-template <class Owner>
-nlohmann::json fields_json(const Owner& o) {
-  nlohmann::json j = nlohmann::json::object();
-  io::for_each_field(Owner::fields(), [&](const auto& f) {
-    using T = typename std::decay_t<decltype(f)>::value_type;
-    const T& v = f.of(o);
-    const std::string key(f.name);
-    if constexpr (std::is_enum_v<T>) {
-      j[key] = std::string(io::enum_name(v));
-    } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
-      j[key] = std::vector<double>(v.data(), v.data() + v.size());
-    } else if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
-      nlohmann::json rows = nlohmann::json::array();
-      for (Eigen::Index r = 0; r < v.rows(); ++r) {
-        nlohmann::json row = nlohmann::json::array();
-        for (Eigen::Index c = 0; c < v.cols(); ++c) row.push_back(v(r, c));
-        rows.push_back(row);
-      }
-      j[key] = rows;
-    } else if constexpr (std::is_same_v<T, SignalRange>) {
-      j[key] = range_json(v);
-    } else {
-      j[key] = v;
-    }
-  });
-  return j;
-}
+using io::fields_json;
 
 std::string difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& path) {
   if (a.type() != b.type()) return fmt::format("{}: {} vs {}", path.empty() ? "(root)" : path, a.dump(), b.dump());

@@ -2,6 +2,7 @@
 
 #include "io/binary_archive.hpp"
 #include "mcnn/cerebellum/circuit_serialization.hpp"
+#include "mcnn/io/field_json.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -61,6 +62,16 @@ void ControllerParameters::validate() const {
   if (torque_limit.size() != 0 && (torque_limit.size() != N || !(torque_limit.minCoeff() > 0.0))) {
     throw std::invalid_argument(fmt::format("controller: torque_limit needs {} entries > 0, or none", N));
   }
+  if (position_pid) {
+    if (computed_torque) throw std::invalid_argument("controller: position_pid and computed_torque exclude each other");
+    if (position_pid->inertia.size() != 0 && position_pid->inertia.size() != N)
+      throw std::invalid_argument(fmt::format("controller: position_pid needs the inertia of {} joints (got {})", N,
+                                              position_pid->inertia.size()));
+    const Eigen::VectorXd& limit = position_pid->effort_limit;
+    if (limit.size() != 0 && (limit.size() != N || !(limit.minCoeff() > 0.0)))
+      throw std::invalid_argument(
+          fmt::format("controller: position_pid: effort_limit needs {} entries > 0, or none", N));
+  }
   if (automatic && w.circuits > 0) {
     automatic->validate(N);
     if (!(learn_start > 0.0)) {
@@ -87,7 +98,7 @@ std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameter
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 2;  // 2: the automatic settings' statistics
+constexpr std::int32_t kVersion = 3;  // 2: the automatic settings' statistics; 3: the position PID's integral
 
 }  // namespace
 
@@ -121,6 +132,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
       throw std::invalid_argument(fmt::format("controller: ilc: the reference period holds {} ticks", ticks));
     ilc_table_ = Eigen::MatrixXd::Zero(ticks, N);
   }
+  if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);
+  position_integral_ = tau_position_ = Eigen::VectorXd::Zero(N);
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
@@ -219,6 +232,17 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   e_pid_ = value(wiring_.pid_error);
   if (params_.computed_torque) {
     s.tau_fb.setZero();  // computed torque replaces the weak PID
+  } else if (params_.position_pid) {
+    // Conditional anti-windup: a joint integrates only while its command stays inside the limit.
+    const PositionPidGains& g = position_gains_;
+    tau_position_ = g.kp.cwiseProduct(s.epsilon) + g.kd.cwiseProduct(s.e_fb);
+    for (Eigen::Index n = 0; n < s.epsilon.size(); ++n) {
+      const double z = position_integral_[n] + s.epsilon[n] * period;
+      const double candidate = tau_position_[n] + g.ki[n] * z + s.dtau_c[n];
+      const Eigen::VectorXd& limit = params_.position_pid->effort_limit;
+      if (limit.size() == 0 || std::abs(candidate) <= limit[n]) position_integral_[n] = z;
+    }
+    s.tau_fb = tau_position_ + g.ki.cwiseProduct(position_integral_);
   } else {
     pid_.step(e_pid_, period, s.tau_fb);
   }
@@ -249,6 +273,7 @@ void CerebellarController::reset() {
   tau_prev_.setZero();
   auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
   ilc_table_.setZero();
+  position_integral_.setZero();
   signals_.learning = signals_.correcting = false;
   failure_ = {};
 }
@@ -258,7 +283,7 @@ namespace {
 /// writing and reading).
 struct ControllerStateRecord {
   Eigen::MatrixXd ilc;
-  Eigen::VectorXd tau_prev, qdot;
+  Eigen::VectorXd position_integral, tau_prev, qdot;
   ControllerSignals signals;
   std::string pid, network;
   AutoScaling automatic;
@@ -274,6 +299,7 @@ struct ControllerStateRecord {
     a.scalar("network", network);
     automatic.describe(a);
     a.matrix("ilc", ilc, static_cast<int>(ilc.rows()), N);
+    a.vector("position_integral", position_integral, N);
   }
 };
 }  // namespace
@@ -282,8 +308,8 @@ std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  ControllerStateRecord record{ilc_table_, tau_prev_, qdot_, signals_, pid_.save_state(), network_.state_bytes(),
-                               auto_};
+  ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_, signals_,
+                               pid_.save_state(), network_.state_bytes(), auto_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -301,7 +327,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{ilc_table_, tau_prev_, qdot_, signals_, "", "", auto_};
+    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_, qdot_, signals_, "", "", auto_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
@@ -314,6 +340,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     signals_ = record.signals;
     auto_ = record.automatic;
     ilc_table_ = record.ilc;
+    position_integral_ = record.position_integral;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());
@@ -341,13 +368,18 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["learn_stop"] = time(p.learn_stop);
   j["correct_start"] = time(p.correct_start);
   j["torque_limit"] = vec(p.torque_limit);
-  if (p.computed_torque) j["computed_torque"] = {{"bandwidth", p.computed_torque->bandwidth}};
-  if (p.ilc) j["ilc"] = {{"gain", p.ilc->gain}, {"lead", p.ilc->lead}};
+  if (p.computed_torque) j["computed_torque"] = io::fields_json(*p.computed_torque);
+  if (p.ilc) j["ilc"] = io::fields_json(*p.ilc);
+  if (p.position_pid) {
+    j["position_pid"] = io::fields_json(*p.position_pid);
+    j["position_pid"]["inertia"] = vec(p.position_pid->inertia);
+    j["position_pid"]["inertia_ratio"] = vec(p.position_pid->inertia_ratio);
+    j["position_pid"]["delay"] = p.position_pid->delay;
+    j["position_pid"]["effort_limit"] = vec(p.position_pid->effort_limit);
+  }
   if (p.automatic) {
-    const AutoScalingParameters& a = *p.automatic;
-    j["automatic"] = {
-        {"effort_limit", vec(a.effort_limit)},  {"error_fraction", a.error_fraction}, {"forward_gain", a.forward_gain},
-        {"torque_from_pid", a.torque_from_pid}, {"min_scale", a.min_scale},           {"teach_factor", a.teach_factor}};
+    j["automatic"] = io::fields_json(*p.automatic);
+    j["automatic"]["effort_limit"] = vec(p.automatic->effort_limit);
   }
   const ArchitectureWiring& w = p.effective_wiring();
   if (p.custom_wiring) {

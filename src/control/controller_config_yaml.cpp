@@ -49,8 +49,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   AutoScalingParameters automatic;
   std::vector<std::pair<std::string, YAML::Node>> circuit_nodes;
   rd.for_each_key(node, "controller",
-                  {"architecture", "mode", "auto", "computed_torque", "ilc", "pid", "learn_start", "correct_start",
-                   "learn_stop", "torque_limit", "inverse", "forward"},
+                  {"architecture", "mode", "auto", "computed_torque", "ilc", "position_pid", "pid", "learn_start",
+                   "correct_start", "learn_stop", "torque_limit", "inverse", "forward"},
                   [&](const std::string& k, const YAML::Node& v) {
                     const std::string key = "controller." + k;
                     if (k == "mode") {
@@ -61,6 +61,9 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                       have_auto = true;
                     } else if (k == "ilc") {
                       c.ilc = io::read_value<IlcParameters>(rd, v, key);
+                    } else if (k == "position_pid") {
+                      c.position_pid = io::read_value<PositionPidParameters>(rd, v, key);
+                      c.position_pid->effort_limit = effort_limit;
                     } else if (k == "computed_torque") {
                       c.computed_torque = io::read_value<ComputedTorqueParameters>(rd, v, key);
                     } else if (k == "architecture") {

@@ -7,6 +7,7 @@
 #include "mcnn/io/seed.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/control/controller_config_yaml.hpp"
+#include "mcnn/control/inverse_model.hpp"
 #include "mcnn/control/planner_registry.hpp"
 #include "mcnn/plants/plant_registry.hpp"
 
@@ -89,14 +90,29 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
         root["period"], "period",
         fmt::format("gives {:.3g} MAE periods over the duration (at most {:g})", x.duration / x.period, kMaxPeriods));
   x.controller = control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt, x.effort_limit);
-  if (x.controller.computed_torque) {
-    const std::unique_ptr<plants::Plant> probe = x.make_plant();
-    Eigen::VectorXd tau(x.joints);
-    if (!probe->inverse_dynamics(probe->q(), probe->qdot(), Eigen::VectorXd::Zero(x.joints), tau))
-      rd.fail(root["controller"]["computed_torque"], "controller.computed_torque",
-              "this plant has no inverse model (analytic and MuJoCo plants have one)");
-  }
   x.sensors = root["sensors"] ? plants::SensorParameters::from_yaml(rd, root["sensors"]) : plants::SensorParameters{};
+  if (x.controller.computed_torque || x.controller.position_pid) {
+    // The baselines read the plant's exact model: computed torque every tick, the position PID's
+    // tuning rule the range of the joints' inertia along the reference (docs/model.md §9.4).
+    const std::unique_ptr<plants::Plant> probe = x.make_plant();
+    plants::Plant* model = probe.get();
+    const control::InverseModel inverse = [model](const auto& q, const auto& qdot, const auto& qddot, auto tau) {
+      return model->inverse_dynamics(q, qdot, qddot, tau);
+    };
+    const char* key = x.controller.computed_torque ? "computed_torque" : "position_pid";
+    try {
+      const double span = x.reference->period() > 0.0 ? x.reference->period() : x.duration;
+      const control::JointInertiaRange inertia = control::reference_joint_inertia(inverse, *x.reference, span);
+      if (x.controller.position_pid) {
+        x.controller.position_pid->inertia = inertia.largest;
+        x.controller.position_pid->inertia_ratio = inertia.largest.cwiseQuotient(inertia.smallest);
+        x.controller.position_pid->delay = x.sensors.delay;
+        x.controller.validate();
+      }
+    } catch (const std::invalid_argument& e) {
+      rd.fail(root["controller"][key], fmt::format("controller.{}", key), e.what());
+    }
+  }
   const plants::TorqueDisturbance disturbance =
       root["disturbance"] ? plants::TorqueDisturbance::from_yaml(rd, root["disturbance"], x.joints)
                           : plants::TorqueDisturbance(x.joints);

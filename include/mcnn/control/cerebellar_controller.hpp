@@ -19,8 +19,10 @@
 #include "mcnn/cerebellum/network.hpp"
 #include "mcnn/control/architecture.hpp"
 #include "mcnn/control/auto_scaling.hpp"
+#include "mcnn/control/inverse_model.hpp"
 #include "mcnn/control/pid.hpp"
 #include "mcnn/control/planner.hpp"
+#include "mcnn/control/position_pid.hpp"
 
 #include <Eigen/Core>
 
@@ -63,11 +65,6 @@ struct IlcParameters {
   }
 };
 
-/// The plant's inverse dynamics τ(q, q̇, q̈) (plants::Plant::inverse_dynamics); false: none.
-using InverseModel =
-    std::function<bool(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
-                       const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>)>;
-
 struct ControllerParameters {
   Architecture architecture = Architecture::tandem;
   PidParameters pid;
@@ -90,6 +87,8 @@ struct ControllerParameters {
   std::optional<ComputedTorqueParameters> computed_torque;
   /// The iterative-learning-control baseline; it needs a reference with a period.
   std::optional<IlcParameters> ilc;
+  /// The tuned position-PID baseline (position_pid.hpp): it replaces the weak PID's law and gains.
+  std::optional<PositionPidParameters> position_pid;
 
   /// The wiring in use: custom_wiring, or wiring(architecture).
   const ArchitectureWiring& effective_wiring() const noexcept {
@@ -101,7 +100,7 @@ struct ControllerParameters {
   /// Throws std::invalid_argument naming the problem: joint counts that differ between PID and circuits,
   /// circuits without 2 channels or 2N inputs, NaN times, a bad torque limit, a custom wiring with more
   /// than two circuits or two in the same role, automatic settings without a PID-only phase
-  /// (learn_start ≤ 0) or with bad effort limits.
+  /// (learn_start ≤ 0) or with bad effort limits, a position PID with bad inputs or beside computed torque.
   void validate() const;
   int joints() const { return pid.joints(); }
 };
@@ -196,6 +195,8 @@ class CerebellarController {
   const cerebellum::Circuit* forward_circuit() const noexcept { return circuit_named("forward"); }
   /// The automatic settings' statistics and scales (meaningful with parameters().automatic).
   const AutoScaling& auto_scaling() const noexcept { return auto_; }
+  /// The position-PID baseline's gains (empty vectors without one).
+  const PositionPidGains& position_pid_gains() const noexcept { return position_gains_; }
 
  private:
   const cerebellum::Circuit* circuit_named(const char* name) const noexcept;
@@ -211,7 +212,9 @@ class CerebellarController {
   AutoScaling auto_;
   InverseModel inverse_model_;
   Eigen::VectorXd qddot_des_, q_scratch_, qdot_plus_, qdot_minus_, tau_ct_;
-  Eigen::MatrixXd ilc_table_;  // P × N feed-forward of the ILC baseline (empty without one)
+  PositionPidGains position_gains_;
+  Eigen::VectorXd position_integral_, tau_position_;  // ∫ε dt of the position PID, and its candidate τ
+  Eigen::MatrixXd ilc_table_;                         // P × N feed-forward of the ILC baseline (empty without one)
   // preallocated circuit inputs
   Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, e_pid_;
   Eigen::MatrixXd errors_;
