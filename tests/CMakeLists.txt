@@ -91,6 +91,11 @@ if(TARGET mcnn_cli)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/chain30 --csv none)
   set_tests_properties(cli.run_30_joints_per_joint_layout PROPERTIES PASS_REGULAR_EXPRESSION
     "chain30_IV_per_joint: 1 of 1 repetitions completed .*x real time per thread")
+  add_test(NAME cli.run_30_joint_mujoco_humanoid
+           COMMAND mcnn_cli run ${PROJECT_SOURCE_DIR}/examples/granular/humanoid30_IV_per_joint.yaml
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/humanoid30 --csv none --no-report)
+  set_tests_properties(cli.run_30_joint_mujoco_humanoid PROPERTIES PASS_REGULAR_EXPRESSION
+    "humanoid30_IV_per_joint: 1 of 1 repetitions completed .*x real time per thread")
   add_test(NAME cli.dataset_inverse_dynamics
            COMMAND mcnn_cli dataset inverse-dynamics --out ${CMAKE_CURRENT_BINARY_DIR}/id_small --train-rows 300
                    --test-rows 40 --seed 3)
