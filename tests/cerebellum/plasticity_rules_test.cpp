@@ -40,14 +40,15 @@ TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
   for (const auto& [leak, lambda] : {std::pair{WeightLeak::sigma, 2e-3}, std::pair{WeightLeak::error, 4e-3 * io}}) {
     const WeightBounds bound{false, 0.0, 0.0, leak, leak == WeightLeak::sigma ? 2e-3 : 4e-3};
     MicrocircuitWeights w{};
-    for (int k = 0; k < 40000; ++k) (void)microcircuit_step(ch, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, w);
+    for (int k = 0; k < 40000; ++k) (void)microcircuit_step(ch, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, io, w);
     EXPECT_NEAR(w[0], d_pfpc / lambda, 1e-9);
     EXPECT_NEAR(w[1], d_pcdcn / lambda, 1e-9);
     EXPECT_NEAR(w[2], d_mfdcn / lambda, 1e-9);
     EXPECT_NEAR(w[3], d_iodcn / lambda, 1e-9);
   }
   MicrocircuitWeights w{};
-  for (int k = 0; k < 40000; ++k) (void)microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, w);
+  for (int k = 0; k < 40000; ++k)
+    (void)microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, io, w);
   EXPECT_NEAR(w[3], 40000 * d_iodcn, 1e-9) << "no leak: the thesis's rule integrates the error without bound";
 }
 
@@ -106,14 +107,35 @@ TEST(MfDcnRule, HandValuesAndZeroCrossing) {
 }
 
 TEST(IoDcnRule, HandValuesAndZeroCrossing) {
-  const IoDcnRule r{1e-4, 1e-5, 100};
-  EXPECT_DOUBLE_EQ(r.delta(0.0), -1e-5);  // no error: −MTD
-  EXPECT_NEAR(r.delta(1.0), 1e-4 - 1e-5 / std::pow(2.0, 100), 1e-20);
-  EXPECT_NEAR(r.delta(-0.3), 3e-5 - 1e-5 / std::pow(1.3, 100), 1e-20);
-  const double crossing = root([&](double a) { return r.delta(a); }, 0.0, 1.0);
+  const IoDcnRule r{1e-4, 1e-5, 100};          // a = 0: only |io(k)| drives it, the last tick is ignored
+  EXPECT_DOUBLE_EQ(r.delta(0.0, 0.0), -1e-5);  // no error: −MTD
+  EXPECT_NEAR(r.delta(1.0, 0.3), 1e-4 - 1e-5 / std::pow(2.0, 100), 1e-20);
+  EXPECT_NEAR(r.delta(-0.3, 0.9), 3e-5 - 1e-5 / std::pow(1.3, 100), 1e-20);
+  const double crossing = root([&](double a) { return r.delta(a, -a); }, 0.0, 1.0);
   EXPECT_NEAR(crossing, 0.0176, 5e-5);
-  EXPECT_LT(r.delta(0.015), 0.0);
-  EXPECT_GT(r.delta(0.02), 0.0);
+  EXPECT_LT(r.delta(0.015, 0.015), 0.0);
+  EXPECT_GT(r.delta(0.02, -0.02), 0.0);
+}
+
+TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatingOne) {
+  IoDcnRule r{1e-4, 1e-5, 100};
+  r.agreement = 1.0;
+  EXPECT_NEAR(r.delta(0.5, 0.4), 1e-4 * 0.2 - 1e-5 / std::pow(1.5, 100), 1e-20);    // same sign: MTP io io'
+  EXPECT_NEAR(r.delta(0.5, -0.4), -1e-4 * 0.2 - 1e-5 / std::pow(1.5, 100), 1e-20);  // alternating: depresses
+  EXPECT_NEAR(r.delta(-0.5, -0.4), r.delta(0.5, 0.4), 1e-20) << "the sign of the error itself is irrelevant";
+  r.agreement = 0.25;  // a blend: 0.75 |io| + 0.25 io io'
+  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 0.2) - 1e-5 / std::pow(1.5, 100), 1e-20);
+  // An error alternating at the tick rate, ±0.3, on a microcircuit: the weight falls every tick.
+  ChannelParameters ch;
+  ch.rule<IoDcnRule>() = r;
+  ch.rule<IoDcnRule>().agreement = 1.0;
+  MicrocircuitWeights w{};
+  double io_previous = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const double e = k % 2 == 0 ? 0.3 : -0.3;
+    io_previous = microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, e, 0.0, 0.0, 0.0, io_previous, w).io;
+  }
+  EXPECT_NEAR(w[PlasticityRules::index<IoDcnRule>()], -1e-4 * (99 * 0.09) - 100 * 1e-5 / std::pow(1.3, 100), 1e-15);
 }
 
 }  // namespace

@@ -171,6 +171,21 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
       YAML::Load(base + ", mode: auto, auto: {error_fraction: 0.3}, inverse: {preset: appendix_b}}"), 2, 0.02);
   ASSERT_TRUE(m.automatic.has_value());
   EXPECT_DOUBLE_EQ(m.automatic->error_fraction, 0.3);
+  // Automatic settings use the sign-agreement IO–DCN drive (docs/model.md §9.3) on every microcircuit
+  // of both circuits, unless the file sets it; the thesis's mode keeps the thesis's rule.
+  for (const ControllerParameters* p : {&a, &m}) {
+    for (const cerebellum::CircuitParameters* circuit : {&p->inverse_circuit, &p->forward_circuit}) {
+      for (const cerebellum::ChannelParameters& ch : circuit->channel)
+        EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().agreement, 1.0);
+    }
+  }
+  for (const cerebellum::ChannelParameters& ch : t.inverse_circuit.channel)
+    EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().agreement, 0.0);
+  const ControllerParameters own = controller_parameters_from_yaml(
+      io::YamlReader("c.yaml"), YAML::Load(base + ", mode: auto, inverse: {plasticity: {io_dcn: {agreement: 0}}}}"), 2,
+      0.02);
+  EXPECT_EQ(own.inverse_circuit.at(1, 1).rule<cerebellum::IoDcnRule>().agreement, 0.0) << "the file's own value";
+  EXPECT_EQ(own.forward_circuit.at(1, 1).rule<cerebellum::IoDcnRule>().agreement, 1.0);
   std::string e = config_error(base + ", mode: auto, forward: {range_io: [-1, 1]}}");
   EXPECT_NE(e.find("key 'controller.forward.range_io': is derived in automatic mode"), std::string::npos) << e;
   e = config_error(base + ", mode: thesis, auto: {error_fraction: 0.3}}");

@@ -10,28 +10,39 @@
 
 namespace mcnn::cerebellum {
 
-/// Δw_iodcn = MTP · |io| − MTD / (1 + |io|)^α. With MTP = 1e−4, MTD = 1e−5, α = 100 the change is
-/// positive for |io| > ≈ 0.0176: a persistent error grows the error-driven DCN input, no error shrinks it.
-/// (The thesis prints MTP and MTD with a minus sign in one footnote; Table C.1 and the authors' code
-/// use positive values, as here.)
+/// Δw_iodcn = MTP · [(1 − a) |io(k)| + a · io(k) io(k−1)] − MTD / (1 + |io(k)|)^α.
+/// With a = 0 (the thesis) and MTP = 1e−4, MTD = 1e−5, α = 100 the change is positive for
+/// |io| > ≈ 0.0176: any persistent error grows the error-driven DCN input, no error shrinks it — also
+/// the oscillation a too-large weight causes, so under an error the loop cannot remove the weight
+/// grows for ever (docs/model.md §9.3). With a = 1 (sign agreement, the default of automatic settings)
+/// the climbing-fibre signal of this tick is correlated with the last: an error that keeps its sign
+/// (more feedback would help) potentiates, an error that alternates (the loop is past its stability
+/// margin) depresses. (The thesis prints MTP and MTD with a minus sign in one footnote; Table C.1 and
+/// the authors' code use positive values, as here.)
 struct IoDcnRule {
   static constexpr std::string_view name = "io_dcn";     ///< key in files: plasticity.io_dcn
   static constexpr std::string_view weight = "w_iodcn";  ///< name of its weight in the state and in CSV columns
   double mtp = 1e-4;                                     ///< potentiation modulating term (Appendix B)
   double mtd = 1e-5;                                     ///< depression modulating term (Appendix B)
   double alpha = 100;                                    ///< (Appendix B)
+  double agreement = 0.0;  ///< a ∈ [0, 1]: weight of the sign-agreement drive (0: the thesis)
 
   /// Parameters, per joint and channel (docs/model.md §3).
   static constexpr auto fields() {
     using R = IoDcnRule;
-    return std::make_tuple(io::field("mtp", &R::mtp, "potentiation modulating term", "", io::non_negative),
-                           io::field("mtd", &R::mtd, "depression modulating term", "", io::non_negative),
-                           io::field("alpha", &R::alpha, "decay exponent α of the depression", "", io::non_negative));
+    return std::make_tuple(
+        io::field("mtp", &R::mtp, "potentiation modulating term", "", io::non_negative),
+        io::field("mtd", &R::mtd, "depression modulating term", "", io::non_negative),
+        io::field("alpha", &R::alpha, "decay exponent α of the depression", "", io::non_negative),
+        io::field("agreement", &R::agreement,
+                  "weight a of the sign-agreement drive io(k)·io(k−1) against |io(k)| (0: the thesis)", "",
+                  io::Bounds{0.0, 1.0}));
   }
 
-  double delta(double io) const {
+  /// The change for this tick's io and the last tick's (io_previous = 0 at the first tick).
+  double delta(double io, double io_previous) const {
     const double a = std::abs(io);
-    return mtp * a - mtd / std::pow(1.0 + a, alpha);
+    return mtp * ((1.0 - agreement) * a + agreement * io * io_previous) - mtd / std::pow(1.0 + a, alpha);
   }
 };
 
