@@ -120,11 +120,12 @@ TEST(IoDcnRule, HandValuesAndZeroCrossing) {
 TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatingOne) {
   IoDcnRule r{1e-4, 1e-5, 100};
   r.agreement = 1.0;
-  EXPECT_NEAR(r.delta(0.5, 0.4), 1e-4 * 0.2 - 1e-5 / std::pow(1.5, 100), 1e-20);    // same sign: MTP io io'
-  EXPECT_NEAR(r.delta(0.5, -0.4), -1e-4 * 0.2 - 1e-5 / std::pow(1.5, 100), 1e-20);  // alternating: depresses
-  EXPECT_NEAR(r.delta(-0.5, -0.4), r.delta(0.5, 0.4), 1e-20) << "the sign of the error itself is irrelevant";
-  r.agreement = 0.25;  // a blend: 0.75 |io| + 0.25 io io'
-  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 0.2) - 1e-5 / std::pow(1.5, 100), 1e-20);
+  EXPECT_NEAR(r.delta(0.5, 0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);    // same sign: +MTP |io|
+  EXPECT_NEAR(r.delta(0.5, -0.4), -1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);  // alternating: −MTP |io|
+  EXPECT_NEAR(r.delta(-0.5, -0.01), r.delta(0.5, 0.4), 1e-20) << "only the signs of the last tick count";
+  EXPECT_NEAR(r.delta(0.5, 0.0), -1e-5 / std::pow(1.5, 100), 1e-20) << "no last error: no drive";
+  r.agreement = 0.25;  // a blend: 0.75 |io| + 0.25 io sgn(io')
+  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
   // An error alternating at the tick rate, ±0.3, on a microcircuit: the weight falls every tick.
   ChannelParameters ch;
   ch.rule<IoDcnRule>() = r;
@@ -135,7 +136,7 @@ TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatin
     const double e = k % 2 == 0 ? 0.3 : -0.3;
     io_previous = microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, e, 0.0, 0.0, 0.0, io_previous, w).io;
   }
-  EXPECT_NEAR(w[PlasticityRules::index<IoDcnRule>()], -1e-4 * (99 * 0.09) - 100 * 1e-5 / std::pow(1.3, 100), 1e-15);
+  EXPECT_NEAR(w[PlasticityRules::index<IoDcnRule>()], -1e-4 * (99 * 0.3) - 100 * 1e-5 / std::pow(1.3, 100), 1e-15);
 }
 
 }  // namespace

@@ -10,15 +10,15 @@
 
 namespace mcnn::cerebellum {
 
-/// Δw_iodcn = MTP · [(1 − a) |io(k)| + a · io(k) io(k−1)] − MTD / (1 + |io(k)|)^α.
+/// Δw_iodcn = MTP · [(1 − a) |io(k)| + a · io(k) sgn io(k−1)] − MTD / (1 + |io(k)|)^α.
 /// With a = 0 (the thesis) and MTP = 1e−4, MTD = 1e−5, α = 100 the change is positive for
 /// |io| > ≈ 0.0176: any persistent error grows the error-driven DCN input, no error shrinks it — also
 /// the oscillation a too-large weight causes, so under an error the loop cannot remove the weight
 /// grows for ever (docs/model.md §9.3). With a = 1 (sign agreement, the default of automatic settings)
-/// the climbing-fibre signal of this tick is correlated with the last: an error that keeps its sign
-/// (more feedback would help) potentiates, an error that alternates (the loop is past its stability
-/// margin) depresses. (The thesis prints MTP and MTD with a minus sign in one footnote; Table C.1 and
-/// the authors' code use positive values, as here.)
+/// the climbing-fibre signal of this tick is signed by the last one's: an error that keeps its sign
+/// (more feedback would help) potentiates as in the thesis, by MTP |io|, an error that alternates
+/// (the loop is past its stability margin) depresses by as much. (The thesis prints MTP and MTD with a minus sign in
+/// one footnote; Table C.1 and the authors' code use positive values, as here.)
 struct IoDcnRule {
   static constexpr std::string_view name = "io_dcn";     ///< key in files: plasticity.io_dcn
   static constexpr std::string_view weight = "w_iodcn";  ///< name of its weight in the state and in CSV columns
@@ -35,14 +35,15 @@ struct IoDcnRule {
         io::field("mtd", &R::mtd, "depression modulating term", "", io::non_negative),
         io::field("alpha", &R::alpha, "decay exponent α of the depression", "", io::non_negative),
         io::field("agreement", &R::agreement,
-                  "weight a of the sign-agreement drive io(k)·io(k−1) against |io(k)| (0: the thesis)", "",
+                  "weight a of the sign-agreement drive io(k)·sgn io(k−1) against |io(k)| (0: the thesis)", "",
                   io::Bounds{0.0, 1.0}));
   }
 
   /// The change for this tick's io and the last tick's (io_previous = 0 at the first tick).
   double delta(double io, double io_previous) const {
     const double a = std::abs(io);
-    return mtp * ((1.0 - agreement) * a + agreement * io * io_previous) - mtd / std::pow(1.0 + a, alpha);
+    const double sign_previous = io_previous > 0.0 ? 1.0 : io_previous < 0.0 ? -1.0 : 0.0;
+    return mtp * ((1.0 - agreement) * a + agreement * io * sign_previous) - mtd / std::pow(1.0 + a, alpha);
   }
 };
 
