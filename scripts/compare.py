@@ -3,7 +3,6 @@
 and OUT/compare.md (final-period MAE per joint and summed, mean ± 95 % CI, change against the first folder).
 Usage: compare.py OUT DIR1 DIR2 ..."""
 import html
-import json
 import os
 import sys
 
@@ -17,8 +16,7 @@ def main(out, folders):
     for d in folders:
         path = f"{d}/summary.json"
         try:
-            with open(path) as f:
-                s = json.load(f)
+            s = report.read_summary(path)
             s["config"]["architecture"], s["mae_mean"], s["mae_ci95"]  # the keys the comparison needs
         except (OSError, ValueError, KeyError, TypeError) as e:
             # one line, no traceback: a truncated, foreign or unreadable summary

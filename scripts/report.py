@@ -17,6 +17,18 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+STATISTICS = ("mae_mean", "mae_std", "mae_ci95", "dtau_c_mean")  # joint → period, null without a completed run
+
+
+def read_summary(path):
+    """A summary.json, its null statistics (no completed repetition in that period) as NaN."""
+    with open(path) as f:
+        s = json.load(f)
+    for k in STATISTICS:
+        if isinstance(s.get(k), list):
+            s[k] = [[float("nan") if v is None else v for v in row] for row in s[k]]
+    return s
+
 
 def columns_schema(folder):
     """columns.json of a result folder; for folders written before it existed, the four rules' weights."""
@@ -138,8 +150,7 @@ def inline(folder, name):
 
 
 def main(folder):
-    with open(f"{folder}/summary.json") as f:
-        s = json.load(f)
+    s = read_summary(f"{folder}/summary.json")
     mae_figure([s], [s["config"]["architecture"]], f"{folder}/mae.svg")
     figures = ["mae.svg"]
     try:

@@ -9,8 +9,6 @@ python3-numpy, python3-matplotlib). The thesis's numbers are those of docs/model
 90 % statement and Table C.2 of the thesis's Appendix C).
 """
 import csv
-import json
-import math
 import os
 import platform
 import sys
@@ -20,6 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from report import read_summary  # noqa: E402  (summary.json, null statistics as NaN)
 
 JOINTS = ["prosup", "yaw", "pitch"]
 ARCHS = ["I", "II", "III", "IV"]
@@ -40,8 +39,7 @@ def load(result_dir, name):
     path = os.path.join(result_dir, name, "summary.json")
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        return json.load(f)
+    return read_summary(path)
 
 
 def load_run(result_dir, name, index=0):

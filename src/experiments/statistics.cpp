@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace mcnn::experiments {
 
@@ -16,7 +17,10 @@ double student_t975(int df) {
 
 SampleStatistics sample_statistics(const std::vector<double>& v) {
   SampleStatistics s;
-  if (v.empty()) return s;
+  if (v.empty()) {  // no completed repetition: no statistics (null in summary.json), not a perfect 0
+    s.mean = s.std = s.ci95 = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
   double sum = 0.0;
   for (double x : v) sum += x;
   s.mean = sum / static_cast<double>(v.size());

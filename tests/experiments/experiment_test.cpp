@@ -65,6 +65,8 @@ TEST(Statistics, MeanStdAndStudentConfidenceInterval) {
   EXPECT_NEAR(s.std, std::sqrt(5.0 / 3.0), 1e-15);
   EXPECT_NEAR(s.ci95, 3.182 * std::sqrt(5.0 / 3.0) / 2.0, 1e-12);
   EXPECT_EQ(sample_statistics({7.0}).ci95, 0.0);
+  const SampleStatistics none = sample_statistics({});
+  EXPECT_TRUE(std::isnan(none.mean) && std::isnan(none.std) && std::isnan(none.ci95)) << "no data is not a zero error";
   EXPECT_NEAR(student_t975(100), 1.984, 0.003);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Statistics across repetitions: mean, sample standard deviation and the half-width of the 95 %
-/// confidence interval of the mean, t_{0.975, n−1} · s / √n (Student's t; n = 1 gives s = ci = 0).
+/// confidence interval of the mean, t_{0.975, n−1} · s / √n (Student's t; n = 1 gives s = ci = 0;
+/// n = 0 gives NaN for all three, written as null in summary.json).
 
 #include <vector>
 
