@@ -30,7 +30,7 @@ from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
            "write_json_atomically", "write_text_atomically", "final_mae", "final_dtau_c", "METRICS", "run_command",
-           "dask_client", "progress_bar", "add_cluster_arguments", "say"]
+           "dask_client", "progress_bar", "DeferredInterrupt", "add_cluster_arguments", "say"]
 
 
 class StudyError(ValueError):
@@ -463,6 +463,55 @@ def run_command(name, run):
         return 130
     print(f"{name}: {time.monotonic() - t0:.1f} s", file=sys.stderr)
     return status
+
+
+class DeferredInterrupt:
+    """Ctrl-C (SIGINT) held back while the study's books are being written.
+
+    Inside ``with guard.held():`` a SIGINT only sets a flag; KeyboardInterrupt is raised when the
+    outermost held block ends, so that a trial is never asked for without being recorded, nor told
+    half-way. Outside held blocks SIGINT raises KeyboardInterrupt at once, as by default. `install()`
+    and `restore()` set and undo the handler (a no-op outside the main thread, where Python cannot
+    install signal handlers)."""
+
+    def __init__(self):
+        self._depth = 0
+        self._pending = False
+        self._previous = None
+
+    def install(self):
+        import signal
+        import threading
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def restore(self):
+        import signal
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+            self._previous = None
+
+    def _handle(self, signum, frame):
+        if self._depth:
+            self._pending = True
+        else:
+            raise KeyboardInterrupt
+
+    def held(self):
+        import contextlib
+
+        @contextlib.contextmanager
+        def block():
+            self._depth += 1
+            try:
+                yield
+            finally:
+                self._depth -= 1
+                if not self._depth and self._pending:
+                    self._pending = False
+                    raise KeyboardInterrupt
+        return block()
 
 
 def progress_bar(total, initial, unit):

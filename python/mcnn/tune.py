@@ -46,7 +46,7 @@ import pathlib
 import sys
 
 from . import experiments
-from .study import (METRICS, Parameter, StudyError, StudyFile, add_cluster_arguments, dask_client,
+from .study import (METRICS, DeferredInterrupt, Parameter, StudyError, StudyFile, add_cluster_arguments, dask_client,
                     final_dtau_c, final_mae, progress_bar, read_fixed, run_command, run_one, say, with_setting,
                     write_text_atomically)
 from .sweep import read_distribution
@@ -270,6 +270,9 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=sa
     client, cluster, dashboard = dask_client(scheduler, workers)
     active = {}  # future -> (trial, index)
     slots = {}   # trial number -> {"trial", "n", "results": {index: record}, "futures", "reported"}
+    # Ctrl-C lands only while waiting for results: between asking for a trial and recording it in
+    # `slots`, or while a trial is told, it would leave the trial RUNNING in the storage for ever.
+    interrupts = DeferredInterrupt().install()
     try:
         n_workers = max(1, len(client.scheduler_info().get("workers", {})))
         log(f"Dask: {n_workers} worker(s) at {client.scheduler.address}"
@@ -283,45 +286,39 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=sa
         bar = progress_bar(target, _finished(study), "trial")
         while True:
             while len(slots) < parallel and _finished(study) + len(slots) < target:
-                trial = study.ask(distributions)
-                evals = t.evaluations(trial.params)
-                trial.set_user_attr("evaluations", [[os.path.relpath(f, t.file.dir), s] for f, s, _ in evals])
-                slot = {"trial": trial, "n": len(evals), "results": {}, "futures": [], "objectives": t.objective_values,
-                        "count": len(t.objectives)}
-                for i, (_, seed, doc) in enumerate(evals):
-                    limits = _limits(t, study, i, periods[i])
-                    fut = client.submit(run_one, doc, seed, limits, pure=False)
-                    active[fut] = (trial.number, i)
-                    slot["futures"].append(fut)
-                slots[trial.number] = slot
+                with interrupts.held():
+                    _start_trial(t, study, client, distributions, periods, slots, active)
             if not slots:
                 break
             done, _ = wait(list(active), return_when="FIRST_COMPLETED")
-            for fut in done:
-                if fut not in active:  # cancelled with its trial, pruned by a sibling evaluation
-                    continue
-                number, i = active.pop(fut)
-                slot = slots.get(number)
-                if slot is None or fut.cancelled():
-                    continue
-                try:
-                    slot["results"][i] = fut.result()
-                except Exception as e:
-                    log(f"trial {number}: an evaluation failed: {type(e).__name__}: {e}")
-                    _close(study, slots.pop(number), TrialState.FAIL, active)
-                    continue
-                _advance(study, slots, number, active, log)
-            bar.update(_finished(study) - bar.n)
+            with interrupts.held():
+                for fut in done:
+                    if fut not in active:  # cancelled with its trial, pruned by a sibling evaluation
+                        continue
+                    number, i = active.pop(fut)
+                    slot = slots.get(number)
+                    if slot is None or fut.cancelled():
+                        continue
+                    try:
+                        slot["results"][i] = fut.result()
+                    except Exception as e:
+                        log(f"trial {number}: an evaluation failed: {type(e).__name__}: {e}")
+                        _close(study, slots.pop(number), TrialState.FAIL, active)
+                        continue
+                    _advance(study, slots, number, active, log)
+                bar.update(_finished(study) - bar.n)
         bar.close()
     except KeyboardInterrupt:
-        for number in list(slots):
-            try:
-                _close(study, slots.pop(number), TrialState.FAIL, active)
-            except Exception as e:  # the storage is unreachable: the trial stays RUNNING in it
-                log(f"mcnn.tune: could not mark trial {number} failed: {type(e).__name__}: {e}")
-        log("mcnn.tune: interrupted; the running trials are marked failed, a re-run continues the study")
+        with interrupts.held():  # a second Ctrl-C does not cut the marking short
+            for number in list(slots):
+                try:
+                    _close(study, slots.pop(number), TrialState.FAIL, active)
+                except Exception as e:  # the storage is unreachable: the trial stays RUNNING in it
+                    log(f"mcnn.tune: could not mark trial {number} failed: {type(e).__name__}: {e}")
+            log("mcnn.tune: interrupted; the running trials are marked failed, a re-run continues the study")
         raise
     finally:
+        interrupts.restore()
         for fut in list(active):
             fut.cancel()
     try:
@@ -331,6 +328,22 @@ def tune(t, out, storage=None, trials=None, scheduler=None, workers=None, log=sa
         if cluster is not None:
             cluster.close()
     return study
+
+
+def _start_trial(t, study, client, distributions, periods, slots, active):
+    """Asks the study for a trial, submits its evaluations to the cluster and records it in `slots`
+    (its futures in `active`)."""
+    trial = study.ask(distributions)
+    evals = t.evaluations(trial.params)
+    slot = {"trial": trial, "n": len(evals), "results": {}, "futures": [], "objectives": t.objective_values,
+            "count": len(t.objectives)}
+    slots[trial.number] = slot  # recorded first: if anything below fails, the trial is still closed
+    trial.set_user_attr("evaluations", [[os.path.relpath(f, t.file.dir), s] for f, s, _ in evals])
+    for i, (_, seed, doc) in enumerate(evals):
+        limits = _limits(t, study, i, periods[i])
+        fut = client.submit(run_one, doc, seed, limits, pure=False)
+        active[fut] = (trial.number, i)
+        slot["futures"].append(fut)
 
 
 def _low(d):

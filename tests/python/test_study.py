@@ -387,3 +387,28 @@ def test_bad_objectives_are_errors(tmp_path, objective, pattern):
                                          f"{{low: 1.0, high: 2.0}}}}\n{objective}\n")
     with pytest.raises(StudyError, match=pattern):
         tune_module.load_tuning(spec)
+
+
+def test_an_interrupt_inside_a_held_block_is_raised_when_the_block_ends():
+    import signal
+    from mcnn.study import DeferredInterrupt
+    before = signal.getsignal(signal.SIGINT)
+    guard = DeferredInterrupt().install()
+    try:
+        reached = []
+        with pytest.raises(KeyboardInterrupt):
+            with guard.held():
+                with guard.held():  # nested: only the outermost end raises
+                    os.kill(os.getpid(), signal.SIGINT)
+                    reached.append("inner")
+                reached.append("outer")
+        assert reached == ["inner", "outer"]
+        with pytest.raises(KeyboardInterrupt):  # outside a held block: at once
+            os.kill(os.getpid(), signal.SIGINT)
+            for _ in range(1000):
+                pass
+        with guard.held():  # nothing pending is left over
+            pass
+    finally:
+        guard.restore()
+    assert signal.getsignal(signal.SIGINT) is before
