@@ -15,6 +15,7 @@ add_executable(mcnn_unit_tests
   io/atomic_file_test.cpp
   io/field_table_test.cpp
   io/yaml_reader_test.cpp
+  io/per_joint_limit_test.cpp
   cerebellum/plasticity_rules_test.cpp
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp

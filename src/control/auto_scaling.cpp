@@ -1,5 +1,8 @@
 #include "mcnn/control/auto_scaling.hpp"
 
+#include "mcnn/io/field_json.hpp"
+#include "mcnn/io/per_joint_limit.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -11,10 +14,17 @@ namespace mcnn::control {
 
 void AutoScalingParameters::validate(int joints) const {
   io::check_bounds(*this, "controller.auto.");
-  if (effort_limit.size() != 0 &&
-      (effort_limit.size() != joints || !(effort_limit.minCoeff() > 0.0) || !effort_limit.allFinite())) {
-    throw std::invalid_argument(
-        fmt::format("controller.auto: effort limits need {} finite entries > 0, or none", joints));
+  io::check_per_joint_limit(effort_limit, joints, "controller.auto: effort_limit");
+}
+
+void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& circuit, bool keep_agreement) const {
+  for (cerebellum::JointParameters& j : circuit.joint) {
+    j.range_signal = {-activity_range, activity_range};
+    j.output_gain = 1.0;
+  }
+  for (cerebellum::ChannelParameters& ch : circuit.channel) {
+    ch.range_io = {-1.0, 1.0};
+    if (!keep_agreement) ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
   }
 }
 
@@ -102,11 +112,7 @@ std::string AutoScaling::report_json() const {
   j["inverse_output_gain"] = vec(s_tau_);
   j["forward_output_gain"] = vec(g_fwd_);
   j["torque_source"] = p_.effort_limit.size() != 0 ? "effort limits" : "PID-only torques";
-  j["parameters"] = {{"error_fraction", p_.error_fraction},
-                     {"forward_gain", p_.forward_gain},
-                     {"torque_from_pid", p_.torque_from_pid},
-                     {"min_scale", p_.min_scale},
-                     {"teach_factor", p_.teach_factor}};
+  j["parameters"] = io::fields_json(p_);
   return j.dump();
 }
 

@@ -1,4 +1,5 @@
 #include "mcnn/control/cerebellar_controller.hpp"
+#include "mcnn/io/per_joint_limit.hpp"
 
 #include "io/binary_archive.hpp"
 #include "mcnn/cerebellum/circuit_serialization.hpp"
@@ -59,18 +60,13 @@ void ControllerParameters::validate() const {
   if (std::isnan(learn_start) || std::isnan(learn_stop) || std::isnan(correct_start)) {
     throw std::invalid_argument("controller: learn_start, learn_stop and correct_start must not be NaN");
   }
-  if (torque_limit.size() != 0 && (torque_limit.size() != N || !(torque_limit.minCoeff() > 0.0))) {
-    throw std::invalid_argument(fmt::format("controller: torque_limit needs {} entries > 0, or none", N));
-  }
+  io::check_per_joint_limit(torque_limit, N, "controller: torque_limit");
   if (position_pid) {
     if (computed_torque) throw std::invalid_argument("controller: position_pid and computed_torque exclude each other");
     if (position_pid->inertia.size() != 0 && position_pid->inertia.size() != N)
       throw std::invalid_argument(fmt::format("controller: position_pid needs the inertia of {} joints (got {})", N,
                                               position_pid->inertia.size()));
-    const Eigen::VectorXd& limit = position_pid->effort_limit;
-    if (limit.size() != 0 && (limit.size() != N || !(limit.minCoeff() > 0.0)))
-      throw std::invalid_argument(
-          fmt::format("controller: position_pid: effort_limit needs {} entries > 0, or none", N));
+    io::check_per_joint_limit(position_pid->effort_limit, N, "controller: position_pid: effort_limit");
   }
   if (automatic && w.circuits > 0) {
     automatic->validate(N);
@@ -372,14 +368,11 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   if (p.ilc) j["ilc"] = io::fields_json(*p.ilc);
   if (p.position_pid) {
     j["position_pid"] = io::fields_json(*p.position_pid);
-    j["position_pid"]["inertia"] = vec(p.position_pid->inertia);
-    j["position_pid"]["inertia_ratio"] = vec(p.position_pid->inertia_ratio);
-    j["position_pid"]["delay"] = p.position_pid->delay;
-    j["position_pid"]["effort_limit"] = vec(p.position_pid->effort_limit);
+    j["position_pid"].update(io::fields_json(*p.position_pid, PositionPidParameters::derived_fields()));
   }
   if (p.automatic) {
     j["automatic"] = io::fields_json(*p.automatic);
-    j["automatic"]["effort_limit"] = vec(p.automatic->effort_limit);
+    j["automatic"].update(io::fields_json(*p.automatic, AutoScalingParameters::derived_fields()));
   }
   const ArchitectureWiring& w = p.effective_wiring();
   if (p.custom_wiring) {

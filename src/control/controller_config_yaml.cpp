@@ -119,8 +119,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     }
     automatic.effort_limit = effort_limit;
     c.automatic = automatic;
-    // The sign-agreement IO–DCN drive (docs/model.md §9.3) on every microcircuit whose file does not
-    // set plasticity.io_dcn.agreement itself.
+    // The circuits' automatic form; the sign-agreement IO–DCN drive (docs/model.md §9.3) on every
+    // microcircuit whose file does not set plasticity.io_dcn.agreement itself.
     for (const char* role : {"inverse", "forward"}) {
       const std::string key = std::string("controller.") + role;
       bool given = false;
@@ -129,10 +129,7 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
             v["plasticity"]["io_dcn"].IsMap() && v["plasticity"]["io_dcn"]["agreement"])
           given = true;
       }
-      cerebellum::CircuitParameters& circuit = role[0] == 'i' ? c.inverse_circuit : c.forward_circuit;
-      if (!given) {
-        for (cerebellum::ChannelParameters& ch : circuit.channel) ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
-      }
+      automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, given);
     }
   } else if (have_auto) {
     rd.fail(auto_node, "controller.auto", "applies to mode: auto only");

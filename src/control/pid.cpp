@@ -1,4 +1,5 @@
 #include "mcnn/control/pid.hpp"
+#include "mcnn/io/per_joint_limit.hpp"
 
 #include "io/binary_archive.hpp"
 
@@ -29,9 +30,7 @@ void PidParameters::validate() const {
   }
   if (window < 2) fail(fmt::format("window must be >= 2 samples (got {})", window));
   if (!(dt > 0.0) || !std::isfinite(dt)) fail(fmt::format("dt must be finite and > 0 (got {})", dt));
-  if (limit.size() != 0 && (limit.size() != n || !limit.allFinite() || !(limit.minCoeff() > 0.0))) {
-    fail(fmt::format("limit: needs {} finite entries > 0, or none", n));
-  }
+  if (!io::is_per_joint_limit(limit, n)) fail(io::per_joint_limit_problem(limit, n, "limit"));
 }
 
 Pid::Pid(PidParameters params) : params_(std::move(params)) {

@@ -1,4 +1,5 @@
 #include "mcnn/plants/mujoco_plant.hpp"
+#include "mcnn/io/per_joint_limit.hpp"
 
 #include "io/binary_archive.hpp"
 #include "mcnn/io/field_yaml.hpp"
@@ -62,10 +63,9 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
     qpos_adr_.push_back(model_->jnt_qposadr[id]);
     dof_adr_.push_back(model_->jnt_dofadr[id]);
   }
-  if (p.effort_limit.size() != 0 &&
-      (p.effort_limit.size() != static_cast<Eigen::Index>(p.joints.size()) || !(p.effort_limit.minCoeff() > 0.0))) {
-    fail(fmt::format("effort_limit needs {} entries > 0, or none", p.joints.size()));
-  }
+  const auto n_joints = static_cast<Eigen::Index>(p.joints.size());
+  if (!io::is_per_joint_limit(p.effort_limit, n_joints))
+    fail(io::per_joint_limit_problem(p.effort_limit, n_joints, "effort_limit"));
   for (const auto& h : p.held) {
     if (!held.insert(h.joint).second) fail(fmt::format("joint '{}' is listed twice in held", h.joint));
     const int id = joint(h.joint);

@@ -1,4 +1,5 @@
 #include "mcnn/plants/rigid_body_plant.hpp"
+#include "mcnn/io/per_joint_limit.hpp"
 
 #include "io/binary_archive.hpp"
 #include "mcnn/io/field_yaml.hpp"
@@ -60,9 +61,7 @@ bool RigidBodyPlant::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q
 }
 
 void RigidBodyPlant::set_effort_limit(Eigen::VectorXd limit) {
-  if (limit.size() != 0 && (limit.size() != joints_ || !(limit.minCoeff() > 0.0) || !limit.allFinite())) {
-    throw std::invalid_argument(fmt::format("plant: effort_limit needs {} finite entries > 0, or none", joints_));
-  }
+  io::check_per_joint_limit(limit, joints_, "plant: effort_limit");
   effort_limit_ = std::move(limit);
 }
 

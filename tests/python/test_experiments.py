@@ -131,7 +131,13 @@ def test_ctrl_c_stops_a_run_and_raises_keyboard_interrupt(tmp_path, source_dir):
     p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                          env=dict(os.environ))
     assert p.stdout.readline().strip() == "started"
-    time.sleep(1.0)
+    # Ctrl-C once the run is under way (its output folder made), not while Python is still setting
+    # up: on a loaded machine a fixed sleep may end before the run begins.
+    deadline = time.time() + 60
+    while not (tmp_path / "out").is_dir() and p.poll() is None and time.time() < deadline:
+        time.sleep(0.05)
+    assert p.poll() is None, p.communicate()[1]
+    time.sleep(0.5)
     p.send_signal(signal.SIGINT)
     t0 = time.time()
     _, err = p.communicate(timeout=60)

@@ -15,10 +15,13 @@
 ///   T_n   = effort limit (or g · max |τ_fb,n| without one)  torque scale and inverse output gain
 ///   G_n   = k · v_n                                      forward output gain [rad/s]
 /// The controller then feeds its circuits signals divided by these scales (mossy fibres, teaching
-/// signal, errors: every circuit works on unit-scale signals with range_io = range_signal = [−1, 1])
-/// and multiplies their outputs by T_n (inverse) or G_n (forward). Nsym(x / s; [−1, 1]) =
-/// Nsym(x; [−s, s]): the error ranges are exactly ±s. Real-time safe after construction.
+/// signal, errors: every circuit works on unit-scale signals with range_io = [−1, 1]) and multiplies
+/// their outputs by T_n (inverse) or G_n (forward). Nsym(x / s; [−1, 1]) = Nsym(x; [−s, s]): the
+/// error ranges are exactly ±s. The Purkinje and nuclear activities that the PC–DCN and MF–DCN rules
+/// see, p = Nsym(x_pc) and d = Nsym(x_dcn), use range_signal = [−ρ, ρ] (ρ = activity_range, a
+/// fraction of the unit scale; configure_circuit()). Real-time safe after construction.
 
+#include "mcnn/cerebellum/circuit_parameters.hpp"
 #include "mcnn/control/architecture.hpp"
 #include "mcnn/io/field_table.hpp"
 
@@ -37,6 +40,7 @@ struct AutoScalingParameters {
   double torque_from_pid = 3.0;  ///< g: torque scale from the PID-only torques when no effort limit is known
   double min_scale = 1e-3;       ///< floor of every scale (rad, rad/s or N·m)
   double teach_factor = 1.0;     ///< c: the teaching signal is divided by c·T (inverse) or c·v (forward)
+  double activity_range = 0.1;   ///< ρ: range_signal = [−ρ, ρ] of every joint (p and d saturate at ρ)
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -50,10 +54,22 @@ struct AutoScalingParameters {
               "torque scale per unit of the largest PID-only torque, without effort limits", "", io::positive),
         field("min_scale", &P::min_scale, "floor of every derived scale", "", io::positive),
         field("teach_factor", &P::teach_factor, "teaching-signal scale per unit of the torque or velocity scale", "",
-              io::positive));
+              io::positive),
+        field("activity_range", &P::activity_range,
+              "range of the Purkinje and nuclear activities p, d (range_signal) per unit of the output scale", "",
+              io::Bounds{0.0, 1.0, true}));
+  }
+  /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
+  static constexpr auto derived_fields() {
+    using P = AutoScalingParameters;
+    return std::make_tuple(io::field("effort_limit", &P::effort_limit, "the robot's reported effort limits", "N m"));
   }
   /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0).
   void validate(int joints) const;
+  /// Puts a circuit in the automatic settings' form (docs/model.md §9.2): every joint's range_io
+  /// [−1, 1], range_signal [−ρ, ρ] and output_gain 1 (the scales are the controller's), and, unless
+  /// `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 on every microcircuit (§9.3).
+  void configure_circuit(cerebellum::CircuitParameters& circuit, bool keep_agreement = false) const;
 };
 
 /// The observed statistics and the scales derived from them (one instance per controller).

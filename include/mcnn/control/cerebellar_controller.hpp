@@ -80,8 +80,9 @@ struct ControllerParameters {
   /// (docs/extending.md, "A new architecture"); `architecture` then only names it in results.
   std::optional<ArchitectureWiring> custom_wiring;
   /// Automatic settings (docs/model.md §9.2, auto_scaling.hpp): the circuits work on signals scaled
-  /// by what the PID-only phase before learn_start showed, so their own ranges stay [−1, 1] and their
-  /// gains 1. Empty: the thesis's hand-set ranges and gains (the default).
+  /// by what the PID-only phase before learn_start showed, so their error ranges stay [−1, 1] and their
+  /// gains 1 (AutoScalingParameters::configure_circuit puts a circuit in that form; the YAML reader
+  /// does it). Empty: the thesis's hand-set ranges and gains (the default).
   std::optional<AutoScalingParameters> automatic;
   /// The computed-torque baseline; it needs an inverse model (CerebellarController::set_inverse_model).
   std::optional<ComputedTorqueParameters> computed_torque;

@@ -36,6 +36,15 @@ struct PositionPidParameters {
                                      "phase lag the loop's dead time may cost at crossover", "rad",
                                      io::Bounds{0.0, 1.2, true}));
   }
+  /// The inputs the runner derives (not read from a file; recorded with the configuration).
+  static constexpr auto derived_fields() {
+    using P = PositionPidParameters;
+    using io::field;
+    return std::make_tuple(field("inertia", &P::inertia, "J_max per joint along the reference", "kg m^2"),
+                           field("inertia_ratio", &P::inertia_ratio, "J_max / J_min per joint along the reference"),
+                           field("delay", &P::delay, "sensor delay", "ticks"),
+                           field("effort_limit", &P::effort_limit, "anti-windup limit per joint", "N m"));
+  }
 };
 
 /// The gains of the rule and the bandwidth they place.

@@ -16,10 +16,11 @@
 
 namespace mcnn::io {
 
-template <class Owner>
-nlohmann::json fields_json(const Owner& o) {
+/// The object of the fields of `table` (a tuple of io::field of Owner) read from `o`.
+template <class Owner, class Table>
+nlohmann::json fields_json(const Owner& o, const Table& table) {
   nlohmann::json j = nlohmann::json::object();
-  for_each_field(Owner::fields(), [&](const auto& f) {
+  for_each_field(table, [&](const auto& f) {
     using T = typename std::decay_t<decltype(f)>::value_type;
     const T& v = f.of(o);
     const std::string key(f.name);
@@ -46,6 +47,12 @@ nlohmann::json fields_json(const Owner& o) {
     }
   });
   return j;
+}
+
+/// The object of Owner's own field table.
+template <class Owner>
+nlohmann::json fields_json(const Owner& o) {
+  return fields_json(o, Owner::fields());
 }
 
 }  // namespace mcnn::io
