@@ -132,13 +132,14 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
   for (int n = 0; n < N; ++n) {
     const JointParameters& jp = P.joint[static_cast<std::size_t>(n)];
     const double x_dcn_previous = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
+    const SignalRange range_dcn{jp.dcn_range_factor * jp.range_signal.lo, jp.dcn_range_factor * jp.range_signal.hi};
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
       MicrocircuitWeights w;
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
       const MicrocircuitSignals m =
-          microcircuit_step(P.at(n, c), jp.range_signal, bound, P.learn_synapses && learning_enabled_, errors(n, c),
-                            S.x_pf[n], teach[n], x_dcn_previous, S.io(n, c), w);
+          microcircuit_step(P.at(n, c), jp.range_signal, range_dcn, bound, P.learn_synapses && learning_enabled_,
+                            errors(n, c), S.x_pf[n], teach[n], x_dcn_previous, S.io(n, c), w);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

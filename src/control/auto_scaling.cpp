@@ -19,7 +19,8 @@ void AutoScalingParameters::validate(int joints) const {
 
 void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& circuit, bool keep_agreement) const {
   for (cerebellum::JointParameters& j : circuit.joint) {
-    j.range_signal = {-activity_range, activity_range};
+    j.range_signal = {-purkinje_range, purkinje_range};
+    j.dcn_range_factor = nuclear_range / purkinje_range;
     j.output_gain = 1.0;
   }
   for (cerebellum::ChannelParameters& ch : circuit.channel) {

@@ -54,7 +54,8 @@ TEST(CircuitConfigYaml, ErrorsNameTheKey) {
   EXPECT_EQ(
       error_of(kHead + "gain: 2\n"),
       "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
-      "learn_granular, learn_synapses, granular_layout, granular_neighbours, leak, leak_rate, clip, granular, lwpr, "
+      "learn_granular, learn_synapses, granular_layout, granular_neighbours, leak, leak_rate, clip, dcn_range_factor, "
+      "granular, lwpr, "
       "output_gain, "
       "plasticity, preset, range_io, range_signal) (got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");

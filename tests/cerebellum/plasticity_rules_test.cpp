@@ -40,7 +40,8 @@ TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
   for (const auto& [leak, lambda] : {std::pair{WeightLeak::sigma, 2e-3}, std::pair{WeightLeak::error, 4e-3 * io}}) {
     const WeightBounds bound{false, 0.0, 0.0, leak, leak == WeightLeak::sigma ? 2e-3 : 4e-3};
     MicrocircuitWeights w{};
-    for (int k = 0; k < 40000; ++k) (void)microcircuit_step(ch, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, io, w);
+    for (int k = 0; k < 40000; ++k)
+      (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, io, w);
     EXPECT_NEAR(w[0], d_pfpc / lambda, 1e-9);
     EXPECT_NEAR(w[1], d_pcdcn / lambda, 1e-9);
     EXPECT_NEAR(w[2], d_mfdcn / lambda, 1e-9);
@@ -48,7 +49,7 @@ TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
   }
   MicrocircuitWeights w{};
   for (int k = 0; k < 40000; ++k)
-    (void)microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, io, w);
+    (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, io, w);
   EXPECT_NEAR(w[3], 40000 * d_iodcn, 1e-9) << "no leak: the thesis's rule integrates the error without bound";
 }
 
@@ -134,9 +135,35 @@ TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatin
   double io_previous = 0.0;
   for (int k = 0; k < 100; ++k) {
     const double e = k % 2 == 0 ? 0.3 : -0.3;
-    io_previous = microcircuit_step(ch, {-1.0, 1.0}, WeightBounds{}, true, e, 0.0, 0.0, 0.0, io_previous, w).io;
+    io_previous =
+        microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, e, 0.0, 0.0, 0.0, io_previous, w).io;
   }
   EXPECT_NEAR(w[PlasticityRules::index<IoDcnRule>()], -1e-4 * (99 * 0.3) - 100 * 1e-5 / std::pow(1.3, 100), 1e-15);
+}
+
+}  // namespace
+}  // namespace mcnn::cerebellum
+
+namespace mcnn::cerebellum {
+namespace {
+
+// d = Nsym(x_dcn(k−1); range_dcn) and p = Nsym(x_pc; range_signal): the nuclear activity has its own
+// range (a joint's dcn_range_factor times range_signal), the Purkinje one keeps range_signal.
+TEST(Microcircuit, TheNuclearActivityUsesItsOwnRange) {
+  ChannelParameters ch;
+  MicrocircuitWeights w{};
+  w[PlasticityRules::index<PfPcRule>()] = 0.5;  // x_pc = 0.5 · x_pf
+  const MicrocircuitSignals same =
+      microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, false, 0.0, 0.1, 0.0, 0.05, 0.0, w);
+  EXPECT_DOUBLE_EQ(same.p, 0.05);
+  EXPECT_DOUBLE_EQ(same.d, 0.05);
+  const MicrocircuitSignals own =
+      microcircuit_step(ch, {-1.0, 1.0}, {-0.1, 0.1}, WeightBounds{}, false, 0.0, 0.1, 0.0, 0.05, 0.0, w);
+  EXPECT_DOUBLE_EQ(own.p, 0.05);
+  EXPECT_DOUBLE_EQ(own.d, 0.5);
+  const MicrocircuitSignals saturated =
+      microcircuit_step(ch, {-1.0, 1.0}, {-0.1, 0.1}, WeightBounds{}, false, 0.0, 0.1, 0.0, -0.3, 0.0, w);
+  EXPECT_DOUBLE_EQ(saturated.d, -1.0);
 }
 
 }  // namespace

@@ -181,21 +181,24 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   }
   for (const cerebellum::ChannelParameters& ch : t.inverse_circuit.channel)
     EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().agreement, 0.0);
-  // The activities' range: [−0.1, 0.1] by default, the file's auto.activity_range otherwise; unit error
-  // ranges and gains (the controller's scales hold the units).
+  // The activities' ranges: p's [−1, 1] and d's [−0.1, 0.1] by default, the file's
+  // auto.purkinje_range / nuclear_range otherwise; unit error ranges and gains (the controller's
+  // scales hold the units).
   const ControllerParameters r = controller_parameters_from_yaml(
-      io::YamlReader("c.yaml"), YAML::Load(base + ", auto: {activity_range: 0.3}}"), 2, 0.02, Eigen::Vector2d(8, 3));
-  for (const auto& [p, rho] : {std::pair{&a, 0.1}, std::pair{&m, 0.1}, std::pair{&r, 0.3}}) {
+      io::YamlReader("c.yaml"), YAML::Load(base + ", auto: {purkinje_range: 0.5, nuclear_range: 0.2}}"), 2, 0.02,
+      Eigen::Vector2d(8, 3));
+  for (const auto& [p, rho_p, kappa] : {std::tuple{&a, 1.0, 0.1}, std::tuple{&m, 1.0, 0.1}, std::tuple{&r, 0.5, 0.4}}) {
     for (const cerebellum::CircuitParameters* circuit : {&p->inverse_circuit, &p->forward_circuit}) {
       for (const cerebellum::JointParameters& j : circuit->joint) {
-        EXPECT_EQ(j.range_signal.lo, -rho);
-        EXPECT_EQ(j.range_signal.hi, rho);
+        EXPECT_EQ(j.range_signal.lo, -rho_p);
+        EXPECT_EQ(j.range_signal.hi, rho_p);
+        EXPECT_DOUBLE_EQ(j.dcn_range_factor, kappa);
         EXPECT_EQ(j.output_gain, 1.0);
       }
       for (const cerebellum::ChannelParameters& ch : circuit->channel) EXPECT_EQ(ch.range_io.hi, 1.0);
     }
   }
-  EXPECT_NE(config_error(base + ", auto: {activity_range: 0}}").find("controller.auto.activity_range"),
+  EXPECT_NE(config_error(base + ", auto: {nuclear_range: 0}}").find("controller.auto.nuclear_range"),
             std::string::npos);
   const ControllerParameters own = controller_parameters_from_yaml(
       io::YamlReader("c.yaml"), YAML::Load(base + ", mode: auto, inverse: {plasticity: {io_dcn: {agreement: 0}}}}"), 2,

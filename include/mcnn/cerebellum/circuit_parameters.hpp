@@ -29,13 +29,17 @@ enum class DcnKind {
 struct JointParameters {
   SignalRange range_signal{-1.0, 1.0};
   double output_gain = 1.0;
+  /// κ: d = Nsym(x_dcn(k−1); κ · range_signal). 1 (the thesis's): one range for p and d.
+  double dcn_range_factor = 1.0;
 
   static constexpr auto fields() {
     using J = JointParameters;
     return std::make_tuple(
         io::field("range_signal", &J::range_signal, "range of x_pc and x_dcn mapped to p and d"),
         io::field("output_gain", &J::output_gain,
-                  "physical output = output_gain · x_dcn (e.g. N·m for an inverse model)", "", io::positive));
+                  "physical output = output_gain · x_dcn (e.g. N·m for an inverse model)", "", io::positive),
+        io::field("dcn_range_factor", &J::dcn_range_factor,
+                  "the range of x_dcn mapped to d, as a multiple of range_signal", "", io::positive));
   }
 };
 

@@ -77,7 +77,7 @@ struct MicrocircuitSignals {
   double io = 0.0;       ///< Nsym(e; range_io)
   double x_pc = 0.0;     ///< w_pfpc · x̂_pf
   double p = 0.0;        ///< Nsym(x_pc; range_signal)
-  double d = 0.0;        ///< Nsym(x_dcn(k−1); range_signal)
+  double d = 0.0;        ///< Nsym(x_dcn(k−1); range_dcn)
   double x_pcdcn = 0.0;  ///< w_pcdcn · p
   double x_mfdcn = 0.0;  ///< w_mfdcn · x_teach
   double x_iodcn = 0.0;  ///< w_iodcn · io
@@ -105,11 +105,12 @@ struct WeightBounds {
 /// One tick of a microcircuit, in the order of docs/model.md §3: io; PF–PC change, x_pc; p and d;
 /// PC–DCN change, x_pcdcn; MF–DCN change, x_mfdcn; IO–DCN change, x_iodcn. Each weight changes before
 /// it is used; with `learn` false the weights are only read. `io_previous` is the last tick's io (the
-/// IO–DCN rule's sign-agreement drive; 0 at the first tick).
+/// IO–DCN rule's sign-agreement drive; 0 at the first tick). p = Nsym(x_pc; range_signal) and
+/// d = Nsym(x_dcn(k−1); range_dcn) (the joint's range_signal, and its dcn_range_factor times it).
 inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const SignalRange& range_signal,
-                                             const WeightBounds& bound, bool learn, double error, double x_pf,
-                                             double x_teach, double x_dcn_previous, double io_previous,
-                                             MicrocircuitWeights& w) {
+                                             const SignalRange& range_dcn, const WeightBounds& bound, bool learn,
+                                             double error, double x_pf, double x_teach, double x_dcn_previous,
+                                             double io_previous, MicrocircuitWeights& w) {
   double& w_pfpc = w[PlasticityRules::index<PfPcRule>()];
   double& w_pcdcn = w[PlasticityRules::index<PcDcnRule>()];
   double& w_mfdcn = w[PlasticityRules::index<MfDcnRule>()];
@@ -119,7 +120,7 @@ inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const 
   if (learn) w_pfpc = bound.update(w_pfpc, ch.rule<PfPcRule>().delta(s.io), s.io);
   s.x_pc = w_pfpc * x_pf;
   s.p = nsym(s.x_pc, range_signal);
-  s.d = nsym(x_dcn_previous, range_signal);
+  s.d = nsym(x_dcn_previous, range_dcn);
   if (learn) w_pcdcn = bound.update(w_pcdcn, ch.rule<PcDcnRule>().delta(s.p, s.d), s.io);
   s.x_pcdcn = w_pcdcn * s.p;
   if (learn) w_mfdcn = bound.update(w_mfdcn, ch.rule<MfDcnRule>().delta(s.p), s.io);

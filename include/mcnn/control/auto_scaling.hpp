@@ -18,8 +18,9 @@
 /// signal, errors: every circuit works on unit-scale signals with range_io = [−1, 1]) and multiplies
 /// their outputs by T_n (inverse) or G_n (forward). Nsym(x / s; [−1, 1]) = Nsym(x; [−s, s]): the
 /// error ranges are exactly ±s. The Purkinje and nuclear activities that the PC–DCN and MF–DCN rules
-/// see, p = Nsym(x_pc) and d = Nsym(x_dcn), use range_signal = [−ρ, ρ] (ρ = activity_range, a
-/// fraction of the unit scale; configure_circuit()). Real-time safe after construction.
+/// see, p = Nsym(x_pc; [−ρ_p, ρ_p]) and d = Nsym(x_dcn; [−ρ_d, ρ_d]), saturate at fractions ρ_p
+/// (`purkinje_range`) and ρ_d (`nuclear_range`) of the unit scale (configure_circuit()). Real-time
+/// safe after construction.
 
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 #include "mcnn/control/architecture.hpp"
@@ -40,7 +41,8 @@ struct AutoScalingParameters {
   double torque_from_pid = 3.0;  ///< g: torque scale from the PID-only torques when no effort limit is known
   double min_scale = 1e-3;       ///< floor of every scale (rad, rad/s or N·m)
   double teach_factor = 1.0;     ///< c: the teaching signal is divided by c·T (inverse) or c·v (forward)
-  double activity_range = 0.1;   ///< ρ: range_signal = [−ρ, ρ] of every joint (p and d saturate at ρ)
+  double purkinje_range = 1.0;   ///< ρ_p: range_signal = [−ρ_p, ρ_p] of every joint (p saturates at ρ_p)
+  double nuclear_range = 0.1;    ///< ρ_d: d saturates at ρ_d (dcn_range_factor = ρ_d / ρ_p)
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -55,8 +57,11 @@ struct AutoScalingParameters {
         field("min_scale", &P::min_scale, "floor of every derived scale", "", io::positive),
         field("teach_factor", &P::teach_factor, "teaching-signal scale per unit of the torque or velocity scale", "",
               io::positive),
-        field("activity_range", &P::activity_range,
-              "range of the Purkinje and nuclear activities p, d (range_signal) per unit of the output scale", "",
+        field("purkinje_range", &P::purkinje_range,
+              "range of x_pc mapped to the Purkinje activity p, per unit of the teaching signal's scale", "",
+              io::Bounds{0.0, 1.0, true}),
+        field("nuclear_range", &P::nuclear_range,
+              "range of x_dcn mapped to the nuclear activity d, per unit of the output gain", "",
               io::Bounds{0.0, 1.0, true}));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
@@ -67,7 +72,8 @@ struct AutoScalingParameters {
   /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0).
   void validate(int joints) const;
   /// Puts a circuit in the automatic settings' form (docs/model.md §9.2): every joint's range_io
-  /// [−1, 1], range_signal [−ρ, ρ] and output_gain 1 (the scales are the controller's), and, unless
+  /// [−1, 1], range_signal [−ρ_p, ρ_p], dcn_range_factor ρ_d / ρ_p and output_gain 1 (the scales are
+  /// the controller's), and, unless
   /// `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 on every microcircuit (§9.3).
   void configure_circuit(cerebellum::CircuitParameters& circuit, bool keep_agreement = false) const;
 };
