@@ -17,6 +17,7 @@
 """
 from __future__ import annotations
 
+import contextlib
 import copy
 import hashlib
 import json
@@ -498,20 +499,17 @@ class DeferredInterrupt:
         else:
             raise KeyboardInterrupt
 
+    @contextlib.contextmanager
     def held(self):
-        import contextlib
-
-        @contextlib.contextmanager
-        def block():
-            self._depth += 1
-            try:
-                yield
-            finally:
-                self._depth -= 1
-                if not self._depth and self._pending:
-                    self._pending = False
-                    raise KeyboardInterrupt
-        return block()
+        """A block inside which SIGINT is deferred to the end of the outermost such block."""
+        self._depth += 1
+        try:
+            yield
+        finally:
+            self._depth -= 1
+            if not self._depth and self._pending:
+                self._pending = False
+                raise KeyboardInterrupt
 
 
 def progress_bar(total, initial, unit):

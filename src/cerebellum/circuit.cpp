@@ -133,13 +133,26 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     const JointParameters& jp = P.joint[static_cast<std::size_t>(n)];
     const double x_dcn_previous = S.x_dcn[n];  // x_dcn[n](k−1), before the gain
     const SignalRange range_dcn{jp.dcn_range_factor * jp.range_signal.lo, jp.dcn_range_factor * jp.range_signal.hi};
+    // The homeostatic Purkinje range (docs/model.md §3.2), from the last tick's x_pc.
+    double lambda = 1.0;
+    if (jp.purkinje_range_gain > 0.0) {
+      if (P.learn_synapses && learning_enabled_) {
+        const double power = S.x_pc.row(n).squaredNorm() / C;
+        S.x_pc_power[n] += (power - S.x_pc_power[n]) / jp.purkinje_range_ticks;
+      }
+      const double half_width = 0.5 * (jp.range_signal.hi - jp.range_signal.lo);
+      lambda =
+          std::clamp(jp.purkinje_range_gain * std::sqrt(S.x_pc_power[n]) / half_width, jp.purkinje_range_floor, 1.0);
+    }
+    S.p_scale[n] = lambda;
+    const SignalRange range_p{lambda * jp.range_signal.lo, lambda * jp.range_signal.hi};
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
       MicrocircuitWeights w;
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
       const MicrocircuitSignals m =
-          microcircuit_step(P.at(n, c), jp.range_signal, range_dcn, bound, P.learn_synapses && learning_enabled_,
-                            errors(n, c), S.x_pf[n], teach[n], x_dcn_previous, S.io(n, c), w);
+          microcircuit_step(P.at(n, c), range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
+                            S.x_pf[n], teach[n], x_dcn_previous, S.io(n, c), w);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -15,13 +16,23 @@ namespace mcnn::control {
 void AutoScalingParameters::validate(int joints) const {
   io::check_bounds(*this, "controller.auto.");
   io::check_per_joint_limit(effort_limit, joints, "controller.auto: effort_limit");
+  if (purkinje_range_min > purkinje_range)
+    throw std::invalid_argument(
+        fmt::format("controller.auto.purkinje_range_min: must be at most purkinje_range = {} "
+                    "(got {})",
+                    purkinje_range, purkinje_range_min));
 }
 
-void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& circuit, bool keep_agreement) const {
+void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& circuit, double dt,
+                                              bool keep_agreement) const {
+  validate(circuit.joints);
   for (cerebellum::JointParameters& j : circuit.joint) {
     j.range_signal = {-purkinje_range, purkinje_range};
     j.dcn_range_factor = nuclear_range / purkinje_range;
     j.output_gain = 1.0;
+    j.purkinje_range_gain = purkinje_range_gain;
+    j.purkinje_range_floor = purkinje_range_min / purkinje_range;
+    j.purkinje_range_ticks = std::max(1.0, purkinje_range_time / dt);
   }
   for (cerebellum::ChannelParameters& ch : circuit.channel) {
     ch.range_io = {-1.0, 1.0};

@@ -111,12 +111,17 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   if (mode.empty()) mode = circuit_nodes.empty() ? "auto" : "thesis";
   if (mode == "auto") {
     for (const auto& [key, v] : circuit_nodes) {
-      for (const char* derived : {"range_io", "range_signal", "output_gain"}) {
+      for (const char* derived : {"range_io", "range_signal", "output_gain", "dcn_range_factor", "purkinje_range_gain",
+                                  "purkinje_range_floor", "purkinje_range_ticks"}) {
         if (v.IsMap() && v[derived])
           rd.fail(v[derived], key + "." + derived,
                   "is derived in automatic mode (docs/model.md §9.2); remove it, or set controller.mode: thesis");
       }
     }
+    if (automatic.purkinje_range_min > automatic.purkinje_range)
+      rd.fail(auto_node, "controller.auto.purkinje_range_min",
+              fmt::format("must be at most purkinje_range = {} (got {})", automatic.purkinje_range,
+                          automatic.purkinje_range_min));
     automatic.effort_limit = effort_limit;
     c.automatic = automatic;
     // The circuits' automatic form; the sign-agreement IO–DCN drive (docs/model.md §9.3) on every
@@ -129,7 +134,7 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
             v["plasticity"]["io_dcn"].IsMap() && v["plasticity"]["io_dcn"]["agreement"])
           given = true;
       }
-      automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, given);
+      automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);
     }
   } else if (have_auto) {
     rd.fail(auto_node, "controller.auto", "applies to mode: auto only");

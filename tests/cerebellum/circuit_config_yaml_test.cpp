@@ -57,7 +57,8 @@ TEST(CircuitConfigYaml, ErrorsNameTheKey) {
       "learn_granular, learn_synapses, granular_layout, granular_neighbours, leak, leak_rate, clip, dcn_range_factor, "
       "granular, lwpr, "
       "output_gain, "
-      "plasticity, preset, range_io, range_signal) (got gain)");
+      "plasticity, preset, purkinje_range_floor, purkinje_range_gain, purkinje_range_ticks, range_io, range_signal) "
+      "(got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");
   EXPECT_EQ(error_of(kHead + "range_io: [[[-1, 1], [-1, 1]], [[-1, 1], [-1, 1]]]\n"),
             "c.yaml:4: key 'range_io': expected one value or 3 joints, each a list of 2 channels (got "

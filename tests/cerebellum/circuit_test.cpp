@@ -92,6 +92,50 @@ TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
   EXPECT_NEAR(c.state().x_dcn[0], std::tanh(std::tanh(2 * 100 * 1e-4 * 0.3)), 1e-15);
 }
 
+// The homeostatic Purkinje range (docs/model.md §3.2): with io = 0 each channel's w_pfpc grows by
+// LTP = 1e−3 per tick, so x_pc = 1e−3 · k · 400 = 0.4 k at tick k. With range_signal [−2, 2] (h = 2),
+// γ = 3, λ_min = 0.25 and τ = 1 tick the running mean is the last tick's x_pc²:
+// tick 1: m = 0, λ = 0.25, p = 0.4 / 0.5 = 0.8; tick 2: m = 0.16, λ = 3 · 0.4 / 2 = 0.6, p = 0.8 / 1.2;
+// tick 3: m = 0.64, λ = min(1.2, 1) = 1, p = 1.2 / 2 = 0.6. With τ = 4: tick 2 has m = 0.04, λ = 0.3 and
+// p = 0.8 / 0.6 saturated at 1; without learning m (and so λ) stays; with γ = 0, λ = 1.
+TEST(Circuit, ThePurkinjeRangeFollowsTheRmsOfXpcBetweenItsFloorAndRangeSignal) {
+  CircuitParameters p = one_joint_external();
+  p.joint[0].range_signal = {-2.0, 2.0};
+  p.joint[0].purkinje_range_gain = 3.0;
+  p.joint[0].purkinje_range_floor = 0.25;
+  p.joint[0].purkinje_range_ticks = 1.0;
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Zero(1),
+                  pf = Eigen::VectorXd::Constant(1, 400), y(1);
+  const Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
+  Circuit fast(p);
+  const double expected_lambda[] = {0.25, 0.6, 1.0}, expected_p[] = {0.8, 0.8 / 1.2, 0.6};
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(fast.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+    EXPECT_NEAR(fast.state().p_scale[0], expected_lambda[k], 1e-12) << "tick " << k + 1;
+    for (int c = 0; c < 2; ++c) EXPECT_NEAR(fast.state().p(0, c), expected_p[k], 1e-12) << "tick " << k + 1;
+  }
+  EXPECT_NEAR(fast.state().x_pc_power[0], 0.64, 1e-12);
+
+  p.joint[0].purkinje_range_ticks = 4.0;
+  Circuit slow(p);
+  ASSERT_EQ(slow.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  ASSERT_EQ(slow.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_NEAR(slow.state().x_pc_power[0], 0.04, 1e-12);
+  EXPECT_NEAR(slow.state().p_scale[0], 0.3, 1e-12);
+  EXPECT_EQ(slow.state().p(0, 0), 1.0);
+  slow.set_learning(false);
+  ASSERT_EQ(slow.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_NEAR(slow.state().x_pc_power[0], 0.04, 1e-12) << "no learning: the running mean stays";
+  EXPECT_NEAR(slow.state().p_scale[0], 0.3, 1e-12);
+
+  p.joint[0].purkinje_range_gain = 0.0;
+  Circuit fixed(p);
+  ASSERT_EQ(fixed.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_EQ(fixed.state().p_scale[0], 1.0);
+  EXPECT_NEAR(fixed.state().p(0, 0), 0.2, 1e-12);
+  EXPECT_EQ(fixed.state().x_pc_power[0], 0.0);
+}
+
 TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
   CircuitParameters p = one_joint_external();
   p.pc_on = false;
@@ -177,6 +221,8 @@ TEST(Circuit, SavedAndReloadedCircuitContinuesBitForBit) {
   CircuitParameters p = CircuitParameters::make(3, 2, 6);
   p.lwpr.set_init_D_spherical(5.0);
   for (auto& j : p.joint) j.range_signal = {-2.0, 2.0};
+  p.joint[1].purkinje_range_gain = 2.0;  // its running mean is state the file must carry
+  p.joint[1].purkinje_range_ticks = 50.0;
   const auto inputs = [](int t, Eigen::VectorXd& mf, Eigen::VectorXd& teach, Eigen::MatrixXd& e) {
     for (int i = 0; i < 6; ++i) mf[i] = std::sin(0.01 * t * (i + 1) + i);
     for (int n = 0; n < 3; ++n) teach[n] = std::cos(0.013 * t + n);

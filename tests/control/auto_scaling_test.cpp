@@ -194,12 +194,24 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
         EXPECT_EQ(j.range_signal.hi, rho_p);
         EXPECT_DOUBLE_EQ(j.dcn_range_factor, kappa);
         EXPECT_EQ(j.output_gain, 1.0);
+        // The homeostatic Purkinje range: γ = 3, floor ρ_p,min / ρ_p = 0.1 / ρ_p, τ_h / dt = 200 / 0.02.
+        EXPECT_EQ(j.purkinje_range_gain, 3.0);
+        EXPECT_DOUBLE_EQ(j.purkinje_range_floor, 0.1 / rho_p);
+        EXPECT_DOUBLE_EQ(j.purkinje_range_ticks, 10000.0);
       }
       for (const cerebellum::ChannelParameters& ch : circuit->channel) EXPECT_EQ(ch.range_io.hi, 1.0);
     }
   }
   EXPECT_NE(config_error(base + ", auto: {nuclear_range: 0}}").find("controller.auto.nuclear_range"),
             std::string::npos);
+  std::string too_small = config_error(base + ", auto: {purkinje_range: 0.05}}");
+  EXPECT_NE(too_small.find("key 'controller.auto.purkinje_range_min': must be at most purkinje_range = 0.05 (got 0.1)"),
+            std::string::npos)
+      << too_small;
+  too_small = config_error(base + ", mode: auto, inverse: {purkinje_range_gain: 1}}");
+  EXPECT_NE(too_small.find("key 'controller.inverse.purkinje_range_gain': is derived in automatic mode"),
+            std::string::npos)
+      << too_small;
   const ControllerParameters own = controller_parameters_from_yaml(
       io::YamlReader("c.yaml"), YAML::Load(base + ", mode: auto, inverse: {plasticity: {io_dcn: {agreement: 0}}}}"), 2,
       0.02);

@@ -31,6 +31,13 @@ struct JointParameters {
   double output_gain = 1.0;
   /// κ: d = Nsym(x_dcn(k−1); κ · range_signal). 1 (the thesis's): one range for p and d.
   double dcn_range_factor = 1.0;
+  /// The homeostatic Purkinje range (docs/model.md §3.2): p = Nsym(x_pc; λ_n · range_signal) with
+  /// λ_n = clamp(γ √m_n / h, λ_min, 1), where m_n is a running mean of x_pc² over the joint's channels
+  /// (m_n ← m_n + (mean_c x_pc² − m_n) / τ while learning, x_pc of the last tick) and h the half-width
+  /// of range_signal. γ = `purkinje_range_gain`; 0 (the thesis's) keeps λ_n = 1.
+  double purkinje_range_gain = 0.0;
+  double purkinje_range_floor = 0.1;    ///< λ_min ∈ (0, 1]
+  double purkinje_range_ticks = 1.0e4;  ///< τ ≥ 1, the running mean's time constant in ticks
 
   static constexpr auto fields() {
     using J = JointParameters;
@@ -39,7 +46,15 @@ struct JointParameters {
         io::field("output_gain", &J::output_gain,
                   "physical output = output_gain · x_dcn (e.g. N·m for an inverse model)", "", io::positive),
         io::field("dcn_range_factor", &J::dcn_range_factor,
-                  "the range of x_dcn mapped to d, as a multiple of range_signal", "", io::positive));
+                  "the range of x_dcn mapped to d, as a multiple of range_signal", "", io::positive),
+        io::field("purkinje_range_gain", &J::purkinje_range_gain,
+                  "gamma: the range of x_pc mapped to p follows gamma x the RMS of x_pc (0: range_signal)", "",
+                  io::non_negative),
+        io::field("purkinje_range_floor", &J::purkinje_range_floor,
+                  "the smallest range of x_pc mapped to p, as a fraction of range_signal", "",
+                  io::Bounds{0.0, 1.0, true}),
+        io::field("purkinje_range_ticks", &J::purkinje_range_ticks,
+                  "time constant of the RMS of x_pc that sets p's range", "ticks", io::at_least_one));
   }
 };
 

@@ -34,6 +34,8 @@ struct CircuitState {
   Eigen::MatrixXd io, x_pc, p, d, x_pcdcn, x_mfdcn, x_iodcn;
   // Signals of the last tick, per joint.
   Eigen::VectorXd x_pf, dcn_pc, dcn_mf, dcn_io, x_dcn, output;
+  // Per joint: the homeostatic Purkinje range's running mean of x_pc² (state) and λ of the last tick.
+  Eigen::VectorXd x_pc_power, p_scale;
   Eigen::VectorXi units;   ///< units of the granular layer per joint after the tick (LWPR: receptive fields)
   std::int64_t ticks = 0;  ///< accepted ticks
 
@@ -64,21 +66,25 @@ struct CircuitState {
     using M = Signal<Eigen::MatrixXd>;
     using V = Signal<Eigen::VectorXd>;
     constexpr unsigned r = in_replay, x = in_experiment;
-    return std::make_tuple(M{"io", "Nsym(e[n][c]; range_io[n][c]), the inferior-olive signal", "io", r, &S::io},
-                           M{"x_pc", "Purkinje output w_pfpc · x̂_pf[n]", "x_pc", r, &S::x_pc},
-                           M{"p", "Nsym(x_pc; range_signal[n])", "p", r, &S::p},
-                           M{"d", "Nsym(x_dcn[n](k−1); range_signal[n])", "d", r, &S::d},
-                           M{"x_pcdcn", "w_pcdcn · p", "x_pcdcn", r, &S::x_pcdcn},
-                           M{"x_mfdcn", "w_mfdcn · x_teach[n]", "x_mfdcn", r, &S::x_mfdcn},
-                           M{"x_iodcn", "w_iodcn · io", "x_iodcn", r, &S::x_iodcn},
-                           V{"x_pf", "parallel-fibre signal (granular prediction)", "x_pf", r, &S::x_pf},
-                           V{"dcn_pc", "Σ_c x_pcdcn (0 when pc_on is false)", "dcn_pc", x, &S::dcn_pc},
-                           V{"dcn_mf", "Σ_c x_mfdcn (0 when mf_on is false)", "dcn_mf", x, &S::dcn_mf},
-                           V{"dcn_io", "Σ_c x_iodcn (0 when io_on is false)", "dcn_io", x, &S::dcn_io},
-                           V{"x_dcn", "DCN output before the gain; d of the next tick", "x_dcn", r | x, &S::x_dcn},
-                           V{"output", "output_gain ⊙ x_dcn", "output", in_state_only, &S::output},
-                           Signal<Eigen::VectorXi>{"units", "units of the granular layer (LWPR: receptive fields)",
-                                                   "rfs", r | x, &S::units});
+    return std::make_tuple(
+        M{"io", "Nsym(e[n][c]; range_io[n][c]), the inferior-olive signal", "io", r, &S::io},
+        M{"x_pc", "Purkinje output w_pfpc · x̂_pf[n]", "x_pc", r, &S::x_pc},
+        M{"p", "Nsym(x_pc; p_scale[n] · range_signal[n])", "p", r, &S::p},
+        M{"d", "Nsym(x_dcn[n](k−1); dcn_range_factor[n] · range_signal[n])", "d", r, &S::d},
+        M{"x_pcdcn", "w_pcdcn · p", "x_pcdcn", r, &S::x_pcdcn},
+        M{"x_mfdcn", "w_mfdcn · x_teach[n]", "x_mfdcn", r, &S::x_mfdcn},
+        M{"x_iodcn", "w_iodcn · io", "x_iodcn", r, &S::x_iodcn},
+        V{"x_pf", "parallel-fibre signal (granular prediction)", "x_pf", r, &S::x_pf},
+        V{"dcn_pc", "Σ_c x_pcdcn (0 when pc_on is false)", "dcn_pc", x, &S::dcn_pc},
+        V{"dcn_mf", "Σ_c x_mfdcn (0 when mf_on is false)", "dcn_mf", x, &S::dcn_mf},
+        V{"dcn_io", "Σ_c x_iodcn (0 when io_on is false)", "dcn_io", x, &S::dcn_io},
+        V{"x_dcn", "DCN output before the gain; d of the next tick", "x_dcn", r | x, &S::x_dcn},
+        V{"output", "output_gain ⊙ x_dcn", "output", in_state_only, &S::output},
+        V{"x_pc_power", "running mean of x_pc² (the homeostatic Purkinje range)", "x_pc_power", in_state_only,
+          &S::x_pc_power},
+        V{"p_scale", "λ: p's range is λ · range_signal (1 without the homeostatic range)", "p_scale", x, &S::p_scale},
+        Signal<Eigen::VectorXi>{"units", "units of the granular layer (LWPR: receptive fields)", "rfs", r | x,
+                                &S::units});
   }
 
   /// All matrices N × C and vectors N, zero.

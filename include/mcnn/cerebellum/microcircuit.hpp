@@ -76,7 +76,7 @@ using MicrocircuitWeights = std::array<double, PlasticityRules::size>;
 struct MicrocircuitSignals {
   double io = 0.0;       ///< Nsym(e; range_io)
   double x_pc = 0.0;     ///< w_pfpc · x̂_pf
-  double p = 0.0;        ///< Nsym(x_pc; range_signal)
+  double p = 0.0;        ///< Nsym(x_pc; range_p)
   double d = 0.0;        ///< Nsym(x_dcn(k−1); range_dcn)
   double x_pcdcn = 0.0;  ///< w_pcdcn · p
   double x_mfdcn = 0.0;  ///< w_mfdcn · x_teach
@@ -105,9 +105,10 @@ struct WeightBounds {
 /// One tick of a microcircuit, in the order of docs/model.md §3: io; PF–PC change, x_pc; p and d;
 /// PC–DCN change, x_pcdcn; MF–DCN change, x_mfdcn; IO–DCN change, x_iodcn. Each weight changes before
 /// it is used; with `learn` false the weights are only read. `io_previous` is the last tick's io (the
-/// IO–DCN rule's sign-agreement drive; 0 at the first tick). p = Nsym(x_pc; range_signal) and
-/// d = Nsym(x_dcn(k−1); range_dcn) (the joint's range_signal, and its dcn_range_factor times it).
-inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const SignalRange& range_signal,
+/// IO–DCN rule's sign-agreement drive; 0 at the first tick). p = Nsym(x_pc; range_p) and
+/// d = Nsym(x_dcn(k−1); range_dcn) (the joint's range_signal times its homeostatic scale λ, and
+/// times its dcn_range_factor).
+inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const SignalRange& range_p,
                                              const SignalRange& range_dcn, const WeightBounds& bound, bool learn,
                                              double error, double x_pf, double x_teach, double x_dcn_previous,
                                              double io_previous, MicrocircuitWeights& w) {
@@ -119,7 +120,7 @@ inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const 
   s.io = nsym(error, ch.range_io);
   if (learn) w_pfpc = bound.update(w_pfpc, ch.rule<PfPcRule>().delta(s.io), s.io);
   s.x_pc = w_pfpc * x_pf;
-  s.p = nsym(s.x_pc, range_signal);
+  s.p = nsym(s.x_pc, range_p);
   s.d = nsym(x_dcn_previous, range_dcn);
   if (learn) w_pcdcn = bound.update(w_pcdcn, ch.rule<PcDcnRule>().delta(s.p, s.d), s.io);
   s.x_pcdcn = w_pcdcn * s.p;

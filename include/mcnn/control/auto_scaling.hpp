@@ -19,8 +19,8 @@
 /// their outputs by T_n (inverse) or G_n (forward). Nsym(x / s; [−1, 1]) = Nsym(x; [−s, s]): the
 /// error ranges are exactly ±s. The Purkinje and nuclear activities that the PC–DCN and MF–DCN rules
 /// see, p = Nsym(x_pc; [−ρ_p, ρ_p]) and d = Nsym(x_dcn; [−ρ_d, ρ_d]), saturate at fractions ρ_p
-/// (`purkinje_range`) and ρ_d (`nuclear_range`) of the unit scale (configure_circuit()). Real-time
-/// safe after construction.
+/// (`purkinje_range`) and ρ_d (`nuclear_range`) of the unit scale (configure_circuit()); p's range
+/// starts at ρ_p,min and follows γ × the RMS of x_pc up to ρ_p. Real-time safe after construction.
 
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 #include "mcnn/control/architecture.hpp"
@@ -43,6 +43,10 @@ struct AutoScalingParameters {
   double teach_factor = 1.0;     ///< c: the teaching signal is divided by c·T (inverse) or c·v (forward)
   double purkinje_range = 1.0;   ///< ρ_p: range_signal = [−ρ_p, ρ_p] of every joint (p saturates at ρ_p)
   double nuclear_range = 0.1;    ///< ρ_d: d saturates at ρ_d (dcn_range_factor = ρ_d / ρ_p)
+  /// γ: p's range follows γ × the RMS of x_pc, between ρ_p,min and ρ_p (0: fixed at ρ_p).
+  double purkinje_range_gain = 3.0;
+  double purkinje_range_min = 0.1;     ///< ρ_p,min ≤ ρ_p: the smallest range of p (where it starts)
+  double purkinje_range_time = 200.0;  ///< τ_h [s]: time constant of the RMS of x_pc
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -62,7 +66,13 @@ struct AutoScalingParameters {
               io::Bounds{0.0, 1.0, true}),
         field("nuclear_range", &P::nuclear_range,
               "range of x_dcn mapped to the nuclear activity d, per unit of the output gain", "",
-              io::Bounds{0.0, 1.0, true}));
+              io::Bounds{0.0, 1.0, true}),
+        field("purkinje_range_gain", &P::purkinje_range_gain,
+              "p's range follows this multiple of the RMS of x_pc (0: fixed at purkinje_range)", "", io::non_negative),
+        field("purkinje_range_min", &P::purkinje_range_min,
+              "the smallest range of p (where it starts), at most purkinje_range", "", io::Bounds{0.0, 1.0, true}),
+        field("purkinje_range_time", &P::purkinje_range_time, "time constant of the RMS of x_pc that sets p's range",
+              "s", io::positive));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {
@@ -72,10 +82,11 @@ struct AutoScalingParameters {
   /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0).
   void validate(int joints) const;
   /// Puts a circuit in the automatic settings' form (docs/model.md §9.2): every joint's range_io
-  /// [−1, 1], range_signal [−ρ_p, ρ_p], dcn_range_factor ρ_d / ρ_p and output_gain 1 (the scales are
-  /// the controller's), and, unless
-  /// `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 on every microcircuit (§9.3).
-  void configure_circuit(cerebellum::CircuitParameters& circuit, bool keep_agreement = false) const;
+  /// [−1, 1], range_signal [−ρ_p, ρ_p], dcn_range_factor ρ_d / ρ_p, output_gain 1 (the scales are the
+  /// controller's) and the homeostatic Purkinje range (gain γ, floor ρ_p,min / ρ_p, time constant
+  /// τ_h / dt ticks, at least 1; `dt` the control period in s), and, unless `keep_agreement`, the
+  /// IO–DCN sign-agreement drive `agreement` = 1 on every microcircuit (§9.3).
+  void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;
 };
 
 /// The observed statistics and the scales derived from them (one instance per controller).
