@@ -4,8 +4,11 @@
 Usage: suite_report.py RESULT_DIR MODE
 
 Reads RESULT_DIR/<plant>_<I|II|III|IV|CT|ILC|PID>/summary.json and writes RESULT_DIR/report/report.md
-with one long-run figure per plant (MAE per period of I, IV, ILC and the tuned PID, every joint) and
-one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
+with one long-run figure per plant (MAE per period of I, IV, ILC and the tuned PID, every joint), where
+IV's run_0.csv exists a figure of its inverse circuit's internal signals over time per joint (the DCN
+inputs, the DCN output x_dcn against the tanh's saturation at ±1, the Purkinje range's scale p_scale
+and the four weights of each channel) and the chatter of its torque correction (mean |Δτ_c| change per
+tick at 100 s and at the end), and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
 IV against I, whether IV meets the suite's target (at least 70 % lower than I wherever I's error
 exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's MAE over the MAE of the
 period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
@@ -53,6 +56,89 @@ def period_at(summary, t):
         if start <= t:
             index = i
     return index
+
+
+def read_columns(path, wanted, every):
+    """Every `every`-th row of the named columns of a run CSV: {name: list of floats} (missing names left out)."""
+    import csv
+    with open(path, newline="") as f:
+        rows = csv.reader(f)
+        header = next(rows)
+        index = {name: header.index(name) for name in wanted if name in header}
+        out = {name: [] for name in index}
+        for k, row in enumerate(rows):
+            if k % every == 0 and len(row) == len(header):
+                for name, i in index.items():
+                    out[name].append(float(row[i]))
+    return out
+
+
+def chatter(csv_path, joints, window=20.0, start=CREEP_TIME):
+    """IV's torque-correction chatter per joint: the mean |Δτ_c(k) − Δτ_c(k−1)| [N·m per tick] over
+    [start, start + window) and over the run's last `window` seconds, as two lists (None without the columns)."""
+    names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
+    data = read_columns(csv_path, names, 1)
+    if len(data) != len(names) or len(data["time"]) < 3:
+        return None
+    t = data["time"]
+
+    def mean_change(lo, hi, column):
+        x = [v for s, v in zip(t, column) if lo <= s < hi]
+        return sum(abs(b - a) for a, b in zip(x, x[1:])) / (len(x) - 1) if len(x) > 1 else float("nan")
+    end = t[-1] + (t[1] - t[0])
+    return ([mean_change(start, start + window, data[f"dtau_c_{n}"]) for n in range(1, joints + 1)],
+            [mean_change(end - window, end, data[f"dtau_c_{n}"]) for n in range(1, joints + 1)])
+
+
+def circuit_channels(result_dir, plant, circuit="inv"):
+    """Channels per joint of IV's circuit, from its columns.json (2, the thesis's, when it is absent)."""
+    try:
+        with open(os.path.join(result_dir, f"{plant}_IV", "columns.json")) as f:
+            return json.load(f)["circuits"][circuit]["channels"]
+    except (OSError, KeyError, ValueError):
+        return 2
+
+
+def internal_signals_figure(csv_path, joints, channels, png_path, circuit="inv", points=600):
+    """IV's circuit signals of repetition 0 over time, one column per joint; False if the CSV lacks them."""
+    with open(csv_path, newline="") as f:
+        rows = sum(1 for _ in f) - 1
+    every = max(1, rows // points)
+    rules = ("w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn")
+    wanted = ["time"] + [f"{circuit}_{k}_{n}" for n in range(1, joints + 1)
+                         for k in ("dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "p_scale")]
+    wanted += [f"{circuit}_{w}_{n}_{c}" for n in range(1, joints + 1) for c in range(1, channels + 1) for w in rules]
+    data = read_columns(csv_path, wanted, every)
+    if f"{circuit}_x_dcn_1" not in data:
+        return False
+    t = data["time"]
+    fig, axes = plt.subplots(3, joints, figsize=(3.2 * joints, 6.6), squeeze=False, sharex=True)
+    for n in range(1, joints + 1):
+        top, middle, bottom = axes[0][n - 1], axes[1][n - 1], axes[2][n - 1]
+        for k, colour in (("dcn_pc", "tab:red"), ("dcn_mf", "tab:blue"), ("dcn_io", "tab:green")):
+            top.plot(t, data[f"{circuit}_{k}_{n}"], color=colour, lw=0.8, label=k)
+        middle.plot(t, data[f"{circuit}_x_dcn_{n}"], color="black", lw=0.8, label="x_dcn")
+        if f"{circuit}_p_scale_{n}" in data:
+            middle.plot(t, data[f"{circuit}_p_scale_{n}"], color="tab:purple", lw=0.8, label="p_scale")
+        for bound in (-1.0, 1.0):
+            middle.axhline(bound, color="gray", lw=0.5, ls=":")
+        for w, colour in zip(rules, ("tab:orange", "tab:red", "tab:blue", "tab:green")):
+            for c in range(1, channels + 1):
+                name = f"{circuit}_{w}_{n}_{c}"
+                if name in data:
+                    bottom.plot(t, data[name], color=colour, lw=0.8, ls="-" if c == 1 else "--",
+                                label=f"{w} c{c}")
+        top.set_title(f"joint {n}", fontsize=9)
+        bottom.set_xlabel("t [s]")
+    axes[0][0].set_ylabel("DCN inputs")
+    axes[1][0].set_ylabel("x_dcn, p_scale")
+    axes[2][0].set_ylabel("weights")
+    for row in axes:
+        row[0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=80)
+    plt.close(fig)
+    return True
 
 
 def main():
@@ -126,6 +212,21 @@ def main():
         plt.close(fig)
         settings = s["IV"]["repetitions"][0].get("auto_settings")
         lines += ["", f"![{plant}]({plant}.png)", ""]
+        iv_csv = os.path.join(result_dir, f"{plant}_IV", "run_0.csv")
+        if os.path.exists(iv_csv) and internal_signals_figure(iv_csv, joints, circuit_channels(result_dir, plant),
+                                                              os.path.join(out, f"{plant}_IV_signals.png")):
+            lines += ["IV's inverse circuit over time (repetition 0): DCN inputs, x_dcn (the tanh saturates at ±1) "
+                      "and p_scale, the weights per channel (c1 position, c2 velocity).", "",
+                      f"![{plant} IV signals]({plant}_IV_signals.png)", ""]
+            jitter = chatter(iv_csv, joints)
+            if jitter:
+                early, late = jitter
+                lines += [f"IV's torque-correction chatter (repetition 0), mean |Δτ_c(k) − Δτ_c(k−1)| per tick "
+                          f"[N·m] at {CREEP_TIME:.0f}–{CREEP_TIME + 20:.0f} s → the last 20 s, per joint: " +
+                          ", ".join(f"{a:.3g} → {b:.3g}" if a == a else f"— → {b:.3g}" for a, b in zip(early, late)) +
+                          " (— : the run is shorter).", ""]
+                for n, row in enumerate(table[plant]):
+                    row["chatter"] = [early[n], late[n]]
         if settings:
             lines += ["Derived settings (repetition 0): " + ", ".join(
                 f"{k} {[round(v, 4) for v in settings[k]]}" for k in

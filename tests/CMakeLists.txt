@@ -137,11 +137,16 @@ if(TARGET mcnn_cli)
   set_tests_properties(cli.reproduce_appendix_c PROPERTIES TIMEOUT 900
     PASS_REGULAR_EXPRESSION "archIV_caseB: 1 repetitions.*8 experiments in .*report: .*reproduce_out/report/report.md")
   # The plant suite, small: every shipped plant file loads (auto and thesis), two of them run I–IV
-  # and the baselines (CT, ILC, tuned PID) for 30 s and the report lists them.
+  # and the baselines (CT, ILC, tuned PID) for 30 s and the report lists them, with IV's internal
+  # signals from its run_0.csv.
   add_test(NAME cli.reproduce_suite_small COMMAND mcnn_cli reproduce suite --plants pendulum_delay,mujoco_arm4_gripper
-           --duration 30 --reps 1 --csv none --out ${CMAKE_CURRENT_BINARY_DIR}/suite_out)
-  set_tests_properties(cli.reproduce_suite_small PROPERTIES TIMEOUT 300
+           --duration 30 --reps 1 --csv 1 --out ${CMAKE_CURRENT_BINARY_DIR}/suite_out)
+  set_tests_properties(cli.reproduce_suite_small PROPERTIES TIMEOUT 300 FIXTURES_SETUP suite_small
                        PASS_REGULAR_EXPRESSION "14 experiments in .*report: .*suite_out/report/report.md")
+  add_test(NAME cli.reproduce_suite_report_shows_iv_signals
+           COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/suite_out/report/report.md)
+  set_tests_properties(cli.reproduce_suite_report_shows_iv_signals PROPERTIES FIXTURES_REQUIRED suite_small
+    PASS_REGULAR_EXPRESSION "mujoco_arm4_gripper_IV_signals.png.*torque-correction chatter.*pendulum_delay IV signals\\]\\(pendulum_delay_IV_signals.png")
   add_test(NAME cli.reproduce_suite_thesis_mode COMMAND mcnn_cli reproduce suite --mode thesis --plants chain5_coulomb
            --duration 30 --reps 1 --csv none --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/suite_thesis_out)
   set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "7 experiments in")
