@@ -1,6 +1,7 @@
 // The circuit: agreement with an independent implementation of docs/model.md §3.2, behaviour, switches,
 // rejection of bad input, presets, and exact save/restore.
 #include "mcnn/cerebellum/circuit.hpp"
+#include "../test_temp.hpp"
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/cerebellum/network.hpp"
 #include "mcnn/cerebellum/replay.hpp"
@@ -20,7 +21,7 @@ namespace {
 const std::string kData = MCNN_TEST_DATA_DIR "/cerebellum/";
 
 std::string temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_circuit_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_circuit_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -1,6 +1,7 @@
 // A user's granular layer (linear RLS, examples/cpp/rls_granular_layer.hpp) registered by name and used
 // from circuit files, the controller and an experiment file end to end.
 #include "cpp/rls_granular_layer.hpp"
+#include "../test_temp.hpp"
 
 #include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
@@ -17,7 +18,7 @@ namespace mcnn::cerebellum {
 namespace {
 
 std::string temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_user_granular_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_user_granular_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
@@ -61,8 +62,9 @@ TEST(UserGranularLayer, BadNamesAndSettingsAreReportedAtTheirKey) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error_of("granular: {type: svm}\n"),
-            "c.yaml:4: key 'granular.type': no granular layer of this name (known: external, lwpr, rff_rls, rls) (got svm)");
+  EXPECT_EQ(
+      error_of("granular: {type: svm}\n"),
+      "c.yaml:4: key 'granular.type': no granular layer of this name (known: external, lwpr, rff_rls, rls) (got svm)");
   EXPECT_EQ(error_of("granular: {type: rls, forgeting: 0.9}\n")
                 .rfind("c.yaml:4: key 'granular': granular layer 'rls': unknown setting 'forgeting' (expected "
                        "forgetting, delta)",

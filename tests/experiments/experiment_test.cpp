@@ -1,5 +1,6 @@
 // Experiment files and the runner: errors that name the key, determinism, divergence, interruption.
 #include "mcnn/experiments/experiment_config.hpp"
+#include "../test_temp.hpp"
 #include "mcnn/experiments/memory_estimate.hpp"
 #include "mcnn/experiments/output_manifest.hpp"
 #include "mcnn/experiments/runner.hpp"
@@ -27,7 +28,7 @@ namespace {
 const std::string kExamples = MCNN_DATA_DIR "/../examples/";
 
 std::string temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_experiment_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_experiment_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -1,6 +1,7 @@
 // The SARCOS-like inverse-dynamics generator: torques against the hand-derived dynamics of a pendulum,
 // velocities and accelerations against finite differences of the positions, limits, sizes, seeds.
 #include "mcnn/experiments/inverse_dynamics_dataset.hpp"
+#include "../test_temp.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/io/numeric_table.hpp"
 
@@ -13,7 +14,7 @@ namespace mcnn::experiments {
 namespace {
 
 std::string temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_id_dataset_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_id_dataset_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -1,6 +1,7 @@
 // The four worked examples of docs/extending.md, compiled and run: a new plasticity rule, a new
 // plant, a new granular layer and a new architecture.
 #include "cpp/homeostatic_rule.hpp"
+#include "../test_temp.hpp"
 #include "cpp/rls_granular_layer.hpp"
 #include "cpp/spring_plant.hpp"
 
@@ -24,7 +25,7 @@ namespace {
 using namespace mcnn;
 
 std::string temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_extending_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_extending_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

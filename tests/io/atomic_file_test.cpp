@@ -1,4 +1,5 @@
 #include "mcnn/io/atomic_file.hpp"
+#include "../test_temp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@ namespace mcnn::io {
 namespace {
 
 TEST(AtomicFile, ReplacesContentAndLeavesNoTemporaryFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_atomic_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_atomic_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "f.txt").string();
@@ -31,7 +32,7 @@ TEST(AtomicFile, FailureNamesThePath) {
 
 TEST(AtomicFile, RefusesToReplaceWhatIsNotARegularFile) {
   // A FIFO or a directory at the output path was replaced by a regular file (as root, /dev/null too).
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_atomic_special";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_atomic_special";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "folder");
   const std::string fifo = (dir / "fifo").string();
@@ -51,7 +52,7 @@ TEST(AtomicFile, RefusesToReplaceWhatIsNotARegularFile) {
 }
 
 TEST(AtomicFile, WritesThroughASymbolicLinkToItsTarget) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_atomic_link";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_atomic_link";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "data");
   write_file_atomically((dir / "data" / "real.txt").string(), "old");

@@ -1,6 +1,7 @@
 // Field tables: every declared field is read into its own member and no other, bounds and sizes are
 // checked where they are read, and the errors are typed (io::ConfigError with file, line and key).
 #include "mcnn/cerebellum/circuit_parameters.hpp"
+#include "../test_temp.hpp"
 #include "mcnn/experiments/experiment_config.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/io/field_yaml.hpp"
@@ -92,7 +93,7 @@ TEST(FieldTable, BoundsDescribeThemselvesAndRejectNonFiniteValues) {
 }
 
 TEST(FieldTable, ConfigurationErrorsAreTypedWithFileLineAndKey) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_field_table_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_field_table_test";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "bad.yaml").string();
   write_file_atomically(path,

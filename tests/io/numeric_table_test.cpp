@@ -1,4 +1,5 @@
 #include "mcnn/io/numeric_table.hpp"
+#include "../test_temp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +10,7 @@ namespace mcnn::io {
 namespace {
 
 std::string write(const std::string& name, const std::string& content) {
-  const auto path = (std::filesystem::temp_directory_path() / name).string();
+  const auto path = (mcnn::test::temp_dir() / name).string();
   std::ofstream(path) << content;
   return path;
 }

@@ -1,6 +1,7 @@
 // Real-time contract: update and the predict calls allocate nothing while every output stays within
 // its preallocated capacity. This program replaces the global operator new to count allocations.
 #include "cpp/rls_granular_layer.hpp"
+#include "../test_temp.hpp"
 
 #include "mcnn/cerebellum/circuit.hpp"
 #include "mcnn/cerebellum/rff_rls_granular_layer.hpp"
@@ -294,7 +295,7 @@ TEST(ControllerRealTime, TandemSchemeOnTheMujocoIcubTaskWithBallDropsAllocatesNo
 /// Runs a suite file's controller on its plant: warm-up ticks, then counts allocations over `ticks`
 /// (the suite's automatic settings and the computed-torque baseline: both on the hot path).
 int suite_allocations(const std::string& file, const std::string& controller_yaml, int warm_up, int ticks) {
-  const std::string path = (std::filesystem::temp_directory_path() / "mcnn_alloc_suite.yaml").string();
+  const std::string path = (mcnn::test::temp_dir() / "mcnn_alloc_suite.yaml").string();
   {
     std::ofstream out(path);
     out << "extends: ['" << MCNN_SOURCE_DIR << "/examples/suite/" << file << "']\ncontroller: " << controller_yaml

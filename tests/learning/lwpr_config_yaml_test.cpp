@@ -1,5 +1,6 @@
 // LWPR settings from YAML: every key, every accepted form, and the error messages.
 #include "mcnn/learning/lwpr_config_yaml.hpp"
+#include "../test_temp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -79,7 +80,7 @@ TEST(LwprConfigYaml, ErrorsNameTheFileLineAndKey) {
 }
 
 TEST(LwprConfigYaml, ConfigFileReadsEpochsAndRejectsBadOnes) {
-  const auto path = (std::filesystem::temp_directory_path() / "mcnn_lwpr_cfg.yaml").string();
+  const auto path = (mcnn::test::temp_dir() / "mcnn_lwpr_cfg.yaml").string();
   std::ofstream(path) << "init_D: 10\nepochs: 3\n";
   const LwprConfigFile cfg = load_lwpr_config_file(path, 2, 1);
   EXPECT_EQ(cfg.epochs, 3);

@@ -1,6 +1,7 @@
 // Save/load of whole models: exact round trips in both formats, and clear errors that leave the
 // caller's model untouched.
 #include "learning/lwpr_test_support.hpp"
+#include "../test_temp.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 using testing::predict1;
 
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_serialization_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_serialization_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -1,5 +1,6 @@
 // The MuJoCo plant against statics and free fall, and its errors.
 #include "mcnn/io/atomic_file.hpp"
+#include "../test_temp.hpp"
 #include "mcnn/plants/mujoco_plant.hpp"
 
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@ namespace mcnn::plants {
 namespace {
 
 std::string write_model(const std::string& name, const std::string& xml) {
-  const auto dir = std::filesystem::temp_directory_path() / "mcnn_mujoco_test";
+  const auto dir = mcnn::test::temp_dir() / "mcnn_mujoco_test";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   io::write_file_atomically(path, xml);
