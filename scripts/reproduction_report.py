@@ -42,14 +42,19 @@ def load(result_dir, name):
     return read_summary(path)
 
 
-def load_run(result_dir, name, index=0):
+def load_run(result_dir, name, index=0, columns=None):
+    """Repetition `index`'s run CSV as {column: numpy array}, or None when the file is absent.
+    With `columns`, only those that exist are kept (one pass over the file, the rest is never converted)."""
     path = os.path.join(result_dir, name, f"run_{index}.csv")
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], np.array(rows[1:], dtype=float)
-    return {h: data[:, i] for i, h in enumerate(header)}
+    with open(path, newline="") as f:
+        rows = csv.reader(f)
+        header = next(rows)
+        keep = [i for i, h in enumerate(header) if columns is None or h in columns]
+        data = np.array([[row[i] for i in keep] for row in rows if len(row) == len(header)], dtype=float)
+    data = data.reshape(-1, len(keep))
+    return {header[i]: data[:, j] for j, i in enumerate(keep)}
 
 
 def final(s, joint):

@@ -8,7 +8,8 @@ with one long-run figure per plant (MAE per period of I, IV, ILC and the tuned P
 IV's run_0.csv exists a figure of its inverse circuit's internal signals over time per joint (the DCN
 inputs, the DCN output x_dcn against the tanh's saturation at ±1, the Purkinje range's scale p_scale
 and the four weights of each channel) and the chatter of its torque correction (mean |Δτ_c| change per
-tick at 100 s and at the end), and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
+tick at 100 s and at the end, and at the end as a fraction of the effort limit T, flagged above
+CHATTER_LIMIT), and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
 IV against I, whether IV meets the suite's target (at least 70 % lower than I wherever I's error
 exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's MAE over the MAE of the
 period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
@@ -22,7 +23,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from reproduction_report import load  # noqa: E402  (a result folder's summary.json, or None)
+import numpy as np  # noqa: E402
+from reproduction_report import load, load_run  # noqa: E402  (summary.json; run CSV columns)
 
 ARCHS = ["I", "II", "III", "IV"]
 BASELINES = ["CT", "ILC", "PID"]  # computed torque (the floor); iterative learning control; tuned position PID
@@ -30,6 +32,7 @@ TARGET_DROP = 0.70       # IV at least 70 % below I ...
 TARGET_WHERE = 0.05      # ... on joints whose I error exceeds this [rad]
 CREEP_TIME = 100.0       # s
 CREEP_LIMIT = 1.2
+CHATTER_LIMIT = 0.05    # late |Δτ_c| change per tick, as a fraction of the inverse output gain T
 
 
 def completed(summary):
@@ -58,60 +61,50 @@ def period_at(summary, t):
     return index
 
 
-def read_columns(path, wanted, every):
-    """Every `every`-th row of the named columns of a run CSV: {name: list of floats} (missing names left out)."""
-    import csv
-    with open(path, newline="") as f:
-        rows = csv.reader(f)
-        header = next(rows)
-        index = {name: header.index(name) for name in wanted if name in header}
-        out = {name: [] for name in index}
-        for k, row in enumerate(rows):
-            if k % every == 0 and len(row) == len(header):
-                for name, i in index.items():
-                    out[name].append(float(row[i]))
-    return out
-
-
-def chatter(csv_path, joints, window=20.0, start=CREEP_TIME):
+def chatter(run, joints, window=20.0, start=CREEP_TIME):
     """IV's torque-correction chatter per joint: the mean |Δτ_c(k) − Δτ_c(k−1)| [N·m per tick] over
     [start, start + window) and over the run's last `window` seconds, as two lists (None without the columns)."""
     names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
-    data = read_columns(csv_path, names, 1)
-    if len(data) != len(names) or len(data["time"]) < 3:
+    if any(name not in run for name in names) or len(run["time"]) < 3:
         return None
-    t = data["time"]
+    t = run["time"]
+    end = t[-1] + (t[1] - t[0])
 
     def mean_change(lo, hi, column):
-        x = [v for s, v in zip(t, column) if lo <= s < hi]
-        return sum(abs(b - a) for a, b in zip(x, x[1:])) / (len(x) - 1) if len(x) > 1 else float("nan")
-    end = t[-1] + (t[1] - t[0])
-    return ([mean_change(start, start + window, data[f"dtau_c_{n}"]) for n in range(1, joints + 1)],
-            [mean_change(end - window, end, data[f"dtau_c_{n}"]) for n in range(1, joints + 1)])
+        x = column[(t >= lo) & (t < hi)]
+        return float(np.mean(np.abs(np.diff(x)))) if len(x) > 1 else float("nan")
+    return ([mean_change(start, start + window, run[f"dtau_c_{n}"]) for n in range(1, joints + 1)],
+            [mean_change(end - window, end, run[f"dtau_c_{n}"]) for n in range(1, joints + 1)])
 
 
-def circuit_channels(result_dir, plant, circuit="inv"):
-    """Channels per joint of IV's circuit, from its columns.json (2, the thesis's, when it is absent)."""
+def circuit_layout(result_dir, plant, circuit="inv"):
+    """(channels per joint, per-channel signal names) of IV's circuit from its columns.json, or None."""
     try:
         with open(os.path.join(result_dir, f"{plant}_IV", "columns.json")) as f:
-            return json.load(f)["circuits"][circuit]["channels"]
+            layout = json.load(f)["circuits"][circuit]
+        return layout["channels"], layout["per_channel"]
     except (OSError, KeyError, ValueError):
-        return 2
+        return None
 
 
-def internal_signals_figure(csv_path, joints, channels, png_path, circuit="inv", points=600):
-    """IV's circuit signals of repetition 0 over time, one column per joint; False if the CSV lacks them."""
-    with open(csv_path, newline="") as f:
-        rows = sum(1 for _ in f) - 1
-    every = max(1, rows // points)
-    rules = ("w_pfpc", "w_pcdcn", "w_mfdcn", "w_iodcn")
-    wanted = ["time"] + [f"{circuit}_{k}_{n}" for n in range(1, joints + 1)
-                         for k in ("dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "p_scale")]
-    wanted += [f"{circuit}_{w}_{n}_{c}" for n in range(1, joints + 1) for c in range(1, channels + 1) for w in rules]
-    data = read_columns(csv_path, wanted, every)
-    if f"{circuit}_x_dcn_1" not in data:
+def signal_columns(joints, layout, circuit="inv"):
+    """The run-CSV columns the IV section reads: time, Δτ_c, and the circuit's per-joint and per-channel signals."""
+    channels, per_channel = layout
+    names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
+    names += [f"{circuit}_{k}_{n}" for n in range(1, joints + 1) for k in ("dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "p_scale")]
+    names += [f"{circuit}_{w}_{n}_{c}" for n in range(1, joints + 1) for c in range(1, channels + 1) for w in per_channel]
+    return set(names)
+
+
+def internal_signals_figure(run, joints, layout, png_path, circuit="inv", points=600):
+    """IV's circuit signals of repetition 0 over time, one column per joint; False if the run lacks them."""
+    if f"{circuit}_x_dcn_1" not in run:
         return False
+    channels, per_channel = layout
+    every = max(1, len(run["time"]) // points)
+    data = {k: v[::every] for k, v in run.items()}
     t = data["time"]
+    colours = ("tab:orange", "tab:red", "tab:blue", "tab:green", "tab:purple", "tab:brown")
     fig, axes = plt.subplots(3, joints, figsize=(3.2 * joints, 6.6), squeeze=False, sharex=True)
     for n in range(1, joints + 1):
         top, middle, bottom = axes[0][n - 1], axes[1][n - 1], axes[2][n - 1]
@@ -122,7 +115,7 @@ def internal_signals_figure(csv_path, joints, channels, png_path, circuit="inv",
             middle.plot(t, data[f"{circuit}_p_scale_{n}"], color="tab:purple", lw=0.8, label="p_scale")
         for bound in (-1.0, 1.0):
             middle.axhline(bound, color="gray", lw=0.5, ls=":")
-        for w, colour in zip(rules, ("tab:orange", "tab:red", "tab:blue", "tab:green")):
+        for w, colour in zip(per_channel, colours):
             for c in range(1, channels + 1):
                 name = f"{circuit}_{w}_{n}_{c}"
                 if name in data:
@@ -157,6 +150,7 @@ def main():
              "(it replaces the weak PID).", ""]
     table = {}
     met = missed = 0
+    rough_total = []  # joints whose correction chatters above CHATTER_LIMIT at the end
     losses = {b: [] for b in ("ILC", "PID")}  # joints where IV's final MAE is above the baseline's
     for plant in plants:
         s = {a: load(result_dir, f"{plant}_{a}") for a in ARCHS}
@@ -212,21 +206,28 @@ def main():
         plt.close(fig)
         settings = s["IV"]["repetitions"][0].get("auto_settings")
         lines += ["", f"![{plant}]({plant}.png)", ""]
-        iv_csv = os.path.join(result_dir, f"{plant}_IV", "run_0.csv")
-        if os.path.exists(iv_csv) and internal_signals_figure(iv_csv, joints, circuit_channels(result_dir, plant),
-                                                              os.path.join(out, f"{plant}_IV_signals.png")):
+        layout = circuit_layout(result_dir, plant)
+        run = load_run(result_dir, f"{plant}_IV", columns=signal_columns(joints, layout)) if layout else None
+        if run and internal_signals_figure(run, joints, layout, os.path.join(out, f"{plant}_IV_signals.png")):
             lines += ["IV's inverse circuit over time (repetition 0): DCN inputs, x_dcn (the tanh saturates at ±1) "
                       "and p_scale, the weights per channel (c1 position, c2 velocity).", "",
                       f"![{plant} IV signals]({plant}_IV_signals.png)", ""]
-            jitter = chatter(iv_csv, joints)
-            if jitter:
-                early, late = jitter
-                lines += [f"IV's torque-correction chatter (repetition 0), mean |Δτ_c(k) − Δτ_c(k−1)| per tick "
-                          f"[N·m] at {CREEP_TIME:.0f}–{CREEP_TIME + 20:.0f} s → the last 20 s, per joint: " +
-                          ", ".join(f"{a:.3g} → {b:.3g}" if a == a else f"— → {b:.3g}" for a, b in zip(early, late)) +
-                          " (— : the run is shorter).", ""]
-                for n, row in enumerate(table[plant]):
-                    row["chatter"] = [early[n], late[n]]
+        jitter = chatter(run, joints) if run else None
+        if jitter:
+            early, late = jitter
+            gain = settings.get("inverse_output_gain") if settings else None
+            relative = [b / g if g else float("nan") for b, g in zip(late, gain)] if gain else [float("nan")] * joints
+            rough = [f"{n + 1}" for n, r in enumerate(relative) if r > CHATTER_LIMIT]
+            rough_total += [f"{plant} {j}" for j in rough]
+            lines += [f"IV's torque-correction chatter (repetition 0), mean |Δτ_c(k) − Δτ_c(k−1)| per tick "
+                      f"[N·m] at {CREEP_TIME:.0f}–{CREEP_TIME + 20:.0f} s → the last 20 s, per joint: " +
+                      ", ".join((f"{a:.3g} → {b:.3g}" if a == a else f"— → {b:.3g}") +
+                                (f" ({r:.1%} of T)" if r == r else "") for a, b, r in zip(early, late, relative)) +
+                      " (— : the run is shorter; T the inverse output gain, the effort limit). "
+                      f"Above {CHATTER_LIMIT:.0%} of T per tick at the end: " +
+                      (", ".join(f"joint {j}" for j in rough) if rough else "none") + ".", ""]
+            for n, row in enumerate(table[plant]):
+                row["chatter"] = [early[n], late[n], relative[n]]
         if settings:
             lines += ["Derived settings (repetition 0): " + ", ".join(
                 f"{k} {[round(v, 4) for v in settings[k]]}" for k in
@@ -235,6 +236,9 @@ def main():
     lines.insert(4, f"IV meets the target on {met} of {met + missed} joints where it applies.")
     where = [f"IV is above the {b} baseline on {len(v)} joints: {', '.join(v) if v else 'none'}." for b, v in
              losses.items()]
+    where.append(f"IV's torque correction changes by more than {CHATTER_LIMIT:.0%} of the effort limit per tick "
+                 f"at the end (chatter, repetition 0) on {len(rough_total)} joints: "
+                 f"{', '.join(rough_total) if rough_total else 'none'}.")
     lines[5:5] = ["", *where]
     lines.insert(len(where) + 6, "")
     with open(os.path.join(out, "report.md"), "w") as f:
