@@ -125,6 +125,27 @@ void def_joint_fields(py::class_<CircuitParameters>& cls) {
             for (int n = 0; n < p.joints; ++n) f.of(p.joint[static_cast<std::size_t>(n)]) = x[n];
           },
           doc.c_str());
+    } else if constexpr (std::is_same_v<T, bool>) {
+      cls.def_property(
+          name.c_str(),
+          [f](const CircuitParameters& p) {
+            py::array_t<bool> v(p.joints);
+            auto out = v.mutable_unchecked<1>();
+            for (int n = 0; n < p.joints; ++n) out(n) = f.of(p.joint[static_cast<std::size_t>(n)]);
+            return v;
+          },
+          [f](CircuitParameters& p, py::handle v) {
+            if (py::isinstance<py::bool_>(v)) {
+              for (int n = 0; n < p.joints; ++n) f.of(p.joint[static_cast<std::size_t>(n)]) = v.cast<bool>();
+              return;
+            }
+            const py::array a = py::array::ensure(v);
+            if (!a || a.ndim() != 1 || a.shape(0) != p.joints || a.dtype().kind() != 'b')
+              throw py::value_error(fmt::format("{} must be a bool or {} bools", f.name, p.joints));
+            const auto b = a.cast<py::array_t<bool>>().unchecked<1>();
+            for (int n = 0; n < p.joints; ++n) f.of(p.joint[static_cast<std::size_t>(n)]) = b(n);
+          },
+          doc.c_str());
     } else if constexpr (std::is_same_v<T, cerebellum::SignalRange>) {
       cls.def_property(
           name.c_str(),

@@ -104,6 +104,25 @@ CircuitStatus Circuit::tick(const Eigen::Ref<const Eigen::VectorXd>& mf, const E
   return run(mf, teach, errors, &x_pf_external_, output);
 }
 
+void Circuit::bound_nuclear_weights(const JointParameters& jp, int n) noexcept {
+  // docs/model.md §9.3: a projection onto |Σ_c w_mfdcn| ≤ β_mf and Σ_c |w_pcdcn| ≤ β_pc, by scaling,
+  // and onto w_iodcn ≥ 0.
+  if (jp.mf_dcn_loop_gain_max > 0.0) {
+    auto w = state_.weights[PlasticityRules::index<MfDcnRule>()].row(n);
+    const double gain = std::abs(w.sum());
+    if (gain > jp.mf_dcn_loop_gain_max) w *= jp.mf_dcn_loop_gain_max / gain;
+  }
+  if (jp.io_dcn_nonnegative) {
+    auto w = state_.weights[PlasticityRules::index<IoDcnRule>()].row(n);
+    w = w.cwiseMax(0.0);
+  }
+  if (jp.pc_dcn_gain_max > 0.0) {
+    auto w = state_.weights[PlasticityRules::index<PcDcnRule>()].row(n);
+    const double size = w.cwiseAbs().sum();
+    if (size > jp.pc_dcn_gain_max) w *= jp.pc_dcn_gain_max / size;
+  }
+}
+
 CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
                            const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::VectorXd* x_pf_external,
                            Eigen::Ref<Eigen::VectorXd> output) noexcept {
@@ -165,6 +184,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
       sum_mf += m.x_mfdcn;
       sum_io += m.x_iodcn;
     }
+    if (P.learn_synapses && learning_enabled_) bound_nuclear_weights(jp, n);
     // (3) Deep cerebellar nuclei.
     S.dcn_pc[n] = P.pc_on ? sum_pc : 0.0;
     S.dcn_mf[n] = P.mf_on ? sum_mf : 0.0;

@@ -33,10 +33,16 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     j.purkinje_range_gain = purkinje_range_gain;
     j.purkinje_range_floor = purkinje_range_min / purkinje_range;
     j.purkinje_range_ticks = std::max(1.0, purkinje_range_time / dt);
+    j.mf_dcn_loop_gain_max = mf_dcn_loop_gain;
+    j.pc_dcn_gain_max = pc_dcn_gain;
+    j.io_dcn_nonnegative = io_dcn_nonnegative;
   }
   for (cerebellum::ChannelParameters& ch : circuit.channel) {
     ch.range_io = {-1.0, 1.0};
-    if (!keep_agreement) ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
+    if (!keep_agreement) {
+      ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
+      ch.rule<cerebellum::IoDcnRule>().crossing_penalty = io_crossing_penalty;
+    }
   }
 }
 

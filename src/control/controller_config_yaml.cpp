@@ -112,7 +112,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   if (mode == "auto") {
     for (const auto& [key, v] : circuit_nodes) {
       for (const char* derived : {"range_io", "range_signal", "output_gain", "dcn_range_factor", "purkinje_range_gain",
-                                  "purkinje_range_floor", "purkinje_range_ticks"}) {
+                                  "purkinje_range_floor", "purkinje_range_ticks", "mf_dcn_loop_gain_max",
+                                  "pc_dcn_gain_max", "io_dcn_nonnegative"}) {
         if (v.IsMap() && v[derived])
           rd.fail(v[derived], key + "." + derived,
                   "is derived in automatic mode (docs/model.md §9.2); remove it, or set controller.mode: thesis");
@@ -124,14 +125,16 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                           automatic.purkinje_range_min));
     automatic.effort_limit = effort_limit;
     c.automatic = automatic;
-    // The circuits' automatic form; the sign-agreement IO–DCN drive (docs/model.md §9.3) on every
-    // microcircuit whose file does not set plasticity.io_dcn.agreement itself.
+    // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty
+    // (docs/model.md §9.3) on every microcircuit whose file sets neither plasticity.io_dcn.agreement
+    // nor crossing_penalty itself.
     for (const char* role : {"inverse", "forward"}) {
       const std::string key = std::string("controller.") + role;
       bool given = false;
       for (const auto& [k, v] : circuit_nodes) {
         if (k == key && v.IsMap() && v["plasticity"] && v["plasticity"].IsMap() && v["plasticity"]["io_dcn"] &&
-            v["plasticity"]["io_dcn"].IsMap() && v["plasticity"]["io_dcn"]["agreement"])
+            v["plasticity"]["io_dcn"].IsMap() &&
+            (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"]))
           given = true;
       }
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);

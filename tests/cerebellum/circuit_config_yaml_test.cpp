@@ -26,8 +26,9 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
             "io_on: false\nlearn_granular: false\nlearn_synapses: true\nclip: [-1, 1]\n"
             "output_gain: [0.45, 0.65, 0.65]\nrange_signal: [[-1, 1], [-2, 2], [-3, 3]]\n"
             "range_io: [[[-0.1, 0.1], [-0.2, 0.2]], [[-0.3, 0.3], [-0.4, 0.4]], [[-0.5, 0.5], [-0.6, 0.6]]]\n"
-            "preset: table_c1_forward\n"
-            "plasticity:\n  pf_pc: {alpha: [[1, 2], [3, 4], [5, 6]]}\n  io_dcn: {mtp: 0.5}\n");
+            "preset: table_c1_forward\nmf_dcn_loop_gain_max: 0.5\npc_dcn_gain_max: [1, 2, 3]\n"
+            "io_dcn_nonnegative: [true, false, true]\n"
+            "plasticity:\n  pf_pc: {alpha: [[1, 2], [3, 4], [5, 6]]}\n  io_dcn: {mtp: 0.5, crossing_penalty: 4}\n");
   EXPECT_EQ(p.joints, 3);
   EXPECT_EQ(p.inputs, 6);
   EXPECT_EQ(p.lwpr.init_D(0, 0), 5.0);
@@ -46,6 +47,11 @@ TEST(CircuitConfigYaml, ReadsAllKeys) {
   EXPECT_EQ(p.at(0, 0).rule<PfPcRule>().ltp, 1e-2);       // from the preset
   EXPECT_EQ(p.at(2, 1).rule<IoDcnRule>().mtp, 0.5);       // override, every microcircuit
   EXPECT_EQ(p.at(2, 1).rule<IoDcnRule>().alpha, 1000.0);  // from the preset
+  EXPECT_EQ(p.at(1, 0).rule<IoDcnRule>().crossing_penalty, 4.0);
+  EXPECT_EQ(p.joint[2].mf_dcn_loop_gain_max, 0.5);
+  EXPECT_EQ(p.joint[1].pc_dcn_gain_max, 2.0);
+  EXPECT_TRUE(p.joint[0].io_dcn_nonnegative);
+  EXPECT_FALSE(p.joint[1].io_dcn_nonnegative);
 }
 
 TEST(CircuitConfigYaml, ErrorsNameTheKey) {
@@ -55,8 +61,8 @@ TEST(CircuitConfigYaml, ErrorsNameTheKey) {
       error_of(kHead + "gain: 2\n"),
       "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
       "learn_granular, learn_synapses, granular_layout, granular_neighbours, leak, leak_rate, clip, dcn_range_factor, "
-      "granular, lwpr, "
-      "output_gain, "
+      "granular, io_dcn_nonnegative, lwpr, mf_dcn_loop_gain_max, "
+      "output_gain, pc_dcn_gain_max, "
       "plasticity, preset, purkinje_range_floor, purkinje_range_gain, purkinje_range_ticks, range_io, range_signal) "
       "(got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");

@@ -137,6 +137,49 @@ TEST(Circuit, ThePurkinjeRangeFollowsTheRmsOfXpcBetweenItsFloorAndRangeSignal) {
   EXPECT_EQ(fixed.state().x_pc_power[0], 0.0);
 }
 
+// The nuclear-weight bounds (docs/model.md §9.3). With x̂_pf = 0, p = 0 and io = 0, each channel's
+// MF–DCN weight grows by LTP = 0.1 per tick and its PC–DCN weight falls by LTD (1 − |p|) = 0.1:
+// after tick 3 each would be ±0.3, |Σ_c w_mfdcn| = Σ_c |w_pcdcn| = 0.6 > 0.5, so both are scaled to
+// ±0.25 per channel; tick 3's outputs used ±0.3 (the projection follows the joint's learning).
+// IO–DCN with io = 0 falls by MTD = 1e−5 per tick, floored at 0 with io_dcn_nonnegative.
+// Without bounds (0, false) the weights are ±0.1 k and −1e−5 k.
+TEST(Circuit, TheNuclearWeightBoundsScaleTheMfDcnLoopGainAndThePcDcnWeightsBack) {
+  CircuitParameters p = one_joint_external();
+  for (int c = 0; c < 2; ++c) {
+    p.at(0, c).rule<MfDcnRule>().ltp = 0.1;
+    p.at(0, c).rule<PcDcnRule>().ltd = 0.1;
+  }
+  p.joint[0].mf_dcn_loop_gain_max = 0.5;
+  p.joint[0].pc_dcn_gain_max = 0.5;
+  p.joint[0].io_dcn_nonnegative = true;
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 2.0),
+                  pf = Eigen::VectorXd::Zero(1), y(1);
+  const Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
+  Circuit bounded(p);
+  for (int k = 1; k <= 3; ++k) ASSERT_EQ(bounded.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_NEAR(bounded.state().x_mfdcn(0, 0), 0.3 * 2.0, 1e-12) << "tick 3 used the weight before the bound";
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_NEAR(bounded.state().weight<MfDcnRule>()(0, c), 0.25, 1e-12);
+    EXPECT_NEAR(bounded.state().weight<PcDcnRule>()(0, c), -0.25, 1e-12);
+    EXPECT_EQ(bounded.state().weight<IoDcnRule>()(0, c), 0.0);
+  }
+  ASSERT_EQ(bounded.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_NEAR(bounded.state().x_mfdcn(0, 1), 0.35 * 2.0, 1e-12);
+  EXPECT_NEAR(bounded.state().weight<MfDcnRule>()(0, 1), 0.25, 1e-12) << "held at the bound";
+  bounded.set_learning(false);
+  ASSERT_EQ(bounded.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_NEAR(bounded.state().x_mfdcn(0, 1), 0.25 * 2.0, 1e-12);
+
+  p.joint[0].mf_dcn_loop_gain_max = 0.0;
+  p.joint[0].pc_dcn_gain_max = 0.0;
+  p.joint[0].io_dcn_nonnegative = false;
+  Circuit free(p);
+  for (int k = 1; k <= 4; ++k) ASSERT_EQ(free.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+  EXPECT_NEAR(free.state().weight<MfDcnRule>()(0, 0), 0.4, 1e-12);
+  EXPECT_NEAR(free.state().weight<PcDcnRule>()(0, 1), -0.4, 1e-12);
+  EXPECT_NEAR(free.state().weight<IoDcnRule>()(0, 0), -4e-5, 1e-15);
+}
+
 TEST(Circuit, SwitchesGainsAndPlainSumDcn) {
   CircuitParameters p = one_joint_external();
   p.pc_on = false;

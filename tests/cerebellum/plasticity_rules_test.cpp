@@ -127,6 +127,14 @@ TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatin
   EXPECT_NEAR(r.delta(0.5, 0.0), -1e-5 / std::pow(1.5, 100), 1e-20) << "no last error: no drive";
   r.agreement = 0.25;  // a blend: 0.75 |io| + 0.25 io sgn(io')
   EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
+  // The crossing penalty b = 4: a sign change depresses 1 + b = 5 times as much; agreement is unchanged.
+  r.crossing_penalty = 4.0;
+  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 5 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
+  EXPECT_NEAR(r.delta(0.5, 0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);
+  r.agreement = 0.0;
+  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20) << "a = 0: the thesis's rule";
+  r.agreement = 0.25;
+  r.crossing_penalty = 0.0;
   // An error alternating at the tick rate, ±0.3, on a microcircuit: the weight falls every tick.
   ChannelParameters ch;
   ch.rule<IoDcnRule>() = r;

@@ -175,12 +175,39 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   // of both circuits, unless the file sets it; the thesis's mode keeps the thesis's rule.
   for (const ControllerParameters* p : {&a, &m}) {
     for (const cerebellum::CircuitParameters* circuit : {&p->inverse_circuit, &p->forward_circuit}) {
-      for (const cerebellum::ChannelParameters& ch : circuit->channel)
+      for (const cerebellum::ChannelParameters& ch : circuit->channel) {
         EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().agreement, 1.0);
+        EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().crossing_penalty, 1.0);
+      }
+      // The nuclear-weight bounds of §9.3 on every joint.
+      for (const cerebellum::JointParameters& j : circuit->joint) {
+        EXPECT_EQ(j.mf_dcn_loop_gain_max, 0.5);
+        EXPECT_EQ(j.pc_dcn_gain_max, 0.5);
+        EXPECT_TRUE(j.io_dcn_nonnegative);
+      }
     }
   }
-  for (const cerebellum::ChannelParameters& ch : t.inverse_circuit.channel)
+  for (const cerebellum::ChannelParameters& ch : t.inverse_circuit.channel) {
     EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().agreement, 0.0);
+    EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().crossing_penalty, 0.0);
+  }
+  for (const cerebellum::JointParameters& j : t.inverse_circuit.joint) {
+    EXPECT_EQ(j.mf_dcn_loop_gain_max, 0.0) << "the thesis's mode: no bounds";
+    EXPECT_EQ(j.pc_dcn_gain_max, 0.0);
+    EXPECT_FALSE(j.io_dcn_nonnegative);
+  }
+  const ControllerParameters b = controller_parameters_from_yaml(
+      io::YamlReader("c.yaml"),
+      YAML::Load(base + ", auto: {io_crossing_penalty: 2, mf_dcn_loop_gain: 0.9, pc_dcn_gain: 0, "
+                        "io_dcn_nonnegative: false}}"),
+      2, 0.02);
+  EXPECT_FALSE(b.inverse_circuit.joint[0].io_dcn_nonnegative);
+  EXPECT_EQ(b.inverse_circuit.at(1, 0).rule<cerebellum::IoDcnRule>().crossing_penalty, 2.0);
+  EXPECT_EQ(b.forward_circuit.joint[1].mf_dcn_loop_gain_max, 0.9);
+  EXPECT_EQ(b.forward_circuit.joint[1].pc_dcn_gain_max, 0.0) << "0: no bound";
+  EXPECT_NE(config_error(base + ", auto: {mf_dcn_loop_gain: 1}}").find("controller.auto.mf_dcn_loop_gain"),
+            std::string::npos)
+      << "a loop gain of 1 is no contraction";
   // The activities' ranges: p's [−1, 1] and d's [−0.1, 0.1] by default, the file's
   // auto.purkinje_range / nuclear_range otherwise; unit error ranges and gains (the controller's
   // scales hold the units).
@@ -217,6 +244,15 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
       0.02);
   EXPECT_EQ(own.inverse_circuit.at(1, 1).rule<cerebellum::IoDcnRule>().agreement, 0.0) << "the file's own value";
   EXPECT_EQ(own.forward_circuit.at(1, 1).rule<cerebellum::IoDcnRule>().agreement, 1.0);
+  const ControllerParameters own_b = controller_parameters_from_yaml(
+      io::YamlReader("c.yaml"),
+      YAML::Load(base + ", mode: auto, inverse: {plasticity: {io_dcn: {crossing_penalty: 1}}}}"), 2, 0.02);
+  EXPECT_EQ(own_b.inverse_circuit.at(0, 1).rule<cerebellum::IoDcnRule>().crossing_penalty, 1.0);
+  EXPECT_EQ(own_b.inverse_circuit.at(0, 1).rule<cerebellum::IoDcnRule>().agreement, 0.0)
+      << "a file that sets the IO-DCN drive's penalty keeps its own agreement too";
+  too_small = config_error(base + ", mode: auto, forward: {pc_dcn_gain_max: 1}}");
+  EXPECT_NE(too_small.find("key 'controller.forward.pc_dcn_gain_max': is derived in automatic mode"), std::string::npos)
+      << too_small;
   std::string e = config_error(base + ", mode: auto, forward: {range_io: [-1, 1]}}");
   EXPECT_NE(e.find("key 'controller.forward.range_io': is derived in automatic mode"), std::string::npos) << e;
   e = config_error(base + ", mode: thesis, auto: {error_fraction: 0.3}}");

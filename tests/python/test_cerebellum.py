@@ -56,6 +56,13 @@ def test_parameters_by_attribute_and_from_dict():
     assert p.get_plasticity("pf_pc", "alpha")[1, 0] == 3 and p.plasticity.pf_pc.alpha[0, 1] == 2
     p.plasticity.mf_dcn.ltp = 3e-4
     assert np.array_equal(p.plasticity.mf_dcn.ltp, np.full((2, 2), 3e-4))
+    assert not p.io_dcn_nonnegative.any()  # a per-joint bool: one value sets every joint, or one per joint
+    p.io_dcn_nonnegative = True
+    assert p.io_dcn_nonnegative.all()
+    p.io_dcn_nonnegative = np.array([True, False])
+    assert list(p.io_dcn_nonnegative) == [True, False]
+    with pytest.raises(ValueError, match="io_dcn_nonnegative must be a bool or 2 bools"):
+        p.io_dcn_nonnegative = [1, 0, 1]
     with pytest.raises(ValueError, match="entries must be finite and >= 0"):
         p.plasticity.io_dcn.mtd = [[1, -1], [1, 1]]
     with pytest.raises(AttributeError, match="no parameter 'mtp'"):

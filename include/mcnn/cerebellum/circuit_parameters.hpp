@@ -38,6 +38,16 @@ struct JointParameters {
   double purkinje_range_gain = 0.0;
   double purkinje_range_floor = 0.1;    ///< λ_min ∈ (0, 1]
   double purkinje_range_ticks = 1.0e4;  ///< τ ≥ 1, the running mean's time constant in ticks
+  /// Bounds on the nuclear weights (docs/model.md §9.3), 0 = none (the thesis's): after the joint's
+  /// microcircuits have learned, its MF–DCN weights are scaled so that |Σ_c w_mfdcn| ≤ β_mf (the
+  /// one-tick efference-copy loop x_mfdcn = Σ_c w_mfdcn · x_teach stays a contraction) and its
+  /// PC–DCN weights so that Σ_c |w_pcdcn| ≤ β_pc (a saturated p moves x_dcn's input by at most β_pc);
+  /// with `io_dcn_nonnegative` its IO–DCN weights are floored at 0.
+  double mf_dcn_loop_gain_max = 0.0;
+  double pc_dcn_gain_max = 0.0;  ///< β_pc (0: none)
+  /// w_iodcn ≥ 0 on every channel (false: the thesis's unbounded weight): the IO–DCN path is feedback
+  /// on the error, and a negative weight would turn it into positive feedback.
+  bool io_dcn_nonnegative = false;
 
   static constexpr auto fields() {
     using J = JointParameters;
@@ -54,7 +64,14 @@ struct JointParameters {
                   "the smallest range of x_pc mapped to p, as a fraction of range_signal", "",
                   io::Bounds{0.0, 1.0, true}),
         io::field("purkinje_range_ticks", &J::purkinje_range_ticks,
-                  "time constant of the RMS of x_pc that sets p's range", "ticks", io::at_least_one));
+                  "time constant of the RMS of x_pc that sets p's range", "ticks", io::at_least_one),
+        io::field("mf_dcn_loop_gain_max", &J::mf_dcn_loop_gain_max,
+                  "bound on |sum over channels of w_mfdcn|, the efference-copy loop gain (0: none)", "",
+                  io::non_negative),
+        io::field("io_dcn_nonnegative", &J::io_dcn_nonnegative,
+                  "keep every w_iodcn at or above 0 (the IO-DCN path stays negative feedback)"),
+        io::field("pc_dcn_gain_max", &J::pc_dcn_gain_max, "bound on the sum over channels of |w_pcdcn| (0: none)", "",
+                  io::non_negative));
   }
 };
 

@@ -26,6 +26,9 @@ struct IoDcnRule {
   double mtd = 1e-5;                                     ///< depression modulating term (Appendix B)
   double alpha = 100;                                    ///< (Appendix B)
   double agreement = 0.0;  ///< a ∈ [0, 1]: weight of the sign-agreement drive (0: the thesis)
+  /// b ≥ 0: a sign change of io between ticks depresses 1 + b times as much as agreement potentiates
+  /// (0: symmetric); an error that oscillates with a period under 2(1 + b) ticks turns the gain down.
+  double crossing_penalty = 0.0;
 
   /// Parameters, per joint and channel (docs/model.md §3).
   static constexpr auto fields() {
@@ -36,14 +39,21 @@ struct IoDcnRule {
         io::field("alpha", &R::alpha, "decay exponent α of the depression", "", io::non_negative),
         io::field("agreement", &R::agreement,
                   "weight a of the sign-agreement drive io(k)·sgn io(k−1) against |io(k)| (0: the thesis)", "",
-                  io::Bounds{0.0, 1.0}));
+                  io::Bounds{0.0, 1.0}),
+        io::field("crossing_penalty", &R::crossing_penalty,
+                  "b: a sign change of io depresses 1 + b times as much as agreement potentiates (0: symmetric)", "",
+                  io::non_negative));
   }
 
-  /// The change for this tick's io and the last tick's (io_previous = 0 at the first tick).
+  /// The change for this tick's io and the last tick's (io_previous = 0 at the first tick):
+  /// MTP · [(1 − a) |io| + a · g] − MTD / (1 + |io|)^α with g = io · sgn io_previous, times 1 + b
+  /// where it is negative.
   double delta(double io, double io_previous) const {
     const double a = std::abs(io);
     const double sign_previous = io_previous > 0.0 ? 1.0 : io_previous < 0.0 ? -1.0 : 0.0;
-    return mtp * ((1.0 - agreement) * a + agreement * io * sign_previous) - mtd / std::pow(1.0 + a, alpha);
+    double agree = io * sign_previous;
+    if (agree < 0.0) agree *= 1.0 + crossing_penalty;
+    return mtp * ((1.0 - agreement) * a + agreement * agree) - mtd / std::pow(1.0 + a, alpha);
   }
 };
 

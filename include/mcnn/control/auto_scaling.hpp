@@ -47,6 +47,12 @@ struct AutoScalingParameters {
   double purkinje_range_gain = 3.0;
   double purkinje_range_min = 0.1;     ///< ρ_p,min ≤ ρ_p: the smallest range of p (where it starts)
   double purkinje_range_time = 200.0;  ///< τ_h [s]: time constant of the RMS of x_pc
+  /// The bounds against the learned circuit's oscillation (docs/model.md §9.3): the IO–DCN rule's
+  /// crossing penalty b, and the nuclear-weight bounds β_mf and β_pc of every joint.
+  double io_crossing_penalty = 1.0;
+  double mf_dcn_loop_gain = 0.5;   ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
+  double pc_dcn_gain = 0.5;        ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
+  bool io_dcn_nonnegative = true;  ///< w_iodcn ≥ 0 (the IO–DCN path stays negative feedback on the error)
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -72,7 +78,16 @@ struct AutoScalingParameters {
         field("purkinje_range_min", &P::purkinje_range_min,
               "the smallest range of p (where it starts), at most purkinje_range", "", io::Bounds{0.0, 1.0, true}),
         field("purkinje_range_time", &P::purkinje_range_time, "time constant of the RMS of x_pc that sets p's range",
-              "s", io::positive));
+              "s", io::positive),
+        field("io_crossing_penalty", &P::io_crossing_penalty,
+              "IO-DCN: a sign change of io depresses 1 + this times as much as agreement potentiates", "",
+              io::non_negative),
+        field("mf_dcn_loop_gain", &P::mf_dcn_loop_gain,
+              "bound on |sum over channels of w_mfdcn|, the efference-copy loop gain (0: none)", "",
+              io::Bounds{0.0, 1.0, false, true}),
+        field("pc_dcn_gain", &P::pc_dcn_gain, "bound on the sum over channels of |w_pcdcn| (0: none)", "",
+              io::non_negative),
+        field("io_dcn_nonnegative", &P::io_dcn_nonnegative, "keep every w_iodcn at or above 0"));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {
@@ -84,8 +99,9 @@ struct AutoScalingParameters {
   /// Puts a circuit in the automatic settings' form (docs/model.md §9.2): every joint's range_io
   /// [−1, 1], range_signal [−ρ_p, ρ_p], dcn_range_factor ρ_d / ρ_p, output_gain 1 (the scales are the
   /// controller's) and the homeostatic Purkinje range (gain γ, floor ρ_p,min / ρ_p, time constant
-  /// τ_h / dt ticks, at least 1; `dt` the control period in s), and, unless `keep_agreement`, the
-  /// IO–DCN sign-agreement drive `agreement` = 1 on every microcircuit (§9.3).
+  /// τ_h / dt ticks, at least 1; `dt` the control period in s), the nuclear-weight bounds β_mf,
+  /// β_pc and w_iodcn ≥ 0, and, unless `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 with the
+  /// crossing penalty b on every microcircuit (§9.3).
   void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;
 };
 
