@@ -108,16 +108,16 @@ void Circuit::bound_nuclear_weights(const JointParameters& jp, int n) noexcept {
   // docs/model.md §9.3: a projection onto |Σ_c w_mfdcn| ≤ β_mf and Σ_c |w_pcdcn| ≤ β_pc, by scaling,
   // and onto w_iodcn ≥ 0.
   if (jp.mf_dcn_loop_gain_max > 0.0) {
-    auto w = state_.weights[PlasticityRules::index<MfDcnRule>()].row(n);
+    auto w = state_.weight<MfDcnRule>().row(n);
     const double gain = std::abs(w.sum());
     if (gain > jp.mf_dcn_loop_gain_max) w *= jp.mf_dcn_loop_gain_max / gain;
   }
   if (jp.io_dcn_nonnegative) {
-    auto w = state_.weights[PlasticityRules::index<IoDcnRule>()].row(n);
+    auto w = state_.weight<IoDcnRule>().row(n);
     w = w.cwiseMax(0.0);
   }
   if (jp.pc_dcn_gain_max > 0.0) {
-    auto w = state_.weights[PlasticityRules::index<PcDcnRule>()].row(n);
+    auto w = state_.weight<PcDcnRule>().row(n);
     const double size = w.cwiseAbs().sum();
     if (size > jp.pc_dcn_gain_max) w *= jp.pc_dcn_gain_max / size;
   }

@@ -104,7 +104,8 @@ class Circuit {
   CircuitStatus run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Eigen::Ref<const Eigen::VectorXd>& teach,
                     const Eigen::Ref<const Eigen::MatrixXd>& errors, const Eigen::VectorXd* x_pf_external,
                     Eigen::Ref<Eigen::VectorXd> output) noexcept;
-  /// Joint n's nuclear-weight bounds (JointParameters::mf_dcn_loop_gain_max, pc_dcn_gain_max).
+  /// Joint n's nuclear-weight bounds (JointParameters::mf_dcn_loop_gain_max, pc_dcn_gain_max,
+  /// io_dcn_nonnegative), applied after the joint's microcircuits have learned.
   void bound_nuclear_weights(const JointParameters& jp, int n) noexcept;
 
   CircuitParameters params_;

@@ -27,7 +27,8 @@ struct IoDcnRule {
   double alpha = 100;                                    ///< (Appendix B)
   double agreement = 0.0;  ///< a ∈ [0, 1]: weight of the sign-agreement drive (0: the thesis)
   /// b ≥ 0: a sign change of io between ticks depresses 1 + b times as much as agreement potentiates
-  /// (0: symmetric); an error that oscillates with a period under 2(1 + b) ticks turns the gain down.
+  /// (0: symmetric); an error that oscillates with a period under 2(2 + b) ticks turns the gain down
+  /// (docs/model.md §9.3).
   double crossing_penalty = 0.0;
 
   /// Parameters, per joint and channel (docs/model.md §3).
