@@ -4,12 +4,14 @@
 #include "mcnn/cerebellum/mf_dcn_rule.hpp"
 #include "mcnn/cerebellum/pc_dcn_rule.hpp"
 #include "mcnn/cerebellum/pf_pc_rule.hpp"
+#include "mcnn/cerebellum/rule_power.hpp"
 #include "mcnn/cerebellum/signal_range.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace mcnn::cerebellum {
 namespace {
@@ -51,6 +53,31 @@ TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
   for (int k = 0; k < 40000; ++k)
     (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, io, w);
   EXPECT_NEAR(w[3], 40000 * d_iodcn, 1e-9) << "no leak: the thesis's rule integrates the error without bound";
+}
+
+// Binary exponentiation is exact where every partial product is a double (powers of 2 and 1.5^2),
+// gives 1 for α = 0 (0^0 = 1, as std::pow), stays within a relative α·ε of std::pow for the
+// thesis's exponents on the rules' domain 1 + |x| ∈ [1, 2] (squaring doubles the relative error of
+// its operand, so the k-th squaring's rounding reaches the result times 2^(bits left), < α/2 in
+// all), and is std::pow itself for a fractional or huge α.
+TEST(RulePower, WholeExponentsByRepeatedSquaringAgreeWithPow) {
+  EXPECT_EQ(rule_power(2.0, 10.0), 1024.0);
+  EXPECT_EQ(rule_power(2.0, 170.0), std::ldexp(1.0, 170));
+  EXPECT_EQ(rule_power(1.5, 2.0), 2.25);
+  EXPECT_EQ(rule_power(0.0, 0.0), 1.0);
+  EXPECT_EQ(rule_power(0.7, 0.0), 1.0);
+  EXPECT_EQ(rule_power(0.0, 2.0), 0.0);
+  EXPECT_EQ(rule_power(0.3, 1.0), 0.3);
+  for (const double alpha : {2.0, 3.0, 100.0, 170.0}) {
+    for (int i = 0; i <= 1000; ++i) {
+      const double x = 1.0 + i / 1000.0;
+      const double reference = std::pow(x, alpha);
+      EXPECT_NEAR(rule_power(x, alpha), reference, alpha * std::numeric_limits<double>::epsilon() * reference)
+          << "x = " << x << ", alpha = " << alpha;
+    }
+  }
+  EXPECT_EQ(rule_power(1.3, 2.5), std::pow(1.3, 2.5));
+  EXPECT_EQ(rule_power(1.001, 2000.0), std::pow(1.001, 2000.0));
 }
 
 TEST(Nsym, SymmetricRangeIsAClampedRatio) {

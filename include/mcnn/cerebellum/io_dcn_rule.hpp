@@ -2,6 +2,7 @@
 /// @file
 /// Inferior-olive → deep-cerebellar-nuclei plasticity (docs/model.md §3.2 step 6; thesis II.2.9).
 
+#include "mcnn/cerebellum/rule_power.hpp"
 #include "mcnn/io/field_table.hpp"
 
 #include <cmath>
@@ -54,7 +55,7 @@ struct IoDcnRule {
     const double sign_previous = io_previous > 0.0 ? 1.0 : io_previous < 0.0 ? -1.0 : 0.0;
     double agree = io * sign_previous;
     if (agree < 0.0) agree *= 1.0 + crossing_penalty;
-    return mtp * ((1.0 - agreement) * a + agreement * agree) - mtd / std::pow(1.0 + a, alpha);
+    return mtp * ((1.0 - agreement) * a + agreement * agree) - mtd / rule_power(1.0 + a, alpha);
   }
 };
 

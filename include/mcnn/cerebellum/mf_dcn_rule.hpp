@@ -2,6 +2,7 @@
 /// @file
 /// Mossy-fibre → deep-cerebellar-nuclei plasticity (docs/model.md §3.2 step 5; thesis II.2.8).
 
+#include "mcnn/cerebellum/rule_power.hpp"
 #include "mcnn/io/field_table.hpp"
 
 #include <cmath>
@@ -29,7 +30,7 @@ struct MfDcnRule {
 
   double delta(double p) const {
     const double a = std::abs(p);
-    return ltp / std::pow(1.0 + a, alpha) - ltd * a;
+    return ltp / rule_power(1.0 + a, alpha) - ltd * a;
   }
 };
 

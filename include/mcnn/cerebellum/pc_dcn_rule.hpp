@@ -2,6 +2,7 @@
 /// @file
 /// Purkinje-cell → deep-cerebellar-nuclei plasticity (docs/model.md §3.2 step 4; thesis II.2.7).
 
+#include "mcnn/cerebellum/rule_power.hpp"
 #include "mcnn/io/field_table.hpp"
 
 #include <cmath>
@@ -30,7 +31,7 @@ struct PcDcnRule {
 
   double delta(double p, double d) const {
     const double ap = std::abs(p);
-    return ltp * std::pow(ap, alpha) * (1.0 - 1.0 / std::pow(1.0 + std::abs(d), alpha)) - ltd * (1.0 - ap);
+    return ltp * rule_power(ap, alpha) * (1.0 - 1.0 / rule_power(1.0 + std::abs(d), alpha)) - ltd * (1.0 - ap);
   }
 };
 

@@ -2,6 +2,7 @@
 /// @file
 /// Parallel-fibre → Purkinje-cell plasticity (docs/model.md §3.2 step 2; thesis II.2.5–6, Eq. B.14–B.15).
 
+#include "mcnn/cerebellum/rule_power.hpp"
 #include "mcnn/io/field_table.hpp"
 
 #include <cmath>
@@ -30,7 +31,7 @@ struct PfPcRule {
 
   double delta(double io) const {
     const double a = std::abs(io);
-    return ltp / std::pow(1.0 + a, alpha) - ltd * a;
+    return ltp / rule_power(1.0 + a, alpha) - ltd * a;
   }
 };
 
