@@ -46,6 +46,12 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
   }
 }
 
+std::vector<std::string_view> AutoScalingParameters::derived_circuit_keys() {
+  std::vector<std::string_view> keys = io::field_names<cerebellum::JointParameters>();
+  keys.emplace_back("range_io");
+  return keys;
+}
+
 AutoScaling::AutoScaling(int joints, AutoScalingParameters p) : p_(std::move(p)) {
   p_.validate(joints);
   for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_})

@@ -111,9 +111,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   if (mode.empty()) mode = circuit_nodes.empty() ? "auto" : "thesis";
   if (mode == "auto") {
     for (const auto& [key, v] : circuit_nodes) {
-      for (const char* derived : {"range_io", "range_signal", "output_gain", "dcn_range_factor", "purkinje_range_gain",
-                                  "purkinje_range_floor", "purkinje_range_ticks", "mf_dcn_loop_gain_max",
-                                  "pc_dcn_gain_max", "io_dcn_nonnegative"}) {
+      for (const std::string_view name : AutoScalingParameters::derived_circuit_keys()) {
+        const std::string derived(name);
         if (v.IsMap() && v[derived])
           rd.fail(v[derived], key + "." + derived,
                   "is derived in automatic mode (docs/model.md §9.2); remove it, or set controller.mode: thesis");

@@ -14,6 +14,9 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
+#include <string_view>
+#include <type_traits>
 
 namespace mcnn::control {
 namespace {
@@ -263,6 +266,58 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   EXPECT_NE(e.find("learn_start must be > 0"), std::string::npos) << e;
   e = config_error(base + ", auto: {forward_gain: -1}}");
   EXPECT_NE(e.find("controller.auto.forward_gain"), std::string::npos) << e;
+}
+
+// configure_circuit's contract (the ground for the refusals above): it writes every field of
+// JointParameters' table and each channel's range_io, so two circuits that differ in all of them
+// are equal there afterwards; every derived key is refused by the file reader.
+TEST(AutoScaling, ConfigureCircuitWritesEveryDerivedKeyAndFilesMayNotSetThem) {
+  const cerebellum::CircuitParameters fresh = cerebellum::CircuitParameters::make(2, 2, 4);
+  cerebellum::CircuitParameters a = fresh, b = fresh;
+  for (cerebellum::JointParameters& j : b.joint) {
+    io::for_each_field(cerebellum::JointParameters::fields(), [&](const auto& f) {
+      using T = typename std::decay_t<decltype(f)>::value_type;
+      if constexpr (std::is_same_v<T, double>)
+        f.of(j) = 1.5 * f.of(j) + 0.25;
+      else if constexpr (std::is_same_v<T, bool>)
+        f.of(j) = !f.of(j);
+      else if constexpr (std::is_same_v<T, cerebellum::SignalRange>)
+        f.of(j) = {-7.0, 3.0};
+      else
+        static_assert(sizeof(T) == 0, "a joint field of a new type: perturb it here");
+    });
+  }
+  for (cerebellum::ChannelParameters& ch : b.channel) ch.range_io = {-0.3, 0.2};
+  const AutoScalingParameters automatic;
+  automatic.configure_circuit(a, 0.02);
+  automatic.configure_circuit(b, 0.02);
+  for (std::size_t n = 0; n < a.joint.size(); ++n) {
+    io::for_each_field(cerebellum::JointParameters::fields(), [&](const auto& f) {
+      using T = typename std::decay_t<decltype(f)>::value_type;
+      if constexpr (std::is_same_v<T, cerebellum::SignalRange>) {
+        EXPECT_EQ(f.of(a.joint[n]).lo, f.of(b.joint[n]).lo) << f.name;
+        EXPECT_EQ(f.of(a.joint[n]).hi, f.of(b.joint[n]).hi) << f.name;
+      } else {
+        EXPECT_EQ(f.of(a.joint[n]), f.of(b.joint[n])) << f.name << " is not derived";
+      }
+    });
+  }
+  for (std::size_t c = 0; c < a.channel.size(); ++c) {
+    EXPECT_EQ(a.channel[c].range_io.lo, b.channel[c].range_io.lo);
+    EXPECT_EQ(a.channel[c].range_io.hi, b.channel[c].range_io.hi);
+  }
+  const std::vector<std::string_view> keys = AutoScalingParameters::derived_circuit_keys();
+  EXPECT_EQ(keys.size(), io::field_names<cerebellum::JointParameters>().size() + 1);
+  const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
+  for (const std::string_view key : keys) {
+    const std::string value = key == "io_dcn_nonnegative"                    ? "true"
+                              : (key == "range_io" || key == "range_signal") ? "[-1, 1]"
+                                                                             : "1";
+    const std::string e = config_error(base + ", mode: auto, inverse: {" + std::string(key) + ": " + value + "}}");
+    EXPECT_NE(e.find("key 'controller.inverse." + std::string(key) + "': is derived in automatic mode"),
+              std::string::npos)
+        << e;
+  }
 }
 
 }  // namespace

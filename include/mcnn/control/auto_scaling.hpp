@@ -30,6 +30,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace mcnn::control {
 
@@ -101,8 +103,12 @@ struct AutoScalingParameters {
   /// controller's) and the homeostatic Purkinje range (gain γ, floor ρ_p,min / ρ_p, time constant
   /// τ_h / dt ticks, at least 1; `dt` the control period in s), the nuclear-weight bounds β_mf,
   /// β_pc and w_iodcn ≥ 0, and, unless `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 with the
-  /// crossing penalty b on every microcircuit (§9.3).
+  /// crossing penalty b on every microcircuit (§9.3). It writes every field of JointParameters'
+  /// table and each channel's range_io, whatever they held: those are the keys a file in
+  /// automatic mode may not set (derived_circuit_keys()).
   void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;
+  /// The circuit keys configure_circuit() derives: the names of JointParameters' fields, then "range_io".
+  static std::vector<std::string_view> derived_circuit_keys();
 };
 
 /// The observed statistics and the scales derived from them (one instance per controller).
