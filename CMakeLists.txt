@@ -63,6 +63,7 @@ add_library(mcnn
   src/learning/lwpr_config_yaml.cpp
   src/learning/lwpr_benchmarks.cpp
   src/learning/rff_rls_parameters.cpp
+  src/learning/ard_marginal_likelihood.cpp
   src/learning/rff_rls.cpp
   src/learning/rff_rls_config_yaml.cpp
   src/cerebellum/circuit_parameters.cpp

@@ -9,6 +9,7 @@ add_executable(mcnn_unit_tests
   learning/lwpr_numerics_test.cpp
   learning/lwpr_serialization_test.cpp
   learning/lwpr_config_yaml_test.cpp
+  learning/ard_marginal_likelihood_test.cpp
   learning/rff_rls_test.cpp
   io/numeric_table_test.cpp
   io/column_selection_test.cpp

@@ -236,7 +236,8 @@ std::function<int()> add_learn_command(CLI::App& app) {
       ->check(CLI::IsMember({"lwpr", "rff_rls"}));
   cmd->add_option("--config", o->config,
                   "YAML file of the model's parameters (LWPR: reference-library names; rff_rls: features, "
-                  "length_scale, noise, forgetting, calibration, median_factor, seed, solver) and 'epochs'");
+                  "length_scale, noise, forgetting, calibration, median_factor, seed, solver, length_scale_rule, "
+                  "likelihood_iterations) and 'epochs'");
   cmd->add_option("--epochs", o->epochs, "Passes over the training file (overrides the config)")->check(at_least(1));
   cmd->add_option("--save", o->save, "Save the trained model (JSON if the name ends in .json, else binary)");
   cmd->add_flag("--json", o->json, "Print the results as one JSON object");

@@ -1,5 +1,6 @@
 #include "mcnn/learning/rff_rls.hpp"
 
+#include "ard_marginal_likelihood.hpp"
 #include "io/binary_archive.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/io/field_archive.hpp"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <random>
 #include <stdexcept>
 
@@ -18,7 +20,7 @@ namespace mcnn::learning {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'F', 'F', '\0'};
-constexpr std::int32_t kBinaryVersion = 1;
+constexpr std::int32_t kBinaryVersion = 2;  // 2: length_scale_rule, likelihood_iterations
 /// Pairs of calibration samples used by the median heuristic at most (a fixed bound on its work).
 constexpr Eigen::Index kMaxPairs = 50000;
 
@@ -123,8 +125,27 @@ void RffRls::finish_calibration() noexcept {
     std::nth_element(begin, begin + count / 2, begin + count);
     if (begin[count / 2] > 0.0) median = begin[count / 2];
   }
+  Eigen::Array<bool, Eigen::Dynamic, 1> free(D + 2);
+  free.setConstant(true);
   for (int d = 0; d < D; ++d) {
-    if (!(length_scale_[d] > 0.0)) length_scale_[d] = params_.median_factor * median * spread_[d];
+    free[d] = !(length_scale_[d] > 0.0);
+    if (free[d]) length_scale_[d] = params_.median_factor * median * spread_[d];
+  }
+  if (params_.length_scale_rule == LengthScaleRule::marginal_likelihood) {
+    // docs/model.md §2.3: from the median rule's values, on the standardised samples. Set-up work
+    // (B × B matrices); should memory run out, the median rule's values stay.
+    try {
+      const Eigen::MatrixXd Z = spread_.cwiseInverse().asDiagonal() * cal_x_;
+      const Eigen::MatrixXd Y = y_scale_.cwiseInverse().asDiagonal() * (cal_y_.colwise() - y_mean_);
+      Eigen::VectorXd theta(D + 2);
+      theta.head(D) = length_scale_.cwiseQuotient(spread_).array().log().matrix();
+      theta[D] = 0.0;
+      theta[D + 1] = std::log(params_.noise);
+      theta = detail::fit_ard(Z, Y, theta, free, params_.likelihood_iterations);
+      for (int d = 0; d < D; ++d)
+        if (free[d]) length_scale_[d] = std::exp(theta[d]) * spread_[d];
+    } catch (const std::bad_alloc&) {
+    }
   }
   omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
   calibrated_ = true;

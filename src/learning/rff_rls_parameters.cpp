@@ -20,6 +20,10 @@ void RffRlsParameters::validate() const {
     throw std::invalid_argument(
         fmt::format("rff_rls features must be even: F/2 frequencies, a cos and a sin each (got {})", features));
   if (calibration == 1) throw std::invalid_argument("rff_rls calibration must be 0 (none) or >= 2 samples (got 1)");
+  if (length_scale_rule == LengthScaleRule::marginal_likelihood && calibration == 0)
+    throw std::invalid_argument(
+        "rff_rls length_scale_rule marginal_likelihood fits the calibration samples: calibration must be >= 2 "
+        "(got 0)");
   if (calibration == 0) {
     for (Eigen::Index d = 0; d < length_scale.size(); ++d) {
       if (!(length_scale[d] > 0.0))

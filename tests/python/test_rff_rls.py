@@ -57,3 +57,21 @@ def test_pickle_and_bytes_continue_bit_for_bit():
     assert np.array_equal(m.predict(X[0]), copy.predict(X[0]))
     assert np.array_equal(m.predict(X[0]), again.predict(X[0]))
     assert m.calibrated and m.samples_learned == 80
+
+
+def test_the_marginal_likelihood_rule_finds_an_input_the_output_ignores():
+    # y depends on x_1 only: the ARD fit (docs/model.md §2.3) gives x_2 a far longer length scale,
+    # where the median rule gives both the same multiple of their spreads.
+    rng = np.random.default_rng(4)
+    X = rng.uniform(-1, 1, size=(300, 2))
+    Y = np.sin(2 * X[:, :1]) + 0.02 * rng.standard_normal((300, 1))
+    fitted = RffRls(2, 1, {"features": 60, "calibration": 120, "length_scale_rule": "marginal_likelihood",
+                           "likelihood_iterations": 60})
+    median = RffRls(2, 1, {"features": 60, "calibration": 120})
+    for x, y in zip(X, Y):
+        fitted.update(x, y)
+        median.update(x, y)
+    assert fitted.length_scale[1] > 5 * fitted.length_scale[0]
+    assert median.length_scale[1] < 1.5 * median.length_scale[0]
+    with pytest.raises(ValueError, match="marginal_likelihood fits the calibration samples"):
+        RffRlsParameters(2, 1, {"calibration": 0, "length_scale": 1.0, "length_scale_rule": "marginal_likelihood"})

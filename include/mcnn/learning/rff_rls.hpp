@@ -14,11 +14,14 @@
 /// predictions are their running mean. At the B-th sample, the input spreads s_d, the output means μ
 /// and spreads σ are taken from them; every length scale left at 0 becomes
 /// ℓ_d = median_factor · median_{i<j} ‖(x_i − x_j) ⊘ s‖ · s_d (the median heuristic on standardised
-/// inputs). The stored samples are then learned one per later update, on top of the new sample, so
-/// that no update does more than two samples' work.
+/// inputs); with `length_scale_rule: marginal_likelihood` these values are then refined by type-II
+/// maximum likelihood of an ARD Gaussian process on the stored samples (docs/model.md §2.3). The
+/// stored samples are then learned one per later update, on top of the new sample, so that no update
+/// does more than two samples' work.
 ///
 /// Real-time contract: `update` and `predict` allocate nothing, take no lock, do no I/O and do not
-/// throw; the work per call is O(F·D + F² + F·N) (the calibration update adds O(B²·D)). Invalid input
+/// throw; the work per call is O(F·D + F² + F·N) (the calibration update adds O(B²·D), or, with the
+/// marginal-likelihood rule, allocates and adds O(iterations · B³): that rule is for offline learning). Invalid input
 /// is rejected with a status and leaves the model untouched. Not safe to use from two threads at once.
 
 #include "mcnn/learning/lwpr_status.hpp"

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Random-feature RLS settings from YAML: the keys of RffRlsParameters (features, length_scale — a
-/// number or one per input —, noise, forgetting, calibration, median_factor, seed, solver).
+/// number or one per input —, noise, forgetting, calibration, median_factor, seed, solver, length_scale_rule,
+/// likelihood_iterations).
 
 #include "mcnn/learning/rff_rls_parameters.hpp"
 

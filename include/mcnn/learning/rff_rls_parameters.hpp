@@ -20,6 +20,14 @@ enum class RlsSolver : std::uint8_t {
   covariance,  ///< covariance form: P = A⁻¹ by the matrix-inversion lemma on its lower triangle (2–3× faster)
 };
 
+/// How the length scales not given are set at the end of calibration (docs/model.md §2.3).
+enum class LengthScaleRule : std::uint8_t {
+  median,  ///< median_factor × the median distance between the standardised calibration samples (O(B²·D), real-time
+           ///< safe)
+  marginal_likelihood,  ///< type-II maximum likelihood of an ARD Gaussian process on the calibration samples,
+                        ///< from the median rule's values (O(B³) per iteration: seconds to minutes, offline only)
+};
+
 /// Random-Fourier-feature RLS settings. The feature map, for z = x ⊘ ℓ and Ω ~ N(0, I) (F/2 × D):
 ///   φ(x) = √(2/F) [cos(Ω z); sin(Ω z)] ∈ R^F,  so that φ(x)ᵀφ(x') → exp(−½‖(x − x') ⊘ ℓ‖²) as F → ∞.
 /// The weights minimise Σ_t β^(T−t) ‖ỹ_t − Wᵀφ(x_t)‖² + β^T noise² ‖W‖², ỹ the normalised output.
@@ -34,6 +42,8 @@ struct RffRlsParameters {
   double median_factor = 2.0;
   int seed = 1;
   RlsSolver solver = RlsSolver::covariance;
+  LengthScaleRule length_scale_rule = LengthScaleRule::median;
+  int likelihood_iterations = 100;
 
   static int inputs(const RffRlsParameters& p) { return p.n_in; }
 
@@ -64,6 +74,12 @@ struct RffRlsParameters {
               "", io::positive),
         field("seed", &P::seed, "seed of the random frequencies", "", seed_range),
         field("solver", &P::solver, "cholesky (rank-1 Cholesky updates) or covariance (inversion lemma)"),
+        field("length_scale_rule", &P::length_scale_rule,
+              "median (the median heuristic) or marginal_likelihood (ARD Gaussian-process fit on the calibration "
+              "samples; minutes of work at the end of calibration, not for control loops)"),
+        field("likelihood_iterations", &P::likelihood_iterations,
+              "iterations of the marginal-likelihood fit (length_scale_rule: marginal_likelihood)", "",
+              io::Bounds{1.0, 100000.0}),
         io::sized_field("length_scale", &P::length_scale, &P::inputs,
                         "Gaussian-kernel length scale per input, in input units (a number: every input; 0: from the "
                         "calibration rule)",
@@ -82,6 +98,13 @@ struct RffRlsParameters {
 };
 
 }  // namespace mcnn::learning
+
+template <>
+struct mcnn::io::EnumNames<mcnn::learning::LengthScaleRule> {
+  static constexpr std::array<std::pair<std::string_view, mcnn::learning::LengthScaleRule>, 2> values{
+      {{"median", mcnn::learning::LengthScaleRule::median},
+       {"marginal_likelihood", mcnn::learning::LengthScaleRule::marginal_likelihood}}};
+};
 
 template <>
 struct mcnn::io::EnumNames<mcnn::learning::RlsSolver> {
