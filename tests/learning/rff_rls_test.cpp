@@ -317,6 +317,9 @@ TEST(RffRlsGranularLayer, BadSettingsAreReportedAtTheKey) {
   EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, solver: qr}\n"),
                "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'solver' must be cholesky or covariance "
                "(got \"qr\")");
+  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, length_scale_rule: marginal_likelihood}\n"),
+               "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'length_scale_rule' is for offline "
+               "learning (mcnn learn)");
   EXPECT_EQ(error_of("granular: {type: rff_rls, featurs: 10}\n")
                 .rfind("c.yaml:4: key 'granular': granular layer 'rff_rls': unknown setting 'featurs'", 0),
             0u);
