@@ -2,6 +2,7 @@
 #include "shared_files.hpp"
 
 #include "mcnn/io/column_selection.hpp"
+#include "mcnn/io/field_table.hpp"
 #include "mcnn/io/numeric_table.hpp"
 #include "mcnn/learning/lwpr.hpp"
 #include "mcnn/learning/lwpr_config_yaml.hpp"
@@ -207,10 +208,17 @@ int run_rff_rls(const LearnOptions& o, const LearnData& d) {
   out["n_out"] = n_out;
   out["features"] = cfg.params.features;
   out["length_scale"] = as_list(model.length_scale());
+  const learning::LengthScaleRule applied = model.length_scale_rule_applied();
+  out["length_scale_rule"] = std::string(io::enum_name(applied));  // the rule applied, not only the one asked for
   out["model_bytes"] = model.allocated_bytes();
-  return print_results(out, o,
-                       fmt::format("{} random features; length scales {::.4g}; {:.1f} MB of state", cfg.params.features,
-                                   as_list(model.length_scale()), static_cast<double>(model.allocated_bytes()) / 1e6));
+  const std::string rule =
+      applied == cfg.params.length_scale_rule
+          ? std::string(io::enum_name(applied))
+          : "median (the marginal-likelihood fit ran out of memory for its calibration x calibration matrices)";
+  return print_results(
+      out, o,
+      fmt::format("{} random features; length scales ({} rule) {::.4g}; {:.1f} MB of state", cfg.params.features, rule,
+                  as_list(model.length_scale()), static_cast<double>(model.allocated_bytes()) / 1e6));
 }
 
 int run_learn(const LearnOptions& o) {

@@ -85,6 +85,11 @@ leave the model unchanged.)doc")
       .def_property_readonly("parameters", &RffRls::parameters, "a copy of the settings in use")
       .def_property_readonly("calibrated", &RffRls::calibrated, "whether the calibration samples are in")
       .def_property_readonly("length_scale", &RffRls::length_scale, "the length scales in use (0: not yet set)")
+      .def_property_readonly(
+          "length_scale_rule_applied",
+          [](const RffRls& r) { return std::string(mcnn::io::enum_name(r.length_scale_rule_applied())); },
+          "the rule the length scales came from: the one asked for, or 'median' when the marginal-likelihood fit "
+          "ran out of memory")
       .def_property_readonly("output_mean", &RffRls::output_mean, "μ")
       .def_property_readonly("output_scale", &RffRls::output_scale, "σ")
       .def_property_readonly("samples_learned", &RffRls::samples_learned, "samples in W so far")

@@ -69,14 +69,26 @@ nlohmann::json settings_of(const CircuitParameters& params) {
 }
 }  // namespace
 
-void check_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed) {
-  const nlohmann::json settings = settings_of(params);
+nlohmann::json checked_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed,
+                                         const std::vector<RefusedGranularSetting>& refused) {
+  nlohmann::json settings = settings_of(params);
   for (const auto& [key, value] : settings.items()) {
+    for (const RefusedGranularSetting& r : refused) {
+      if (r.key == key)
+        throw std::invalid_argument(
+            fmt::format("granular layer '{}': setting '{}' {} (got {})", params.granular, key, r.reason, value.dump()));
+    }
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       throw std::invalid_argument(fmt::format("granular layer '{}': unknown setting '{}' (expected {})",
                                               params.granular, key, fmt::join(allowed, ", ")));
     }
   }
+  return settings;
+}
+
+void check_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed,
+                             const std::vector<RefusedGranularSetting>& refused) {
+  (void)checked_granular_settings(params, allowed, refused);
 }
 
 double granular_setting(const CircuitParameters& params, const std::string& key, double fallback) {

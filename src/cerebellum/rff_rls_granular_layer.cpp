@@ -33,19 +33,13 @@ double number(const nlohmann::json& v, const std::string& key) {
 }  // namespace
 
 learning::RffRlsParameters rff_rls_parameters(const CircuitParameters& params) {
-  // Bad JSON is reported by check_granular_settings below.
-  const nlohmann::json given = nlohmann::json::parse(params.granular_settings, nullptr, false);
-  for (const char* offline : {"length_scale_rule", "likelihood_iterations"}) {
-    if (given.is_object() && given.contains(offline))
-      bad(offline,
-          "is for offline learning (mcnn learn): the marginal-likelihood fit takes minutes inside one tick; a "
-          "circuit's layer uses the median rule (docs/model.md §2.3)",
-          given[offline]);
-  }
-  check_granular_settings(
-      params, {"features", "length_scale", "noise", "forgetting", "calibration", "median_factor", "seed", "solver"});
+  const std::string offline =
+      "is for offline learning (mcnn learn): the marginal-likelihood fit takes minutes inside one tick; a circuit's "
+      "layer uses the median rule (docs/model.md §2.3)";
+  const nlohmann::json settings = checked_granular_settings(
+      params, {"features", "length_scale", "noise", "forgetting", "calibration", "median_factor", "seed", "solver"},
+      {{"length_scale_rule", offline}, {"likelihood_iterations", offline}});
   learning::RffRlsParameters p = learning::RffRlsParameters::defaults(params.inputs, params.joints);
-  const nlohmann::json settings = nlohmann::json::parse(params.granular_settings);
   for (const auto& [key, v] : settings.items()) {
     if (key == "features") p.features = integer(v, key);
     if (key == "calibration") p.calibration = integer(v, key);

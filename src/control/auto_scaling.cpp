@@ -65,8 +65,13 @@ void AutoScaling::observe(const Eigen::Ref<const Eigen::VectorXd>& q_r, const Ei
                           const Eigen::Ref<const Eigen::VectorXd>& e_fb, const Eigen::Ref<const Eigen::VectorXd>& qdot,
                           const Eigen::Ref<const Eigen::VectorXd>& tau_fb) noexcept {
   if (finalised_) return;
-  qr_min_ = count_ == 0 ? q_r : qr_min_.cwiseMin(q_r);
-  qr_max_ = count_ == 0 ? q_r : qr_max_.cwiseMax(q_r);
+  if (count_ == 0) {  // (a ?: of two Eigen expressions would build a heap temporary)
+    qr_min_ = q_r;
+    qr_max_ = q_r;
+  } else {
+    qr_min_ = qr_min_.cwiseMin(q_r);
+    qr_max_ = qr_max_.cwiseMax(q_r);
+  }
   qdotr_max_ = qdotr_max_.cwiseMax(qdot_r.cwiseAbs());
   eps_sq_ += epsilon.cwiseAbs2();
   efb_sq_ += e_fb.cwiseAbs2();

@@ -45,8 +45,9 @@ double Lwpr::preallocated_bytes(const LwprParameters& p) noexcept {
   const double stride = 5.0 + 12.0 * n + 4.0 * n * n + 3.0 * nm;
   const double per_field = stride + nm + 2.0 * n + 2.0;                // block, M, centre, diagonal, q and active
   const double workspace = 2.0 * n * n + 13.0 * n + 3.0 * nm + n * n;  // xres, D, vectors, init_M
-  constexpr double kFixed = 8192.0;  // the parameters' own vectors, the per-output headers
-  return (static_cast<double>(p.n_out) * p.capacity * per_field + workspace + p.n_in * p.n_in * 2.0) *
+  const double factorisation = 3.0 * n * n;  // transient: init_D's Cholesky factorisation and its factor
+  constexpr double kFixed = 8192.0;          // the parameters' own vectors, the per-output headers
+  return (static_cast<double>(p.n_out) * p.capacity * per_field + workspace + factorisation + p.n_in * p.n_in * 2.0) *
              static_cast<double>(sizeof(double)) +
          kFixed;
 }

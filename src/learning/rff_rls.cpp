@@ -20,7 +20,7 @@ namespace mcnn::learning {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'F', 'F', '\0'};
-constexpr std::int32_t kBinaryVersion = 2;  // 2: length_scale_rule, likelihood_iterations
+constexpr std::int32_t kBinaryVersion = 3;  // 2: length_scale_rule, likelihood_iterations; 3: the rule applied
 /// Pairs of calibration samples used by the median heuristic at most (a fixed bound on its work).
 constexpr Eigen::Index kMaxPairs = 50000;
 
@@ -85,6 +85,7 @@ RffRls::RffRls(RffRlsParameters params) : params_(std::move(params)) {
   v_ = Eigen::VectorXd::Zero(F);
   ytil_ = Eigen::VectorXd::Zero(N);
   spread_ = Eigen::VectorXd::Ones(D);
+  free_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(D + 2, true);
   if (B == 0) {
     omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
     calibrated_ = true;
@@ -125,15 +126,14 @@ void RffRls::finish_calibration() noexcept {
     std::nth_element(begin, begin + count / 2, begin + count);
     if (begin[count / 2] > 0.0) median = begin[count / 2];
   }
-  Eigen::Array<bool, Eigen::Dynamic, 1> free(D + 2);
-  free.setConstant(true);
   for (int d = 0; d < D; ++d) {
-    free[d] = !(length_scale_[d] > 0.0);
-    if (free[d]) length_scale_[d] = params_.median_factor * median * spread_[d];
+    free_[d] = !(length_scale_[d] > 0.0);
+    if (free_[d]) length_scale_[d] = params_.median_factor * median * spread_[d];
   }
   if (params_.length_scale_rule == LengthScaleRule::marginal_likelihood) {
     // docs/model.md §2.3: from the median rule's values, on the standardised samples. Set-up work
-    // (B × B matrices); should memory run out, the median rule's values stay.
+    // (B × B matrices); should memory run out, the median rule's values stay, and
+    // length_scale_rule_applied() says so.
     try {
       const Eigen::MatrixXd Z = spread_.cwiseInverse().asDiagonal() * cal_x_;
       const Eigen::MatrixXd Y = y_scale_.cwiseInverse().asDiagonal() * (cal_y_.colwise() - y_mean_);
@@ -141,10 +141,11 @@ void RffRls::finish_calibration() noexcept {
       theta.head(D) = length_scale_.cwiseQuotient(spread_).array().log().matrix();
       theta[D] = 0.0;
       theta[D + 1] = std::log(params_.noise);
-      theta = detail::fit_ard(Z, Y, theta, free, params_.likelihood_iterations);
+      theta = detail::fit_ard(Z, Y, theta, free_, params_.likelihood_iterations);
       for (int d = 0; d < D; ++d)
-        if (free[d]) length_scale_[d] = std::exp(theta[d]) * spread_[d];
+        if (free_[d]) length_scale_[d] = std::exp(theta[d]) * spread_[d];
     } catch (const std::bad_alloc&) {
+      likelihood_fit_failed_ = true;
     }
   }
   omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
@@ -255,6 +256,7 @@ void describe_rff_state(A& a, M& m) {
   const RffRlsParameters& p = m.params_;
   const int D = p.n_in, N = p.n_out, F = p.features, B = p.calibration;
   a.scalar("calibrated", m.calibrated_);
+  a.scalar("likelihood_fit_failed", m.likelihood_fit_failed_);
   a.scalar("calibration_count", m.cal_count_);
   a.scalar("replayed", m.replayed_);
   a.scalar("learned", m.learned_);

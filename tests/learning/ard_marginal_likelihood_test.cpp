@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -123,6 +125,46 @@ TEST(ArdMarginalLikelihood, RffRlsCalibratesItsLengthScalesByTheRule) {
   bad.calibration = 0;
   bad.length_scale.setConstant(1.0);
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+// When the fit's B × B matrices cannot be allocated (here 10⁶ samples: 8·10¹² bytes, with the address
+// space capped at 16 GiB so that it fails whatever the kernel's overcommit policy), the layer keeps the
+// median rule's length scales and says so.
+TEST(ArdMarginalLikelihood, AFitThatCannotAllocateKeepsTheMedianRuleAndSaysSo) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer aborts on an allocation this large instead of failing it";
+#endif
+  RffRlsParameters p = RffRlsParameters::defaults(1, 1);
+  p.features = 10;
+  p.calibration = 1000000;
+  p.length_scale_rule = LengthScaleRule::marginal_likelihood;
+  RffRlsParameters median = p;
+  median.length_scale_rule = LengthScaleRule::median;
+  RffRls fitted(p), heuristic(median);
+  EXPECT_EQ(fitted.length_scale_rule_applied(), LengthScaleRule::marginal_likelihood);  // asked for, not yet run
+  Eigen::VectorXd x(1), y(1);
+  for (int b = 0; b + 1 < p.calibration; ++b) {
+    x[0] = std::sin(0.001 * b);
+    y[0] = x[0] * x[0];
+    ASSERT_EQ(fitted.update(x, y), LwprStatus::ok);
+    ASSERT_EQ(heuristic.update(x, y), LwprStatus::ok);
+  }
+  rlimit was{};
+  ASSERT_EQ(getrlimit(RLIMIT_AS, &was), 0);
+  rlimit capped = was;
+  capped.rlim_cur = std::min<rlim_t>(was.rlim_cur, rlim_t{16} << 30);
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &capped), 0);
+  x[0] = 0.5;
+  y[0] = 0.25;
+  const LwprStatus last = fitted.update(x, y);  // the B-th sample: the fit runs, and fails to allocate
+  setrlimit(RLIMIT_AS, &was);
+  ASSERT_EQ(last, LwprStatus::ok);
+  ASSERT_EQ(heuristic.update(x, y), LwprStatus::ok);
+  ASSERT_TRUE(fitted.calibrated());
+  EXPECT_EQ(fitted.length_scale_rule_applied(), LengthScaleRule::median);
+  EXPECT_EQ(heuristic.length_scale_rule_applied(), LengthScaleRule::median);
+  EXPECT_EQ(fitted.length_scale()[0], heuristic.length_scale()[0]);
+  EXPECT_GT(fitted.length_scale()[0], 0.0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Real-time contract: update and the predict calls allocate nothing while every output stays within
-// its preallocated capacity. This program replaces the global operator new to count allocations.
+// its preallocated capacity. This program replaces the global operator new and (outside the sanitizer
+// build) malloc to count allocations.
 #include "cpp/rls_granular_layer.hpp"
 #include "../test_temp.hpp"
 
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <cmath>
+#include <cerrno>
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -32,13 +34,59 @@ namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<long> g_bytes{0};
 std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
+void count(std::size_t size) noexcept {
   if (g_counting.load(std::memory_order_relaxed)) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
     g_bytes.fetch_add(static_cast<long>(size), std::memory_order_relaxed);
   }
+}
+}  // namespace
+
+// Eigen's dynamic matrices (and MuJoCo, and C code) allocate with malloc, not operator new, so
+// outside the sanitizer build the C allocator's entry points are replaced too: each counts and hands
+// the request to glibc's own allocator, whose free() releases it. (AddressSanitizer owns malloc, so
+// its build counts operator new only.)
+#if defined(__SANITIZE_ADDRESS__)
+#define MCNN_COUNT_OPERATOR_NEW 1
+#else
+#define MCNN_COUNT_OPERATOR_NEW 0
+extern "C" {
+void* __libc_malloc(std::size_t size) noexcept;
+void* __libc_calloc(std::size_t n, std::size_t size) noexcept;
+void* __libc_realloc(void* p, std::size_t size) noexcept;
+void* __libc_memalign(std::size_t alignment, std::size_t size) noexcept;
+void* malloc(std::size_t size) noexcept {
+  count(size);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) noexcept {
+  count(n * size);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) noexcept {
+  count(size);
+  return __libc_realloc(p, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) noexcept {
+  count(size);
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
+  count(size);
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
+  count(size);
+  void* p = __libc_memalign(alignment, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}
+#endif
+
+void* operator new(std::size_t size) {
+  if (MCNN_COUNT_OPERATOR_NEW) count(size);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
@@ -46,10 +94,7 @@ void* operator new[](std::size_t size) { return operator new(size); }
 // The nothrow forms too (std::stable_sort's temporary buffer uses them): all of them on malloc, so that
 // every delete below frees what its new allocated.
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    g_bytes.fetch_add(static_cast<long>(size), std::memory_order_relaxed);
-  }
+  if (MCNN_COUNT_OPERATOR_NEW) count(size);
   return std::malloc(size == 0 ? 1 : size);
 }
 void* operator new[](std::size_t size, const std::nothrow_t& t) noexcept { return operator new(size, t); }

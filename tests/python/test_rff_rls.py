@@ -73,5 +73,7 @@ def test_the_marginal_likelihood_rule_finds_an_input_the_output_ignores():
         median.update(x, y)
     assert fitted.length_scale[1] > 5 * fitted.length_scale[0]
     assert median.length_scale[1] < 1.5 * median.length_scale[0]
+    assert fitted.length_scale_rule_applied == "marginal_likelihood"
+    assert median.length_scale_rule_applied == "median"
     with pytest.raises(ValueError, match="marginal_likelihood fits the calibration samples"):
         RffRlsParameters(2, 1, {"calibration": 0, "length_scale": 1.0, "length_scale_rule": "marginal_likelihood"})

@@ -8,6 +8,8 @@
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 #include "mcnn/cerebellum/granular_layer.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -34,9 +36,22 @@ std::vector<std::string> granular_layer_names();
 /// std::invalid_argument for an unknown name (listing the known ones) or bad settings.
 std::unique_ptr<GranularLayer> make_granular_layer(const CircuitParameters& params);
 
-/// For factories: throws std::invalid_argument unless every key of params.granular_settings is in
-/// `allowed` ("granular layer 'rls': unknown setting 'x' (expected forgetting, delta)").
-void check_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed);
+/// A setting a layer knows elsewhere but refuses in a circuit, with the reason the error gives.
+struct RefusedGranularSetting {
+  std::string key;
+  std::string reason;  ///< completes "setting 'KEY' ...", e.g. "is for offline learning (mcnn learn)"
+};
+
+/// For factories: params.granular_settings parsed once and checked. Throws std::invalid_argument when the
+/// text is not a JSON object, when a key is in `refused` ("granular layer 'rff_rls': setting 'k' REASON
+/// (got v)"), or when a key is not in `allowed` ("granular layer 'rls': unknown setting 'x' (expected
+/// forgetting, delta)").
+nlohmann::json checked_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed,
+                                         const std::vector<RefusedGranularSetting>& refused = {});
+
+/// checked_granular_settings, for factories that read their values with granular_setting.
+void check_granular_settings(const CircuitParameters& params, const std::vector<std::string>& allowed,
+                             const std::vector<RefusedGranularSetting>& refused = {});
 
 /// For factories: the number `key` of params.granular_settings, or `fallback` when it is absent.
 /// Throws std::invalid_argument when it is not a finite number.

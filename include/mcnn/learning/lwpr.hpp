@@ -145,7 +145,8 @@ class Lwpr {
 
   /// The memory a model with parameters `p` preallocates [bytes], before it exists: n_out × capacity
   /// receptive fields of (5 + 14 n + 4 n² + 4 n_M) doubles (n = n_in; n_M = n, or n(n+1)/2 for a full
-  /// metric), n × n workspaces and 8 KiB of fixed parts. In double, so that any size can be asked about.
+  /// metric), n × n workspaces (with the set-up's transient factorisation of init_D) and 8 KiB of fixed
+  /// parts. In double, so that any size can be asked about.
   static double preallocated_bytes(const LwprParameters& p) noexcept;
 
   /// Access to the internal state, for the serialisation code and white-box tests.

@@ -49,6 +49,12 @@ class RffRls {
   bool calibrated() const noexcept { return calibrated_; }
   /// The length scales in use (the calibrated ones once calibrated(); before, the given ones, 0 = unset).
   const Eigen::VectorXd& length_scale() const noexcept { return length_scale_; }
+  /// The rule whose values length_scale() holds once calibrated: `parameters().length_scale_rule`, except
+  /// median when the marginal-likelihood fit could not run (memory for its B × B matrices ran out).
+  /// Before calibration, and when calibration = 0, the rule asked for.
+  LengthScaleRule length_scale_rule_applied() const noexcept {
+    return likelihood_fit_failed_ ? LengthScaleRule::median : params_.length_scale_rule;
+  }
   /// Output means μ and spreads σ in use (0 and 1 when calibration = 0).
   const Eigen::VectorXd& output_mean() const noexcept { return y_mean_; }
   const Eigen::VectorXd& output_scale() const noexcept { return y_scale_; }
@@ -97,10 +103,12 @@ class RffRls {
   Eigen::VectorXd pair_distances_;  ///< scratch of the median heuristic
   int cal_count_ = 0, replayed_ = 0;
   bool calibrated_ = false;
+  bool likelihood_fit_failed_ = false;  ///< the marginal-likelihood rule fell back to the median rule's values
   std::int64_t learned_ = 0, updates_ = 0;
   // Scratch (mutable: predict is const).
   mutable Eigen::VectorXd phi_, angle_;
   Eigen::VectorXd gain_, v_, ytil_, spread_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> free_;  ///< which of ℓ, signal, noise the calibration sets (D + 2)
 };
 
 }  // namespace mcnn::learning
