@@ -338,7 +338,8 @@ TEST(ControllerRealTime, TandemSchemeOnTheMujocoIcubTaskWithBallDropsAllocatesNo
 }
 
 /// Runs a suite file's controller on its plant: warm-up ticks, then counts allocations over `ticks`
-/// (the suite's automatic settings and the computed-torque baseline: both on the hot path).
+/// (the suite's automatic settings and the computed-torque baseline: both on the hot path), leaving out
+/// the ticks whose status reports that a granular layer grew its storage (the one allocation allowed).
 int suite_allocations(const std::string& file, const std::string& controller_yaml, int warm_up, int ticks) {
   const std::string path = (mcnn::test::temp_dir() / "mcnn_alloc_suite.yaml").string();
   {
@@ -363,13 +364,20 @@ int suite_allocations(const std::string& file, const std::string& controller_yam
   g_allocations = 0;
   g_counting = true;
   bool all_ok = true;
+  long unreported = 0;  // allocations in ticks that did not report a granular layer's growth
   for (; k < warm_up + ticks; ++k) {
-    all_ok &= c.update(k * x.dt, plant->q(), plant->qdot(), tau) == control::ControllerStatus::ok;
+    const long before = g_allocations.load();
+    const control::ControllerStatus status = c.update(k * x.dt, plant->q(), plant->qdot(), tau);
+    all_ok &= control::succeeded(status);
+    const long in_update = g_allocations.load() - before;
+    if (status != control::ControllerStatus::granular_capacity_grown) unreported += in_update;
+    const long before_step = g_allocations.load();
     plant->step(tau, x.dt);
+    unreported += g_allocations.load() - before_step;
   }
   g_counting = false;
   EXPECT_TRUE(all_ok);
-  return static_cast<int>(g_allocations.load());
+  return static_cast<int>(unreported);
 }
 
 TEST(ControllerRealTime, AutomaticSettingsAllocateNothingAcrossTheEndOfThePidOnlyPhase) {
@@ -381,6 +389,24 @@ TEST(ControllerRealTime, ComputedTorqueAllocatesNothingOnAnalyticAndMujocoPlants
   EXPECT_EQ(suite_allocations("arm2_heavy_payload.yaml", "{architecture: I, computed_torque: {bandwidth: 2}}", 10, 500),
             0);
   EXPECT_EQ(suite_allocations("mujoco_arm7.yaml", "{architecture: I, computed_torque: {bandwidth: 2}}", 10, 200), 0);
+}
+
+// Every suite plant (a new file in examples/suite is covered without editing this test): IV in
+// automatic mode from tick 50 to past 400 s, the time of the suite's mid-run events (payload, mass and
+// reference changes), so the counted window holds the end of the PID-only phase, the start of the
+// corrections, the events, the sensors' noise and delay and the random torque; then the baselines.
+TEST(ControllerRealTime, EverySuitePlantRunsItsEventsAndBaselinesWithoutAllocating) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(MCNN_SOURCE_DIR) + "/examples/suite")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string file = entry.path().filename().string();
+    ++files;
+    EXPECT_EQ(suite_allocations(file, "{architecture: IV, mode: auto}", 50, 20100), 0) << file << ", IV";
+    EXPECT_EQ(suite_allocations(file, "{architecture: I, ilc: {gain: 0.05, lead: 1}}", 50, 1000), 0) << file << ", ILC";
+    EXPECT_EQ(suite_allocations(file, "{architecture: I, position_pid: {phase_budget: 0.5}}", 50, 1000), 0)
+        << file << ", tuned PID";
+  }
+  EXPECT_GE(files, 8);
 }
 
 }  // namespace
