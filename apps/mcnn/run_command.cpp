@@ -53,6 +53,12 @@ int run(const RunCommandOptions& o) {
     completed += rep.completed;
     if (rep.diverged || rep.failed)
       fmt::print(stderr, "repetition {} (seed {}): {}\n", rep.index, rep.seed, rep.message);
+    if (rep.granular_growths > 0)
+      fmt::print(stderr,
+                 "note: repetition {}: a granular layer outgrew its preallocated capacity on {} tick(s), the first at "
+                 "t = {:.2f} s; each is a heap allocation in the control tick (raise the circuit's lwpr capacity "
+                 "for real-time use)\n",
+                 rep.index, rep.granular_growths, rep.first_growth_s);
   }
   fmt::print(
       "{}: {} of {} repetitions completed in {:.2f} s on {} thread(s) ({:.0f}x real time per thread); wrote "

@@ -295,6 +295,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
     const double t = static_cast<double>(k) * x.dt;
     sensors.sense(plant->q(), plant->qdot());
     const control::ControllerStatus s = controller.update(t, x.dt, sensors.q(), sensors.qdot(), tau);
+    if (s == control::ControllerStatus::granular_capacity_grown && r.granular_growths++ == 0) r.first_growth_s = t;
     if (!control::succeeded(s)) {
       r.diverged = true;
       r.message = s == control::ControllerStatus::circuit_rejected
@@ -537,6 +538,8 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
          {"message", rep.message},
          {"wall_s", rep.wall_s},
          {"realtime_factor", rep.completed && rep.wall_s > 0.0 ? x.duration / rep.wall_s : 0.0},
+         {"granular_growths", rep.granular_growths},
+         {"first_growth_s", rep.granular_growths > 0 ? nlohmann::json(rep.first_growth_s) : nlohmann::json()},
          {"plant_final", signals}});
   }
   j["repetitions"] = reps;

@@ -416,6 +416,30 @@ TEST(Runner, ADivergingRepetitionStopsWithAMessage) {
   EXPECT_EQ(j["mae"][0][0].size(), 0u) << "diverged repetitions are not averaged";
 }
 
+TEST(Runner, GranularGrowthBeyondTheCapacityIsCountedInTheSummary) {
+  // Room for one receptive field per output: the inverse circuit's LWPR must grow once learning starts
+  // (20 s); with the default capacity the same 24 s need no growth.
+  const ExperimentConfig tight = load_experiment(
+      variant("grow.yaml", 24, {{"    output_gain: 5       # N·m", "    output_gain: 5\n    lwpr: {capacity: 1}"}}));
+  const ExperimentConfig roomy = load_experiment(variant("no_grow.yaml", 24));
+  RunOptions o;
+  o.repetitions = 1;
+  o.write_csv = false;
+  const ExperimentResult grew = run_experiment(tight, temp("grow"), o);
+  const ExperimentResult fits = run_experiment(roomy, temp("no_grow"), o);
+  ASSERT_TRUE(grew.repetitions[0].completed);
+  EXPECT_GT(grew.repetitions[0].granular_growths, 0);
+  EXPECT_GE(grew.repetitions[0].first_growth_s, 20.0);  // nothing learns before learn_start
+  EXPECT_LT(grew.repetitions[0].first_growth_s, 24.0);
+  EXPECT_EQ(fits.repetitions[0].granular_growths, 0);
+  const nlohmann::json a = nlohmann::json::parse(io::read_file(temp("grow") + "/summary.json"));
+  const nlohmann::json b = nlohmann::json::parse(io::read_file(temp("no_grow") + "/summary.json"));
+  EXPECT_EQ(a["repetitions"][0]["granular_growths"].get<int>(), grew.repetitions[0].granular_growths);
+  EXPECT_DOUBLE_EQ(a["repetitions"][0]["first_growth_s"].get<double>(), grew.repetitions[0].first_growth_s);
+  EXPECT_EQ(b["repetitions"][0]["granular_growths"].get<int>(), 0);
+  EXPECT_TRUE(b["repetitions"][0]["first_growth_s"].is_null());
+}
+
 TEST(Runner, StopAboveEndsARepetitionWhenAPeriodsSummedMaeExceedsItsLimit) {
   // 12 s in periods of 4 s. A free run gives the per-period sums; a limit just below the sum of
   // period 1 (and none for period 0) stops the repetition when period 1 ends: period 2 is NaN,

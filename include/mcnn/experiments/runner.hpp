@@ -11,6 +11,7 @@
 #include "mcnn/experiments/experiment_config.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -64,6 +65,10 @@ struct RepetitionResult {
   /// the cerebellum adds to the PID's
   std::vector<std::vector<double>> dtau_c;
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
+  /// Ticks on which a circuit's granular layer grew its storage beyond its capacity (each a heap
+  /// allocation in the control tick; ControllerStatus::granular_capacity_grown), and the time of the first.
+  int granular_growths = 0;
+  double first_growth_s = std::nan("");
   std::vector<std::pair<std::string, double>>
       plant_signals;  ///< the plant's extra signals at the end (e.g. ball drops)
   /// With automatic settings: the scales derived and their sources (AutoScaling::report_json), else empty.
@@ -89,9 +94,10 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const std::strin
 /// summary.json: periods, mae (joint → period → list over completed repetitions), mae_mean, mae_std,
 /// mae_ci95 (joint → period), dtau_c and dtau_c_mean (mean |Δτ_c|, the same shapes), receptive_fields, wall_s,
 /// realtime_factor, repetitions (per repetition: seed, completed, diverged, message, wall_s, realtime_factor =
-/// simulated / wall seconds, plant_final = the plant's extra signals at the end, e.g. ball drops, auto_settings = the
-/// automatic settings' scales or null), interrupted, config (with mode: thesis or auto)
-/// (the experiment file as given, and every circuit fully resolved).
+/// simulated / wall seconds, granular_growths and first_growth_s = the ticks whose granular layer grew its storage
+/// and the first one's time (null if none), plant_final = the plant's extra signals at the end, e.g. ball drops,
+/// auto_settings = the automatic settings' scales or null), interrupted, config (with mode: thesis or auto) (the
+/// experiment file as given, and every circuit fully resolved).
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result);
 
 }  // namespace mcnn::experiments
