@@ -16,11 +16,13 @@ namespace mcnn::control {
 void AutoScalingParameters::validate(int joints) const {
   io::check_bounds(*this, "controller.auto.");
   io::check_per_joint_limit(effort_limit, joints, "controller.auto: effort_limit");
-  if (purkinje_range_min > purkinje_range)
-    throw std::invalid_argument(
-        fmt::format("controller.auto.purkinje_range_min: must be at most purkinje_range = {} "
-                    "(got {})",
-                    purkinje_range, purkinje_range_min));
+  const std::string conflict = purkinje_range_conflict();
+  if (!conflict.empty()) throw std::invalid_argument("controller.auto.purkinje_range_min: " + conflict);
+}
+
+std::string AutoScalingParameters::purkinje_range_conflict() const {
+  if (purkinje_range_min <= purkinje_range) return "";
+  return fmt::format("must be at most purkinje_range = {} (got {})", purkinje_range, purkinje_range_min);
 }
 
 void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& circuit, double dt,

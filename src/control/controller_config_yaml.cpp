@@ -118,10 +118,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                   "is derived in automatic mode (docs/model.md §9.2); remove it, or set controller.mode: thesis");
       }
     }
-    if (automatic.purkinje_range_min > automatic.purkinje_range)
-      rd.fail(auto_node, "controller.auto.purkinje_range_min",
-              fmt::format("must be at most purkinje_range = {} (got {})", automatic.purkinje_range,
-                          automatic.purkinje_range_min));
+    if (const std::string conflict = automatic.purkinje_range_conflict(); !conflict.empty())
+      rd.fail(auto_node, "controller.auto.purkinje_range_min", conflict);
     automatic.effort_limit = effort_limit;
     c.automatic = automatic;
     // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty

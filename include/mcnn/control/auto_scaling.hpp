@@ -96,8 +96,12 @@ struct AutoScalingParameters {
     using P = AutoScalingParameters;
     return std::make_tuple(io::field("effort_limit", &P::effort_limit, "the robot's reported effort limits", "N m"));
   }
-  /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0).
+  /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0, and
+  /// purkinje_range_conflict()).
   void validate(int joints) const;
+  /// What is wrong with purkinje_range_min against purkinje_range ("must be at most ..."), or "" when
+  /// ρ_p,min ≤ ρ_p; for readers that report it at the file's key.
+  std::string purkinje_range_conflict() const;
   /// Puts a circuit in the automatic settings' form (docs/model.md §9.2): every joint's range_io
   /// [−1, 1], range_signal [−ρ_p, ρ_p], dcn_range_factor ρ_d / ρ_p, output_gain 1 (the scales are the
   /// controller's) and the homeostatic Purkinje range (gain γ, floor ρ_p,min / ρ_p, time constant
