@@ -39,6 +39,10 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     j.pc_dcn_gain_max = pc_dcn_gain;
     j.io_dcn_nonnegative = io_dcn_nonnegative;
   }
+  if (circuit.lwpr.max_fields == 0) {  // bounded and preallocated (docs/model.md §9.2)
+    circuit.lwpr.max_fields = std::max(granular_fields, circuit.lwpr.capacity);
+    circuit.lwpr.capacity = circuit.lwpr.max_fields;
+  }
   for (cerebellum::ChannelParameters& ch : circuit.channel) {
     ch.range_io = {-1.0, 1.0};
     if (!keep_agreement) {

@@ -32,8 +32,8 @@ using io::detail::FormatError;
 using io::detail::put_le;
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
-constexpr std::uint32_t kBinaryVersion = 1;
-constexpr int kJsonVersion = 1;
+constexpr std::uint32_t kBinaryVersion = 2;  // 2: max_fields
+constexpr int kJsonVersion = 2;              // 2: max_fields
 constexpr const char* kJsonFormat = "mcnn-lwpr";
 
 // ---- one description of the contents, used by all four archives ------------------------------

@@ -239,7 +239,7 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
   if (w_max < 0.0) w_max = kernel_value(p.kernel, q_max).w;
   if (w_sec < 0.0) w_sec = kernel_value(p.kernel, q_sec).w;
 
-  if (w_max <= p.w_gen) {
+  if (w_max <= p.w_gen && (p.max_fields == 0 || of.count < p.max_fields)) {
     const bool grew = ensure_room(st, of);
     const int template_k = (i_max >= 0 && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
     init_field(st, of, of.count, xn, yn, template_k);

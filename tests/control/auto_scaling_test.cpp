@@ -271,6 +271,32 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
 // configure_circuit's contract (the ground for the refusals above): it writes every field of
 // JointParameters' table and each channel's range_io, so two circuits that differ in all of them
 // are equal there afterwards; every derived key is refused by the file reader.
+TEST(AutoScaling, LwprLayersAreBoundedToTheirPreallocatedFieldsUnlessTheFileSetsALimit) {
+  // docs/model.md §9.2: max_fields = capacity = max(granular_fields, capacity) when max_fields is unset;
+  // a file's own max_fields (and capacity) stay; the thesis's mode keeps the reference's unlimited LWPR.
+  const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
+  const auto parse = [&](const std::string& rest) {
+    return controller_parameters_from_yaml(io::YamlReader("c.yaml"), YAML::Load(base + rest + "}"), 2, 0.02,
+                                           Eigen::Vector2d(8, 3));
+  };
+  const ControllerParameters plain = parse("");
+  const ControllerParameters bigger = parse(", mode: auto, inverse: {lwpr: {capacity: 100}}");
+  const ControllerParameters own = parse(", mode: auto, inverse: {lwpr: {max_fields: 500}}");
+  const ControllerParameters wider = parse(", mode: auto, auto: {granular_fields: 32}");
+  const ControllerParameters thesis = parse(", inverse: {output_gain: 5}");
+  EXPECT_EQ(plain.inverse_circuit.lwpr.max_fields, 64);
+  EXPECT_EQ(plain.inverse_circuit.lwpr.capacity, 64);
+  EXPECT_EQ(plain.forward_circuit.lwpr.max_fields, 64);
+  EXPECT_EQ(bigger.inverse_circuit.lwpr.max_fields, 100);
+  EXPECT_EQ(bigger.inverse_circuit.lwpr.capacity, 100);
+  EXPECT_EQ(own.inverse_circuit.lwpr.max_fields, 500);
+  EXPECT_EQ(own.inverse_circuit.lwpr.capacity, 64);
+  EXPECT_EQ(wider.inverse_circuit.lwpr.max_fields, 64) << "max(granular_fields, capacity)";
+  EXPECT_EQ(thesis.inverse_circuit.lwpr.max_fields, 0);
+  EXPECT_NE(config_error(base + ", mode: auto, auto: {granular_fields: 0}}").find("granular_fields"),
+            std::string::npos);
+}
+
 TEST(AutoScaling, ConfigureCircuitWritesEveryDerivedKeyAndFilesMayNotSetThem) {
   const cerebellum::CircuitParameters fresh = cerebellum::CircuitParameters::make(2, 2, 4);
   cerebellum::CircuitParameters a = fresh, b = fresh;

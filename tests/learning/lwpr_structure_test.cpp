@@ -111,6 +111,32 @@ TEST(LwprStructure, StoreGrowsBeyondCapacityAndReportsIt) {
   EXPECT_DOUBLE_EQ(m.receptive_field(0, 2).center[0], 10.0);
 }
 
+TEST(LwprStructure, MaxFieldsStopsCreationAndTheRestStillLearns) {
+  // Narrow fields (D = 100) every 5 units: each new x would create one. With max_fields = 2 the third and
+  // fourth create none (and nothing grows), while the first two fields keep learning their samples.
+  LwprParameters p = one_d(100.0, 0.1);
+  p.capacity = 2;
+  p.max_fields = 2;
+  Lwpr capped(p);
+  p.max_fields = 0;
+  Lwpr free(p);
+  Eigen::VectorXd y(1);
+  y << 1.0;
+  for (const double x : {0.0, 5.0, 10.0, 15.0}) {
+    EXPECT_EQ(capped.update(vec({x}), y), LwprStatus::ok) << x;
+    (void)free.update(vec({x}), y);
+  }
+  EXPECT_EQ(capped.num_receptive_fields(0), 2);
+  EXPECT_EQ(capped.capacity_growths(), 0);
+  EXPECT_EQ(free.num_receptive_fields(0), 4);
+  const double n_before = capped.receptive_field(0, 1).n_data;
+  y << 3.0;
+  EXPECT_EQ(capped.update(vec({5.01}), y), LwprStatus::ok);
+  EXPECT_GT(capped.receptive_field(0, 1).n_data, n_before) << "the field at 5 still learns";
+  p.max_fields = -1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
 TEST(LwprStructure, OutputsHaveIndependentFieldSets) {
   LwprParameters p = LwprParameters::defaults(1, 2);
   p.set_init_D_spherical(1.0);

@@ -51,6 +51,7 @@ struct LwprParameters {
   double add_threshold = 0.5;
   bool untrusted_offsets = false;
   int capacity = 64;
+  int max_fields = 0;
 
   static int inputs(const LwprParameters& p) { return p.n_in; }
   static int outputs(const LwprParameters& p) { return p.n_out; }
@@ -74,8 +75,8 @@ struct LwprParameters {
         field("update_D", &P::update_D, "learn the distance metric by gradient descent on the leave-one-out cost"),
         field("meta", &P::meta, "second-order (IDBD) adaptation of the metric learning rates"),
         field("meta_rate", &P::meta_rate, "learning rate θ of the meta (IDBD) update of log α", "", io::non_negative),
-        field("penalty", &P::penalty, "weight γ of the penalty (γ / n_in) Σ D_ij² that keeps metrics from shrinking", "",
-              io::non_negative),
+        field("penalty", &P::penalty, "weight γ of the penalty (γ / n_in) Σ D_ij² that keeps metrics from shrinking",
+              "", io::non_negative),
         field("w_gen", &P::w_gen, "a sample whose largest activation is <= w_gen becomes the centre of a new field", "",
               unit_open),
         field("w_prune", &P::w_prune, "when two fields are both activated above w_prune, one is removed (1: never)", "",
@@ -85,8 +86,8 @@ struct LwprParameters {
         field("final_lambda", &P::final_lambda, "asymptotic forgetting factor", "", unit_lo_open),
         field("tau_lambda", &P::tau_lambda, "annealing rate: λ ← τ λ + (1 − τ) final_lambda after every update", "",
               unit_closed),
-        field("init_S2", &P::init_S2, "initial Σ w s² of a new projection (regularises the first regression steps)",
-              "", io::positive),
+        field("init_S2", &P::init_S2, "initial Σ w s² of a new projection (regularises the first regression steps)", "",
+              io::positive),
         field("add_threshold", &P::add_threshold,
               "a projection is added when the leave-one-out error with r projections falls below add_threshold × "
               "the error with r − 1",
@@ -98,6 +99,10 @@ struct LwprParameters {
               "receptive fields preallocated per output: updates allocate nothing within it, beyond it the store "
               "grows (reported)",
               "fields", io::at_least_one),
+        field("max_fields", &P::max_fields,
+              "mcnn extension: at most this many receptive fields per output; a sample that would create one more "
+              "creates none, so the work and memory per update stay bounded (0: no limit, the reference library)",
+              "fields", io::non_negative),
         sized_field("norm_in", &P::norm_in, &P::inputs,
                     "input scaling: the model works on x_j / norm_in[j]; set it to the input's spread", "",
                     io::positive),
