@@ -56,8 +56,8 @@ int run(const RunCommandOptions& o) {
     if (rep.granular_growths > 0)
       fmt::print(stderr,
                  "note: repetition {}: a granular layer outgrew its preallocated capacity on {} tick(s), the first at "
-                 "t = {:.2f} s; each is a heap allocation in the control tick (raise the circuit's lwpr capacity "
-                 "for real-time use)\n",
+                 "t = {:.2f} s; each is a heap allocation in the control tick (for real-time use set the circuit's "
+                 "lwpr capacity, with max_fields at most that)\n",
                  rep.index, rep.granular_growths, rep.first_growth_s);
   }
   fmt::print(

@@ -85,7 +85,6 @@ RffRls::RffRls(RffRlsParameters params) : params_(std::move(params)) {
   v_ = Eigen::VectorXd::Zero(F);
   ytil_ = Eigen::VectorXd::Zero(N);
   spread_ = Eigen::VectorXd::Ones(D);
-  free_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(D + 2, true);
   if (B == 0) {
     omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
     calibrated_ = true;
@@ -126,10 +125,10 @@ void RffRls::finish_calibration() noexcept {
     std::nth_element(begin, begin + count / 2, begin + count);
     if (begin[count / 2] > 0.0) median = begin[count / 2];
   }
-  for (int d = 0; d < D; ++d) {
-    free_[d] = !(length_scale_[d] > 0.0);
-    if (free_[d]) length_scale_[d] = params_.median_factor * median * spread_[d];
-  }
+  // The scales the user left at 0 are set by the rule (no mask: the given ones are params_.length_scale's).
+  const auto is_free = [&](int d) { return !(params_.length_scale[d] > 0.0); };
+  for (int d = 0; d < D; ++d)
+    if (is_free(d)) length_scale_[d] = params_.median_factor * median * spread_[d];
   if (params_.length_scale_rule == LengthScaleRule::marginal_likelihood) {
     // docs/model.md §2.3: from the median rule's values, on the standardised samples. Set-up work
     // (B × B matrices); should memory run out, the median rule's values stay, and
@@ -141,9 +140,11 @@ void RffRls::finish_calibration() noexcept {
       theta.head(D) = length_scale_.cwiseQuotient(spread_).array().log().matrix();
       theta[D] = 0.0;
       theta[D + 1] = std::log(params_.noise);
-      theta = detail::fit_ard(Z, Y, theta, free_, params_.likelihood_iterations);
+      Eigen::Array<bool, Eigen::Dynamic, 1> free = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(D + 2, true);
+      for (int d = 0; d < D; ++d) free[d] = is_free(d);
+      theta = detail::fit_ard(Z, Y, theta, free, params_.likelihood_iterations);
       for (int d = 0; d < D; ++d)
-        if (free_[d]) length_scale_[d] = std::exp(theta[d]) * spread_[d];
+        if (free[d]) length_scale_[d] = std::exp(theta[d]) * spread_[d];
     } catch (const std::bad_alloc&) {
       likelihood_fit_failed_ = true;
     }

@@ -108,7 +108,6 @@ class RffRls {
   // Scratch (mutable: predict is const).
   mutable Eigen::VectorXd phi_, angle_;
   Eigen::VectorXd gain_, v_, ytil_, spread_;
-  Eigen::Array<bool, Eigen::Dynamic, 1> free_;  ///< which of ℓ, signal, noise the calibration sets (D + 2)
 };
 
 }  // namespace mcnn::learning
