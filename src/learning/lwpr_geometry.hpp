@@ -57,6 +57,40 @@ constexpr int dim(int runtime_n) {
   }
 }
 
+/// Dimensions up to which sums over the inputs run in index order (see sum_terms).
+constexpr int kSequentialSumDimensions = 8;
+
+/// init + Σ_{j<n} term(j). For n ≤ kSequentialSumDimensions the terms are added in index order, bit
+/// for bit the plain loop. Beyond, they are added in four interleaved partial sums, s_i = Σ term(4m+i),
+/// returned as (init + s_0 + s_1) + (s_2 + s_3) — a different rounding, the same maths: a long sum in
+/// one accumulator is a chain of dependent additions whose latency, not the arithmetic, bounds the
+/// high-dimensional update (docs/benchmarks.md, "mcnn's LWPR against the reference library").
+template <int N, class Term>
+inline double sum_terms(int n_runtime, double init, Term&& term) {
+  const int n = dim<N>(n_runtime);
+  if (n <= kSequentialSumDimensions) {
+    double s = init;
+    for (int j = 0; j < n; ++j) s += term(j);
+    return s;
+  }
+  double s0 = init, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {
+    s0 += term(j);
+    s1 += term(j + 1);
+    s2 += term(j + 2);
+    s3 += term(j + 3);
+  }
+  for (; j < n; ++j) s0 += term(j);
+  return (s0 + s1) + (s2 + s3);
+}
+
+/// Σ_{j<n} a_j b_j, summed as sum_terms does.
+template <int N>
+inline double dot(const double* a, const double* b, int n_runtime) {
+  return sum_terms<N>(n_runtime, 0.0, [a, b](int j) { return a[j] * b[j]; });
+}
+
 /// The fixed activation threshold of the reference algorithm for updating a field.
 constexpr double kUpdateActivation = 0.001;
 
@@ -94,8 +128,8 @@ void all_squared_distances(const LwprState& st, const OutputFields& of, const do
   const int n = dim<N>(st.params.n_in);
   for (int k = 0; k < count; ++k) q[k] = 0.0;
   for (int j = 0; j < n; ++j) {
-    const double* c = of.center.data() + static_cast<std::size_t>(j) * of.slots;
-    const double* d = of.metric_diag.data() + static_cast<std::size_t>(j) * of.slots;
+    const double* c = of.center.data() + static_cast<std::size_t>(j) * of.ld;
+    const double* d = of.metric_diag.data() + static_cast<std::size_t>(j) * of.ld;
     const double x = xn[j];
     for (int k = 0; k < count; ++k) {
       const double z = x - c[k];
@@ -128,8 +162,7 @@ void refresh_slope(const Field& f, int n_runtime) {
   for (int r = Rp - 1; r >= 0; --r) {
     const double* u = f.U(r);
     const double* pr = f.P(r);
-    double ap = 0.0;
-    for (int j = 0; j < n; ++j) ap += a[j] * pr[j];
+    const double ap = dot<N>(a, pr, n);
     const double coef = f.beta()[r] - ap;
     for (int j = 0; j < n; ++j) a[j] += coef * u[j];
   }
@@ -157,6 +190,10 @@ decltype(auto) with_dimension(int n, F&& f) {
       return f(std::integral_constant<int, 8>{});
     case 12:
       return f(std::integral_constant<int, 12>{});
+    case 14:
+      return f(std::integral_constant<int, 14>{});
+    case 21:
+      return f(std::integral_constant<int, 21>{});
     default:
       return f(std::integral_constant<int, 0>{});
   }

@@ -88,7 +88,7 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
   // dJ/dM (and ∂²J/∂M² for meta) for every metric parameter.
   if (p.diag_only) {
     for (int j = 0; j < n; ++j) {
-      const double dj = of.diag_at(k, j);
+      const double dj = m[j] * m[j];  // D_jj, equal to of.diag_at(k, j) (kept as M_jj² everywhere)
       const double a = 2.0 * m[j];
       const double dx2 = dx[j] * dx[j];
       const double dqdM = dx2 * a;
@@ -135,13 +135,22 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
     }
   }
 
-  double maxM = 0.0;
-  for (int i = 0; i < st.n_metric; ++i) maxM = std::max(maxM, std::abs(m[i]));
+  // n_metric as a compile-time constant where it is one (the diagonal metric has n entries).
+  const int n_metric = p.diag_only ? n : st.n_metric;
+  // max |M_i| in two interleaved running maxima (max is exact in any order).
+  double maxM0 = 0.0, maxM1 = 0.0;
+  int i_max = 0;
+  for (; i_max + 2 <= n_metric; i_max += 2) {
+    maxM0 = std::max(maxM0, std::abs(m[i_max]));
+    maxM1 = std::max(maxM1, std::abs(m[i_max + 1]));
+  }
+  if (i_max < n_metric) maxM0 = std::max(maxM0, std::abs(m[i_max]));
+  const double step_limit = 0.1 * std::max(maxM0, maxM1);
 
   double* alpha = f.alpha();
   double* b = f.b();
   double* hh = f.h();
-  for (int i = 0; i < st.n_metric; ++i) {
+  for (int i = 0; i < n_metric; ++i) {
     const double g = dJdM[i];
     if (p.meta) {
       // Incremental delta-bar-delta (Sutton 1992) on log α, with the reference's safety limits.
@@ -154,12 +163,11 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
       const double decay = std::clamp(1.0 - alpha[i] * ddJdMdM[i] * tm, 0.0, 1.0);
       hh[i] = hh[i] * decay - alpha[i] * tm * g;
     }
+    // Too large a step is skipped and its rate halved (selects, not branches: the loop vectorises).
     const double step = alpha[i] * tm * g;
-    if (std::abs(step) > 0.1 * maxM) {
-      alpha[i] *= 0.5;  // too large a step: skip it and halve this rate
-    } else {
-      m[i] -= step;
-    }
+    const bool too_large = std::abs(step) > step_limit;
+    alpha[i] = too_large ? 0.5 * alpha[i] : alpha[i];
+    m[i] = too_large ? m[i] : m[i] - step;
   }
   if (p.diag_only) {
     for (int j = 0; j < n; ++j) of.diag_at(k, j) = m[j] * m[j];

@@ -61,10 +61,9 @@ double predict_output(const LwprState& st, const OutputFields& of, const double*
       sum_wb_untrusted += w * f.beta0();
       continue;
     }
-    double yk = f.beta0();
     const double* slope = f.slope();
     const double* mean_x = f.mean_x();
-    for (int j = 0; j < n; ++j) yk += slope[j] * (xn[j] - mean_x[j]);
+    const double yk = sum_terms<N>(n, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
     sum_w += w;
     sum_wy += w * yk;
   }
@@ -127,8 +126,7 @@ LwprStatus Lwpr::predict_with_confidence(const Eigen::Ref<const Eigen::VectorXd>
       double yk = f.beta0(), s_ss = 0.0;
       for (int r = 0; r < Rp; ++r) {
         const double* u = f.U(r);
-        double s = 0.0;
-        for (int j = 0; j < n; ++j) s += u[j] * xu[j];
+        const double s = dot<0>(u, xu, n);
         if (r + 1 < Rp) {
           const double* pr = f.P(r);
           for (int j = 0; j < n; ++j) xu[j] -= s * pr[j];
@@ -189,8 +187,9 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
           ws.Dz[l] = dz;
         }
       }
-      double yk = f.beta0();
-      for (int j = 0; j < n; ++j) yk += f.slope()[j] * (xn[j] - f.mean_x()[j]);
+      const double* slope = f.slope();
+      const double* mean_x = f.mean_x();
+      const double yk = sum_terms<0>(n, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
       const double g = 2.0 * kv.dwdq;
       sum_w += kv.w;
       sum_wy += kv.w * yk;

@@ -87,17 +87,23 @@ struct OutputFields {
   int count = 0;  ///< fields in use
   std::int64_t n_pruned = 0;
   int slots = 0;                    ///< allocated fields
+  int ld = 0;                       ///< distance between dimensions in center / metric_diag: slots + kColumnPad
   std::vector<double> blocks;       ///< slots × stride: per-field statistics
-  std::vector<double> center;       ///< n_in × slots, dimension-major (see center_at)
+  std::vector<double> center;       ///< n_in × ld, dimension-major (see center_at)
   std::vector<double> metric;       ///< slots × n_metric: M (diag: M_jj; full: rows of the upper triangle)
-  std::vector<double> metric_diag;  ///< n_in × slots, dimension-major: D_jj = M_jj² (diagonal metric only)
+  std::vector<double> metric_diag;  ///< n_in × ld, dimension-major: D_jj = M_jj² (diagonal metric only)
+
+  /// Padding of each dimension's row in center / metric_diag, in doubles (one cache line): with ld a
+  /// multiple of 512 (a power-of-two capacity), one field's n entries would lie 4 KiB apart, all in
+  /// the same L1 cache set, and evict one another in every field update.
+  static constexpr int kColumnPad = 8;
 
   // Centres and diagonal metrics are stored dimension by dimension, so that the distance scan over
   // all fields runs over contiguous memory (and vectorises) for each input dimension.
-  double& center_at(int k, int j) { return center[static_cast<std::size_t>(j) * slots + k]; }
-  double center_at(int k, int j) const { return center[static_cast<std::size_t>(j) * slots + k]; }
-  double& diag_at(int k, int j) { return metric_diag[static_cast<std::size_t>(j) * slots + k]; }
-  double diag_at(int k, int j) const { return metric_diag[static_cast<std::size_t>(j) * slots + k]; }
+  double& center_at(int k, int j) { return center[static_cast<std::size_t>(j) * ld + k]; }
+  double center_at(int k, int j) const { return center[static_cast<std::size_t>(j) * ld + k]; }
+  double& diag_at(int k, int j) { return metric_diag[static_cast<std::size_t>(j) * ld + k]; }
+  double diag_at(int k, int j) const { return metric_diag[static_cast<std::size_t>(j) * ld + k]; }
 };
 
 /// Scratch buffers, allocated once.

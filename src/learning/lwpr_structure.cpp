@@ -44,10 +44,12 @@ double Lwpr::preallocated_bytes(const LwprParameters& p) noexcept {
   const double n = p.n_in, nm = p.diag_only ? n : n * (n + 1.0) / 2.0;
   const double stride = 5.0 + 12.0 * n + 4.0 * n * n + 3.0 * nm;
   const double per_field = stride + nm + 2.0 * n + 2.0;                // block, M, centre, diagonal, q and active
+  const double padding = 2.0 * n * OutputFields::kColumnPad;           // per output: centre and diagonal rows
   const double workspace = 2.0 * n * n + 13.0 * n + 3.0 * nm + n * n;  // xres, D, vectors, init_M
   const double factorisation = 3.0 * n * n;  // transient: init_D's Cholesky factorisation and its factor
   constexpr double kFixed = 8192.0;          // the parameters' own vectors, the per-output headers
-  return (static_cast<double>(p.n_out) * p.capacity * per_field + workspace + factorisation + p.n_in * p.n_in * 2.0) *
+  return (static_cast<double>(p.n_out) * (p.capacity * per_field + padding) + workspace + factorisation +
+          p.n_in * p.n_in * 2.0) *
              static_cast<double>(sizeof(double)) +
          kFixed;
 }
@@ -58,11 +60,12 @@ void LwprState::allocate_slots(OutputFields& of, int slots) const {
   of.blocks.resize(sz * static_cast<std::size_t>(layout.stride), 0.0);
   of.metric.resize(sz * static_cast<std::size_t>(n_metric), 0.0);
   // Dimension-major arrays: move each dimension's row to its new place.
+  const int ld = slots + OutputFields::kColumnPad;
   const auto relayout = [&](std::vector<double>& v) {
-    std::vector<double> grown(sz * static_cast<std::size_t>(params.n_in), 0.0);
+    std::vector<double> grown(static_cast<std::size_t>(ld) * static_cast<std::size_t>(params.n_in), 0.0);
     for (int j = 0; j < params.n_in; ++j) {
       for (int k = 0; k < of.slots; ++k) {
-        grown[static_cast<std::size_t>(j) * sz + k] = v[static_cast<std::size_t>(j) * of.slots + k];
+        grown[static_cast<std::size_t>(j) * ld + k] = v[static_cast<std::size_t>(j) * of.ld + k];
       }
     }
     v.swap(grown);
@@ -70,6 +73,7 @@ void LwprState::allocate_slots(OutputFields& of, int slots) const {
   relayout(of.center);
   relayout(of.metric_diag);
   of.slots = slots;
+  of.ld = ld;
   if (ws.q.size() < sz) {
     ws.q.resize(sz);
     ws.active.resize(sz);

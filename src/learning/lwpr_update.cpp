@@ -37,9 +37,9 @@ template <int N>
 double field_nonfinite_marker(const ConstField& f, const double* metric, int n_metric) {
   const int n = dim<N>(f.L->n);
   const int R = f.n_reg();
-  double acc0 = (f.beta0() + f.SSp()) * 0.0, acc1 = f.sum_e_cv2()[R - 1] * 0.0;
-  for (int j = 0; j < n; ++j) acc0 += f.slope()[j] * 0.0;
-  for (int i = 0; i < n_metric; ++i) acc1 += metric[i] * 0.0;
+  const double* slope = f.slope();
+  const double acc0 = sum_terms<N>(n, (f.beta0() + f.SSp()) * 0.0, [slope](int j) { return slope[j] * 0.0; });
+  const double acc1 = sum_terms<0>(n_metric, f.sum_e_cv2()[R - 1] * 0.0, [metric](int i) { return metric[i] * 0.0; });
   return acc0 + acc1;
 }
 
@@ -89,8 +89,7 @@ void update_field(LwprState& st, OutputFields& of, int k, const double* xn, doub
   for (int r = 0; r < R; ++r) {
     const double* u = f.U(r);
     const double* xr = xres + r * n;
-    double sr = 0.0;
-    for (int j = 0; j < n; ++j) sr += u[j] * xr[j];
+    const double sr = dot<N>(u, xr, n);
     s[r] = sr;
     if (r + 1 < R) {
       const double* pr = f.P(r);
@@ -119,13 +118,11 @@ void update_field(LwprState& st, OutputFields& of, int k, const double* xn, doub
     double* pr = f.P(r);
     const double wy = w * ytarget[r];
     const double wsr = w * s[r];
-    double norm2 = 0.0;
     for (int j = 0; j < n; ++j) {
-      const double v = lambda_slow * sxy[j] + wy * xr[j];
-      sxy[j] = v;
-      norm2 += v * v;
+      sxy[j] = lambda_slow * sxy[j] + wy * xr[j];
       ssx[j] = lambda * ssx[j] + wsr * xr[j];
     }
+    const double norm2 = dot<N>(sxy, sxy, n);
     if (norm2 > 1e-24) {
       const double inv_norm = 1.0 / std::sqrt(norm2);
       for (int j = 0; j < n; ++j) u[j] = sxy[j] * inv_norm;
@@ -145,8 +142,7 @@ void update_field(LwprState& st, OutputFields& of, int k, const double* xn, doub
   for (int j = 0; j < n; ++j) xu[j] = z[j];
   for (int r = 0; r < R; ++r) {
     const double* u = f.U(r);
-    double sr = 0.0;
-    for (int j = 0; j < n; ++j) sr += u[j] * xu[j];
+    const double sr = dot<N>(u, xu, n);
     s[r] = sr;
     if (r + 1 < R) {
       const double* pr = f.P(r);
