@@ -1,6 +1,8 @@
 // Numerical safety: long, badly scaled streams never produce NaN or Inf in predictions or state.
+#include "learning/lwpr_geometry.hpp"
 #include "learning/lwpr_test_support.hpp"
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -84,6 +86,41 @@ TEST(LwprNumerics, HugeValuesNeverLeakNonFiniteNumbers) {
     ASSERT_TRUE(std::isfinite(yp[0])) << t;
   }
   EXPECT_TRUE(state_is_finite(m));
+}
+
+// The sums over the inputs (detail::sum_terms, docs/benchmarks.md): in index order up to 8 terms,
+// four interleaved partial sums beyond. A cancellation that the two orders round differently shows which
+// order ran: 1e16 + 1 rounds to 1e16 (the spacing of doubles there is 2), so summed in order
+// 1e16, 1, 1, 1, −1e16 gives 0, while the partial sums (1e16 − 1e16) + 1 + 1 + 1 give the exact 3.
+TEST(LwprSums, UpToEightTermsRunInOrderAndBeyondInFourPartialSums) {
+  const std::array<double, 9> t{1e16, 1.0, 1.0, 1.0, -1e16, 0.0, 0.0, 0.0, 0.0};
+  const auto term = [&t](int j) { return t[static_cast<std::size_t>(j)]; };
+  EXPECT_EQ(detail::sum_terms<8>(8, 0.0, term), 0.0);  // ((((1e16 + 1) + 1) + 1) − 1e16) + 0 + 0 + 0
+  EXPECT_EQ(detail::sum_terms<0>(8, 0.0, term), 0.0);
+  EXPECT_EQ(detail::sum_terms<0>(9, 0.0, term), 3.0);  // lanes: 1e16 − 1e16 + 0, 1 + 0, 1 + 0, 1 + 0
+  EXPECT_EQ(detail::sum_terms<0>(9, 2.0, term),
+            5.0);  // init joins lane 0: (2 + 1e16) − 1e16 = 2 (0.5 would round away)
+
+  // Compile-time and run-time dimensions add the same terms in the same order: equal bits.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::array<double, 21> a{}, b{};
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    a[j] = g(rng) * std::pow(10.0, static_cast<double>(j % 5));
+    b[j] = g(rng);
+  }
+  EXPECT_EQ(detail::dot<21>(a.data(), b.data(), 21), detail::dot<0>(a.data(), b.data(), 21));
+  double in_order = 0.0;
+  for (int j = 0; j < 7; ++j) in_order += a[static_cast<std::size_t>(j)] * b[static_cast<std::size_t>(j)];
+  EXPECT_EQ(detail::dot<7>(a.data(), b.data(), 7), in_order);
+  // Beyond 8 terms the result is the exact dot product to within the rounding bound n·ε·Σ|a_j b_j|.
+  long double exact = 0.0L, magnitude = 0.0L;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    exact += static_cast<long double>(a[j]) * static_cast<long double>(b[j]);
+    magnitude += std::fabs(static_cast<long double>(a[j]) * static_cast<long double>(b[j]));
+  }
+  EXPECT_NEAR(detail::dot<21>(a.data(), b.data(), 21), static_cast<double>(exact),
+              21.0 * 2.3e-16 * static_cast<double>(magnitude));
 }
 
 }  // namespace
