@@ -163,7 +163,7 @@ void update_metric(LwprState& st, OutputFields& of, int k, const double* xn, con
       const double decay = std::clamp(1.0 - alpha[i] * ddJdMdM[i] * tm, 0.0, 1.0);
       hh[i] = hh[i] * decay - alpha[i] * tm * g;
     }
-    // Too large a step is skipped and its rate halved (selects, not branches: the loop vectorises).
+    // Too large a step is skipped and its rate halved (selects instead of a data-dependent branch).
     const double step = alpha[i] * tm * g;
     const bool too_large = std::abs(step) > step_limit;
     alpha[i] = too_large ? 0.5 * alpha[i] : alpha[i];

@@ -93,9 +93,9 @@ struct OutputFields {
   std::vector<double> metric;       ///< slots × n_metric: M (diag: M_jj; full: rows of the upper triangle)
   std::vector<double> metric_diag;  ///< n_in × ld, dimension-major: D_jj = M_jj² (diagonal metric only)
 
-  /// Padding of each dimension's row in center / metric_diag, in doubles (one cache line): with ld a
-  /// multiple of 512 (a power-of-two capacity), one field's n entries would lie 4 KiB apart, all in
-  /// the same L1 cache set, and evict one another in every field update.
+  /// Padding of each dimension's row in center / metric_diag, in doubles (one cache line). Without it,
+  /// a capacity that is a multiple of 512 (4 KiB of doubles; bench/granular_layers.py uses 512) puts one field's n
+  /// entries 4 KiB apart, all in the same L1 cache set, where they evict one another in every update.
   static constexpr int kColumnPad = 8;
 
   // Centres and diagonal metrics are stored dimension by dimension, so that the distance scan over
