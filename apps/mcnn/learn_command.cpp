@@ -245,7 +245,7 @@ std::function<int()> add_learn_command(CLI::App& app) {
   cmd->add_option("--config", o->config,
                   "YAML file of the model's parameters (LWPR: reference-library names; rff_rls: features, "
                   "length_scale, noise, forgetting, calibration, median_factor, seed, solver, length_scale_rule, "
-                  "likelihood_iterations) and 'epochs'");
+                  "likelihood_iterations, calibration_predictor) and 'epochs'");
   cmd->add_option("--epochs", o->epochs, "Passes over the training file (overrides the config)")->check(at_least(1));
   cmd->add_option("--save", o->save, "Save the trained model (JSON if the name ends in .json, else binary)");
   cmd->add_flag("--json", o->json, "Print the results as one JSON object");

@@ -36,9 +36,11 @@ learning::RffRlsParameters rff_rls_parameters(const CircuitParameters& params) {
   const std::string offline =
       "is for offline learning (mcnn learn): the marginal-likelihood fit takes minutes inside one tick; a circuit's "
       "layer uses the median rule (docs/model.md §2.3)";
-  const nlohmann::json settings = checked_granular_settings(
-      params, {"features", "length_scale", "noise", "forgetting", "calibration", "median_factor", "seed", "solver"},
-      {{"length_scale_rule", offline}, {"likelihood_iterations", offline}});
+  const nlohmann::json settings =
+      checked_granular_settings(params,
+                                {"features", "length_scale", "noise", "forgetting", "calibration", "median_factor",
+                                 "seed", "solver", "calibration_predictor"},
+                                {{"length_scale_rule", offline}, {"likelihood_iterations", offline}});
   learning::RffRlsParameters p = learning::RffRlsParameters::defaults(params.inputs, params.joints);
   for (const auto& [key, v] : settings.items()) {
     if (key == "features") p.features = integer(v, key);
@@ -47,6 +49,10 @@ learning::RffRlsParameters rff_rls_parameters(const CircuitParameters& params) {
     if (key == "noise") p.noise = number(v, key);
     if (key == "forgetting") p.forgetting = number(v, key);
     if (key == "median_factor") p.median_factor = number(v, key);
+    if (key == "calibration_predictor") {
+      if (!v.is_string() || !io::enum_from_name(v.get<std::string>(), p.calibration_predictor))
+        bad(key, "must be " + io::enum_choices<learning::CalibrationPredictor>(), v);
+    }
     if (key == "solver") {
       if (!v.is_string() || !io::enum_from_name(v.get<std::string>(), p.solver))
         bad(key, "must be " + io::enum_choices<learning::RlsSolver>(), v);

@@ -20,7 +20,8 @@ namespace mcnn::learning {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'F', 'F', '\0'};
-constexpr std::int32_t kBinaryVersion = 3;  // 2: length_scale_rule, likelihood_iterations; 3: the rule applied
+constexpr std::int32_t kBinaryVersion = 4;  // 2: length_scale_rule, likelihood_iterations; 3: the rule applied;
+                                            // 4: calibration_predictor and its state
 /// Pairs of calibration samples used by the median heuristic at most (a fixed bound on its work).
 constexpr Eigen::Index kMaxPairs = 50000;
 
@@ -58,6 +59,11 @@ double spread(const Row& v) {
 
 bool finite(const Eigen::Ref<const Eigen::VectorXd>& v) noexcept { return v.allFinite(); }
 
+/// Inputs D of the linear calibration predictor, or 0 when it is not used.
+int linear_size(const RffRlsParameters& p) {
+  return p.calibration > 0 && p.calibration_predictor == CalibrationPredictor::linear ? p.n_in : 0;
+}
+
 }  // namespace
 
 RffRls::RffRls(RffRlsParameters params) : params_(std::move(params)) {
@@ -85,6 +91,13 @@ RffRls::RffRls(RffRlsParameters params) : params_(std::move(params)) {
   v_ = Eigen::VectorXd::Zero(F);
   ytil_ = Eigen::VectorXd::Zero(N);
   spread_ = Eigen::VectorXd::Ones(D);
+  const int L = linear_size(params_);
+  linear_P_ = Eigen::MatrixXd::Identity(L, L);
+  linear_V_ = Eigen::MatrixXd::Zero(L, N);
+  linear_x_mean_ = Eigen::VectorXd::Zero(L);
+  linear_delta_ = Eigen::VectorXd::Zero(L);
+  linear_probe_ = Eigen::VectorXd::Zero(L);
+  linear_gain_ = Eigen::VectorXd::Zero(L);
   if (B == 0) {
     omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
     calibrated_ = true;
@@ -153,6 +166,26 @@ void RffRls::finish_calibration() noexcept {
   calibrated_ = true;
 }
 
+void RffRls::learn_linear(const Eigen::Ref<const Eigen::VectorXd>& x,
+                          const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
+  // Sample t (1-based) of the centred ridge regression, before x̄, ȳ take it in: with δ = x − x̄ and
+  // c = (t−1)/t, the scatter S grows by c δδᵀ and S_xy by c δ (y − ȳ)ᵀ; P = (S + I)⁻¹ follows by
+  // the inversion lemma and V = P S_xy by k = c Pδ / (1 + c δᵀPδ): P ← P − k (Pδ)ᵀ,
+  // V ← V + k (y − ȳ − Vᵀδ)ᵀ. The running means are updated by the caller (ȳ) and here (x̄).
+  const double t = static_cast<double>(cal_count_);
+  const double c = (t - 1.0) / t;
+  linear_delta_ = x - linear_x_mean_;
+  linear_x_mean_ += linear_delta_ / t;
+  if (c == 0.0) return;  // the first sample: no scatter yet
+  linear_gain_.noalias() = linear_P_.selfadjointView<Eigen::Lower>() * linear_delta_;  // Pδ
+  const double denom = 1.0 + c * linear_delta_.dot(linear_gain_);
+  linear_P_.selfadjointView<Eigen::Lower>().rankUpdate(linear_gain_, -c / denom);
+  linear_gain_ *= c / denom;  // k
+  ytil_ = y - y_mean_;
+  ytil_.noalias() -= linear_V_.transpose() * linear_delta_;
+  linear_V_.noalias() += linear_gain_ * ytil_.transpose();
+}
+
 void RffRls::learn(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
   compute_features(x, phi_);
   ytil_ = (y - y_mean_).cwiseQuotient(y_scale_);
@@ -201,7 +234,8 @@ LwprStatus RffRls::update(const Eigen::Ref<const Eigen::VectorXd>& x,
     cal_x_.col(cal_count_) = x;
     cal_y_.col(cal_count_) = y;
     ++cal_count_;
-    y_mean_ += (y - y_mean_) / static_cast<double>(cal_count_);  // predictions meanwhile: the running mean
+    if (linear_V_.size() > 0) learn_linear(x, y);
+    y_mean_ += (y - y_mean_) / static_cast<double>(cal_count_);  // the running mean
     if (cal_count_ == params_.calibration) finish_calibration();
     return LwprStatus::ok;
   }
@@ -219,6 +253,10 @@ LwprStatus RffRls::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Re
   if (!finite(x)) return LwprStatus::non_finite_input;
   if (!calibrated_) {
     y = y_mean_;
+    if (linear_V_.size() > 0) {
+      linear_probe_ = x - linear_x_mean_;
+      y.noalias() += linear_V_.transpose() * linear_probe_;
+    }
     return LwprStatus::ok;
   }
   compute_features(x, phi_);
@@ -248,7 +286,8 @@ std::size_t RffRls::allocated_bytes() const noexcept {
   const auto n = [](const auto& m) { return static_cast<std::size_t>(m.size()); };
   return sizeof(double) *
          (n(omega_) + n(omega_l_) + n(factor_) + n(W_) + n(length_scale_) + n(y_mean_) + n(y_scale_) + n(cal_x_) +
-          n(cal_y_) + n(pair_distances_) + n(phi_) + n(angle_) + n(gain_) + n(v_) + n(ytil_) + n(spread_));
+          n(cal_y_) + n(pair_distances_) + n(linear_P_) + n(linear_V_) + n(linear_x_mean_) + n(linear_delta_) +
+          n(linear_probe_) + n(linear_gain_) + n(phi_) + n(angle_) + n(gain_) + n(v_) + n(ytil_) + n(spread_));
 }
 
 /// The learned state, in the order of the binary format (after the parameters).
@@ -270,6 +309,10 @@ void describe_rff_state(A& a, M& m) {
   a.matrix("weights", m.W_, F, N);
   a.matrix("calibration_inputs", m.cal_x_, D, B);
   a.matrix("calibration_outputs", m.cal_y_, N, B);
+  const int L = linear_size(p);
+  a.vector("linear_predictor_input_mean", m.linear_x_mean_, L);
+  a.matrix("linear_predictor_inverse", m.linear_P_, L, L);
+  a.matrix("linear_predictor_weights", m.linear_V_, L, N);
 }
 
 std::string RffRls::to_binary() const {

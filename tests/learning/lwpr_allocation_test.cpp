@@ -231,12 +231,14 @@ TEST(CircuitRealTime, TickWithARegisteredUserGranularLayerAllocatesNothing) {
 }
 
 TEST(CircuitRealTime, TickWithTheRandomFeatureLayerAllocatesNothingThroughCalibrationAndReplay) {
-  // Both solvers, forgetting on; the 5 000 ticks cover the calibration (500 samples), the median
-  // heuristic on its tick, the replay of the stored samples and plain RLS updates.
-  for (const char* solver : {"cholesky", "covariance"}) {
+  // Both solvers (the covariance one with the linear calibration predictor too), forgetting on; the
+  // 5 000 ticks cover the calibration (500 samples), the median heuristic on its tick, the replay of
+  // the stored samples and plain RLS updates.
+  for (const char* solver :
+       {R"("cholesky")", R"("covariance")", R"("covariance", "calibration_predictor": "linear")"}) {
     cerebellum::CircuitParameters p = cerebellum::CircuitParameters::make(3, 2, 6);
     p.granular = "rff_rls";
-    p.granular_settings = fmt::format(R"({{"features": 60, "forgetting": 0.999, "solver": "{}"}})", solver);
+    p.granular_settings = fmt::format(R"({{"features": 60, "forgetting": 0.999, "solver": {}}})", solver);
     cerebellum::Circuit circuit(p);
     Eigen::VectorXd mf(6), teach(3), y(3);
     Eigen::MatrixXd e(3, 2);

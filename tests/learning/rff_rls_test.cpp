@@ -222,14 +222,77 @@ TEST(RffRls, BadSettingsAreNamed) {
             "rff_rls noise must be finite and > 0 (got nan)");
 }
 
+TEST(RffRls, TheLinearCalibrationPredictorIsTheRidgeSolutionAndChangesNothingLearned) {
+  RffRlsParameters p = RffRlsParameters::defaults(3, 2);
+  p.features = 30;
+  p.calibration = 25;
+  RffRlsParameters q = p;
+  q.calibration_predictor = CalibrationPredictor::linear;
+  RffRls mean_model(p), linear_model(q);
+  Stream s;
+  std::vector<Eigen::VectorXd> xs, ys;
+  Eigen::VectorXd y_mean(2), y_linear(2);
+  // Inputs far from the origin and of unequal scales; the outputs are Stream::f of the rescaled input.
+  const Eigen::Vector3d scale(40.0, 1.0, 0.01);
+  const auto far_input = [&] {
+    Eigen::VectorXd x = s.x(3);
+    x[0] = 40.0 + 10.0 * x[0];
+    x[2] *= 0.01;
+    return x;
+  };
+  for (int t = 0; t < 24; ++t) {
+    const Eigen::VectorXd x = far_input();
+    xs.push_back(x);
+    ys.push_back(Stream::f(x.cwiseQuotient(scale)));
+    ASSERT_EQ(mean_model.update(x, ys.back()), LwprStatus::ok);
+    ASSERT_EQ(linear_model.update(x, ys.back()), LwprStatus::ok);
+    // Independently, in batch: centre the samples so far, V = (XcᵀXc + I)⁻¹ XcᵀYc, ŷ = ȳ + Vᵀ(x − x̄).
+    const int n = t + 1;
+    Eigen::MatrixXd X(n, 3), Y(n, 2);
+    for (int i = 0; i < n; ++i) X.row(i) = xs[i].transpose(), Y.row(i) = ys[i].transpose();
+    const Eigen::RowVectorXd x_bar = X.colwise().mean(), y_bar = Y.colwise().mean();
+    const Eigen::MatrixXd Xc = X.rowwise() - x_bar, Yc = Y.rowwise() - y_bar;
+    const Eigen::MatrixXd V = (Xc.transpose() * Xc + Eigen::MatrixXd::Identity(3, 3)).ldlt().solve(Xc.transpose() * Yc);
+    const Eigen::Vector3d probe(45.0, -0.3, 0.004);
+    const Eigen::VectorXd expected = y_bar.transpose() + V.transpose() * (probe - x_bar.transpose());
+    ASSERT_EQ(linear_model.predict(probe, y_linear), LwprStatus::ok);
+    EXPECT_LT((y_linear - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "t " << t;
+  }
+  // On new inputs from the same stream, the ridge fit predicts far better than the running mean (y_1 is
+  // 0.5 x_2 + sin(2 x_1 / 40): mostly linear).
+  ASSERT_FALSE(linear_model.calibrated());
+  double se_mean = 0.0, se_linear = 0.0;
+  for (int t = 0; t < 50; ++t) {
+    const Eigen::VectorXd x = far_input();
+    const Eigen::VectorXd truth = Stream::f(x.cwiseQuotient(scale));
+    ASSERT_EQ(mean_model.predict(x, y_mean), LwprStatus::ok);
+    ASSERT_EQ(linear_model.predict(x, y_linear), LwprStatus::ok);
+    se_mean += (y_mean - truth).squaredNorm();
+    se_linear += (y_linear - truth).squaredNorm();
+  }
+  EXPECT_LT(se_linear, 0.5 * se_mean);
+  // The predictor serves predictions only: after calibration both models hold the same bits.
+  for (int t = 0; t < 60; ++t) {
+    const Eigen::VectorXd x = s.x(3);
+    ASSERT_EQ(mean_model.update(x, Stream::f(x)), LwprStatus::ok);
+    ASSERT_EQ(linear_model.update(x, Stream::f(x)), LwprStatus::ok);
+    ASSERT_EQ(mean_model.predict(x, y_mean), LwprStatus::ok);
+    ASSERT_EQ(linear_model.predict(x, y_linear), LwprStatus::ok);
+    ASSERT_EQ(y_mean, y_linear) << "t " << t;
+  }
+  EXPECT_EQ(mean_model.weights(), linear_model.weights());
+  EXPECT_EQ(mean_model.length_scale(), linear_model.length_scale());
+}
+
 TEST(RffRls, SavedModelsContinueBitForBitAndCorruptionIsRefused) {
-  for (const int stop : {10, 60, 200}) {  // while calibrating, while replaying, after
+  for (const int stop : {10, 60, 200, -10}) {  // while calibrating, while replaying, after; linear predictor
     RffRlsParameters p = RffRlsParameters::defaults(2, 2);
     p.features = 24;
     p.calibration = 50;
+    if (stop < 0) p.calibration_predictor = CalibrationPredictor::linear;
     RffRls a(p);
     Stream s;
-    for (int t = 0; t < stop; ++t) {
+    for (int t = 0; t < std::abs(stop); ++t) {
       const Eigen::VectorXd x = s.x(2);
       ASSERT_EQ(a.update(x, Stream::f(x)), LwprStatus::ok);
     }
@@ -317,6 +380,9 @@ TEST(RffRlsGranularLayer, BadSettingsAreReportedAtTheKey) {
   EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, solver: qr}\n"),
                "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'solver' must be cholesky or covariance "
                "(got \"qr\")");
+  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, calibration_predictor: quadratic}\n"),
+               "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'calibration_predictor' must be mean or "
+               "linear (got \"quadratic\")");
   EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, length_scale_rule: marginal_likelihood}\n"),
                "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'length_scale_rule' is for offline "
                "learning (mcnn learn)");

@@ -77,3 +77,19 @@ def test_the_marginal_likelihood_rule_finds_an_input_the_output_ignores():
     assert median.length_scale_rule_applied == "median"
     with pytest.raises(ValueError, match="marginal_likelihood fits the calibration samples"):
         RffRlsParameters(2, 1, {"calibration": 0, "length_scale": 1.0, "length_scale_rule": "marginal_likelihood"})
+
+
+def test_the_linear_calibration_predictor_is_the_centred_ridge_fit():
+    X, Y = stream(30)
+    X = X * [20.0, 1.0] + [50.0, 0.0]  # far from the origin: the intercept must not be shrunk
+    m = RffRls(2, 2, {"features": 20, "calibration": 50, "calibration_predictor": "linear"})
+    assert m.parameters.calibration_predictor == "linear"
+    for x, y in zip(X, Y):
+        m.update(x, y)
+    assert not m.calibrated
+    Xc, Yc = X - X.mean(0), Y - Y.mean(0)
+    V = np.linalg.solve(Xc.T @ Xc + np.eye(2), Xc.T @ Yc)  # independently, from the normal equations
+    probe = np.array([55.0, 0.2])
+    assert np.allclose(m.predict(probe), Y.mean(0) + (probe - X.mean(0)) @ V, rtol=0, atol=1e-10)
+    with pytest.raises(ValueError, match="calibration_predictor"):
+        RffRlsParameters(2, 2, {"calibration_predictor": "cubic"})

@@ -3,8 +3,8 @@
 /// A random-feature RLS granular layer (docs/model.md §2.3), registered as "rff_rls": F random Fourier
 /// features of the D mossy fibres, shared by the N joints' outputs, learned by exact recursive least
 /// squares. Settings (`granular: {type: rff_rls, ...}`): features, length_scale (a number or one per
-/// input), noise, forgetting, calibration, median_factor, seed, solver; the others keep the defaults of
-/// RffRlsParameters, and length scales not given come from the median rule (`length_scale_rule:
+/// input), noise, forgetting, calibration, median_factor, seed, solver, calibration_predictor; the others keep the
+/// defaults of RffRlsParameters, and length scales not given come from the median rule (`length_scale_rule:
 /// marginal_likelihood`, minutes of work in one tick, is refused here).
 
 #include "mcnn/cerebellum/circuit_parameters.hpp"

@@ -11,16 +11,20 @@
 /// its Cholesky factor (a rank-1 update per sample) or as P = A⁻¹ (the inversion lemma).
 ///
 /// Calibration (when `RffRlsParameters::calibration` B > 0): the first B samples are stored, and
-/// predictions are their running mean. At the B-th sample, the input spreads s_d, the output means μ
-/// and spreads σ are taken from them; every length scale left at 0 becomes
-/// ℓ_d = median_factor · median_{i<j} ‖(x_i − x_j) ⊘ s‖ · s_d (the median heuristic on standardised
-/// inputs); with `length_scale_rule: marginal_likelihood` these values are then refined by type-II
-/// maximum likelihood of an ARD Gaussian process on the stored samples (docs/model.md §2.3). The
-/// stored samples are then learned one per later update, on top of the new sample, so that no update
-/// does more than two samples' work.
+/// predictions are their running mean ȳ, or, with `calibration_predictor: linear`, the ridge
+/// regression ŷ = ȳ + Vᵀ(x − x̄), V = (S + I)⁻¹ S_xy, S and S_xy the scatter matrices of the samples
+/// so far (the intercept is not penalised, the slopes by a unit ridge in input units), kept exactly by
+/// rank-1 updates (it serves the predictions only, and changes nothing of what is learned). At the
+/// B-th sample, the input spreads s_d, the output
+/// means μ and spreads σ are taken from them; every length scale left at 0 becomes ℓ_d = median_factor · median_{i<j}
+/// ‖(x_i − x_j) ⊘ s‖ · s_d (the median heuristic on standardised inputs); with `length_scale_rule: marginal_likelihood`
+/// these values are then refined by type-II maximum likelihood of an ARD Gaussian process on the stored samples
+/// (docs/model.md §2.3). The stored samples are then learned one per later update, on top of the new sample, so that no
+/// update does more than two samples' work.
 ///
 /// Real-time contract: `update` and `predict` allocate nothing, take no lock, do no I/O and do not
-/// throw; the work per call is O(F·D + F² + F·N) (the calibration update adds O(B²·D), or, with the
+/// throw; the work per call is O(F·D + F² + F·N) (a calibration update is O(D² + D·N), and the
+/// last one adds O(B²·D), or, with the
 /// marginal-likelihood rule, allocates and adds O(iterations · B³): that rule is for offline learning). Invalid input
 /// is rejected with a status and leaves the model untouched. Not safe to use from two threads at once.
 
@@ -92,6 +96,7 @@ class RffRls {
   void compute_features(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& phi) const noexcept;
   void learn(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) noexcept;
   void finish_calibration() noexcept;
+  void learn_linear(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) noexcept;
 
   RffRlsParameters params_;
   Eigen::MatrixXd omega_;    ///< Ω (F/2 × D), unscaled standard normal draws
@@ -101,6 +106,13 @@ class RffRls {
   Eigen::VectorXd length_scale_, y_mean_, y_scale_;
   Eigen::MatrixXd cal_x_, cal_y_;   ///< calibration samples, D × B and N × B
   Eigen::VectorXd pair_distances_;  ///< scratch of the median heuristic
+  // The linear calibration predictor (empty when unused): x̄ (D), P = (S + I)⁻¹ (D × D, lower
+  // triangle), V = P S_xy (D × N), and scratch δ, x − x̄ (mutable: predict is const) and the gain.
+  Eigen::VectorXd linear_x_mean_;
+  Eigen::MatrixXd linear_P_, linear_V_;
+  Eigen::VectorXd linear_delta_;
+  mutable Eigen::VectorXd linear_probe_;
+  Eigen::VectorXd linear_gain_;
   int cal_count_ = 0, replayed_ = 0;
   bool calibrated_ = false;
   bool likelihood_fit_failed_ = false;  ///< the marginal-likelihood rule fell back to the median rule's values

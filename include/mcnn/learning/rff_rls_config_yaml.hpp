@@ -2,7 +2,7 @@
 /// @file
 /// Random-feature RLS settings from YAML: the keys of RffRlsParameters (features, length_scale — a
 /// number or one per input —, noise, forgetting, calibration, median_factor, seed, solver, length_scale_rule,
-/// likelihood_iterations).
+/// likelihood_iterations, calibration_predictor).
 
 #include "mcnn/learning/rff_rls_parameters.hpp"
 

@@ -28,6 +28,13 @@ enum class LengthScaleRule : std::uint8_t {
                         ///< from the median rule's values (O(B³) per iteration: seconds to minutes, offline only)
 };
 
+/// What predicts while the calibration samples are collected (docs/model.md §2.3).
+enum class CalibrationPredictor : std::uint8_t {
+  mean,    ///< the running mean of the outputs so far
+  linear,  ///< ȳ + Vᵀ(x − x̄), the ridge regression of the samples so far (unit ridge on the slopes, input units,
+           ///< intercept free), by rank-1 updates: O(D² + D·N) per sample
+};
+
 /// Random-Fourier-feature RLS settings. The feature map, for z = x ⊘ ℓ and Ω ~ N(0, I) (F/2 × D):
 ///   φ(x) = √(2/F) [cos(Ω z); sin(Ω z)] ∈ R^F,  so that φ(x)ᵀφ(x') → exp(−½‖(x − x') ⊘ ℓ‖²) as F → ∞.
 /// The weights minimise Σ_t β^(T−t) ‖ỹ_t − Wᵀφ(x_t)‖² + β^T noise² ‖W‖², ỹ the normalised output.
@@ -44,6 +51,7 @@ struct RffRlsParameters {
   RlsSolver solver = RlsSolver::covariance;
   LengthScaleRule length_scale_rule = LengthScaleRule::median;
   int likelihood_iterations = 100;
+  CalibrationPredictor calibration_predictor = CalibrationPredictor::mean;
 
   static int inputs(const RffRlsParameters& p) { return p.n_in; }
 
@@ -80,6 +88,10 @@ struct RffRlsParameters {
         field("likelihood_iterations", &P::likelihood_iterations,
               "iterations of the marginal-likelihood fit (length_scale_rule: marginal_likelihood)", "",
               io::Bounds{1.0, 100000.0}),
+        field("calibration_predictor", &P::calibration_predictor,
+              "what predicts during calibration: mean (the running mean of the outputs) or linear (ridge regression "
+              "on the inputs, unit ridge on the slopes in input units, intercept free); it does not change what is "
+              "learned"),
         io::sized_field("length_scale", &P::length_scale, &P::inputs,
                         "Gaussian-kernel length scale per input, in input units (a number: every input; 0: from the "
                         "calibration rule)",
@@ -104,6 +116,12 @@ struct mcnn::io::EnumNames<mcnn::learning::LengthScaleRule> {
   static constexpr std::array<std::pair<std::string_view, mcnn::learning::LengthScaleRule>, 2> values{
       {{"median", mcnn::learning::LengthScaleRule::median},
        {"marginal_likelihood", mcnn::learning::LengthScaleRule::marginal_likelihood}}};
+};
+
+template <>
+struct mcnn::io::EnumNames<mcnn::learning::CalibrationPredictor> {
+  static constexpr std::array<std::pair<std::string_view, mcnn::learning::CalibrationPredictor>, 2> values{
+      {{"mean", mcnn::learning::CalibrationPredictor::mean}, {"linear", mcnn::learning::CalibrationPredictor::linear}}};
 };
 
 template <>
