@@ -154,16 +154,22 @@ inline std::string seal(const char (&magic)[8], std::int32_t version, const std:
   return file;
 }
 
-/// The payload of a container written by `seal`; FormatError naming `what` ("circuit state") when the
-/// magic, the version, the size or the checksum does not match.
-inline std::string unseal(const std::string& bytes, const char (&magic)[8], std::int32_t version, const char* what) {
+/// The payload of a container written by `seal` with a version in [oldest, newest], and that version
+/// in `version`; FormatError naming `what` ("circuit state") when the magic, the version, the size or
+/// the checksum does not match.
+inline std::string unseal(const std::string& bytes, const char (&magic)[8], std::int32_t oldest, std::int32_t newest,
+                          const char* what, std::int32_t& version) {
   if (bytes.size() < 8 + 12 + 8 || std::memcmp(bytes.data(), magic, 8) != 0)
     throw FormatError(fmt::format("not an mcnn {} file", what));
   BinaryReader header(bytes.data() + 8, 12);
   int v = 0;
   header.scalar("version", v);
-  if (v != version)
-    throw FormatError(fmt::format("format version {} is not supported (this build reads version {})", v, version));
+  if (v < oldest || v > newest)
+    throw FormatError(oldest == newest
+                          ? fmt::format("format version {} is not supported (this build reads version {})", v, newest)
+                          : fmt::format("format version {} is not supported (this build reads versions {} to {})", v,
+                                        oldest, newest));
+  version = v;
   std::int64_t payload = 0;
   header.scalar("payload size", payload);
   const std::size_t start = 8 + 12;
@@ -175,6 +181,12 @@ inline std::string unseal(const std::string& bytes, const char (&magic)[8], std:
   if (static_cast<std::uint64_t>(checksum) != fnv1a(bytes.data() + start, static_cast<std::size_t>(payload)))
     throw FormatError("checksum mismatch: the file is corrupt");
   return bytes.substr(start, static_cast<std::size_t>(payload));
+}
+
+/// `unseal` of exactly one version.
+inline std::string unseal(const std::string& bytes, const char (&magic)[8], std::int32_t version, const char* what) {
+  std::int32_t read = 0;
+  return unseal(bytes, magic, version, version, what, read);
 }
 
 }  // namespace mcnn::io::detail

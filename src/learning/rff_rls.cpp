@@ -13,7 +13,10 @@
 #include <cmath>
 #include <new>
 #include <random>
+#include <array>
+#include <span>
 #include <stdexcept>
+#include <string_view>
 
 namespace mcnn::learning {
 
@@ -22,6 +25,33 @@ namespace {
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'F', 'F', '\0'};
 constexpr std::int32_t kBinaryVersion = 4;  // 2: length_scale_rule, likelihood_iterations; 3: the rule applied;
                                             // 4: calibration_predictor and its state
+/// The oldest version read: version 3 files are version 4 without `calibration_predictor` (mean).
+constexpr std::int32_t kOldestBinaryVersion = 3;
+
+/// A reader of an older format: the keys it lacks are skipped (the value keeps its default); the rest
+/// is read by `BinaryReader`.
+class OlderFormatReader {
+ public:
+  static constexpr bool reading = true;
+  OlderFormatReader(io::detail::BinaryReader& r, std::span<const std::string_view> absent) : r_(r), absent_(absent) {}
+  template <class T>
+  void scalar(const char* key, T& v) {
+    if (!is_absent(key)) r_.scalar(key, v);
+  }
+  void vector(const char* key, Eigen::VectorXd& v, int size) {
+    if (!is_absent(key)) r_.vector(key, v, size);
+  }
+  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) {
+    if (!is_absent(key)) r_.matrix(key, m, rows, cols);
+  }
+
+ private:
+  bool is_absent(const char* key) const {
+    return std::find(absent_.begin(), absent_.end(), std::string_view(key)) != absent_.end();
+  }
+  io::detail::BinaryReader& r_;
+  std::span<const std::string_view> absent_;
+};
 /// Pairs of calibration samples used by the median heuristic at most (a fixed bound on its work).
 constexpr Eigen::Index kMaxPairs = 50000;
 
@@ -326,10 +356,18 @@ std::string RffRls::to_binary() const {
 
 RffRls RffRls::from_binary(const std::string& bytes, const std::string& where) {
   try {
-    const std::string payload = io::detail::unseal(bytes, kMagic, kBinaryVersion, "random-feature RLS model");
+    std::int32_t version = 0;
+    const std::string payload =
+        io::detail::unseal(bytes, kMagic, kOldestBinaryVersion, kBinaryVersion, "random-feature RLS model", version);
     io::detail::BinaryReader r(payload.data(), payload.size());
+    // Version 3 lacks calibration_predictor (so: mean, whose state is empty).
+    static constexpr std::array<std::string_view, 1> kAbsentInVersion3{"calibration_predictor"};
+    OlderFormatReader v3(r, kAbsentInVersion3);
     RffRlsParameters p;
-    io::describe_fields<io::detail::FormatError>(r, p);
+    if (version == 3)
+      io::describe_fields<io::detail::FormatError>(v3, p);
+    else
+      io::describe_fields<io::detail::FormatError>(r, p);
     try {
       p.validate();
     } catch (const std::invalid_argument& e) {

@@ -320,6 +320,47 @@ TEST(RffRls, SavedModelsContinueBitForBitAndCorruptionIsRefused) {
   }
 }
 
+TEST(RffRls, VersionThreeFilesLoadAndContinueAsTheyDidBefore) {
+  // tests/data/learning/README.md: files of format version 3 (commit a3e0d16) and the predictions that
+  // code made after 20 more samples; the stream is make_rff_rls_v3.cpp's.
+  const auto x_of = [](int t) { return Eigen::Vector2d(std::sin(0.37 * t), std::cos(0.23 * t + 1.0)); };
+  const auto y_of = [](const Eigen::Vector2d& x) {
+    return Eigen::Vector2d(std::sin(2 * x[0]) + 0.5 * x[1], 3 + std::cos(x[0] * x[1]));
+  };
+  const std::vector<std::pair<int, std::vector<double>>> expected{
+      {6,
+       {-0x1.6d82dd3c002f8p-1, 0x1.04030623bcf16p+2, -0x1.a6e407601924p-3, 0x1.04b70cbdd7601p+2, 0x1.8d7b014edd472p-2,
+        0x1.014b2e4d720bfp+2, 0x1.d669f4a0304e2p-1, 0x1.f4fd8b23421acp+1, 0x1.475f5541112eep+0, 0x1.e5f55f53c3312p+1}},
+      {30,
+       {-0x1.8766e9fa54706p-1, 0x1.fbce848b86063p+1, -0x1.1a457fd389a2ep-2, 0x1.fc47206a7faf4p+1, 0x1.4265f6d06222ep-2,
+        0x1.f831945173615p+1, 0x1.b911de1377fa6p-1, 0x1.f095237ef7902p+1, 0x1.408f63c89ab85p+0, 0x1.e8fd30611c53cp+1}}};
+  for (const auto& [stop, predictions] : expected) {
+    RffRls m = RffRls::load(MCNN_TEST_DATA_DIR "/learning/rff_rls_v3_after_" + std::to_string(stop) + ".bin");
+    EXPECT_EQ(m.parameters().calibration_predictor, CalibrationPredictor::mean);
+    EXPECT_EQ(m.parameters().features, 8);
+    EXPECT_EQ(m.updates(), stop);
+    EXPECT_EQ(m.calibrated(), stop >= 10);
+    for (int t = stop; t < stop + 20; ++t) ASSERT_EQ(m.update(x_of(t), y_of(x_of(t))), LwprStatus::ok);
+    Eigen::VectorXd y(2);
+    for (int k = 0; k < 5; ++k) {
+      ASSERT_EQ(m.predict(x_of(1000 + k), y), LwprStatus::ok);
+      EXPECT_EQ(y[0], predictions[2 * k]) << "stop " << stop << " probe " << k;
+      EXPECT_EQ(y[1], predictions[2 * k + 1]) << "stop " << stop << " probe " << k;
+    }
+    // Saved again, it is a version 4 file that loads to the same bits.
+    EXPECT_EQ(RffRls::from_binary(m.to_binary(), "memory").to_binary(), m.to_binary());
+  }
+  // A version this build does not read is named.
+  std::string bytes = RffRls::load(MCNN_TEST_DATA_DIR "/learning/rff_rls_v3_after_6.bin").to_binary();
+  bytes[8] = 2;  // the version's low byte (little-endian int32 after the 8-byte magic)
+  try {
+    (void)RffRls::from_binary(bytes, "old.bin");
+    ADD_FAILURE() << "version 2 was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "old.bin: format version 2 is not supported (this build reads versions 3 to 4)");
+  }
+}
+
 TEST(RffRls, TheSeedFixesTheFeatures) {
   RffRlsParameters p = given_scales(2, 1, 10, 1.0);
   const Eigen::Vector2d x(0.3, -0.2);
