@@ -13,20 +13,20 @@
 /// Calibration (when `RffRlsParameters::calibration` B > 0): the first B samples are stored, and
 /// predictions are their running mean ȳ, or, with `calibration_predictor: linear`, the ridge
 /// regression ŷ = ȳ + Vᵀ(x − x̄), V = (S + I)⁻¹ S_xy, S and S_xy the scatter matrices of the samples
-/// so far (the intercept is not penalised, the slopes by a unit ridge in input units), kept exactly by
-/// rank-1 updates (it serves the predictions only, and changes nothing of what is learned). At the
-/// B-th sample, the input spreads s_d, the output
-/// means μ and spreads σ are taken from them; every length scale left at 0 becomes ℓ_d = median_factor · median_{i<j}
-/// ‖(x_i − x_j) ⊘ s‖ · s_d (the median heuristic on standardised inputs); with `length_scale_rule: marginal_likelihood`
-/// these values are then refined by type-II maximum likelihood of an ARD Gaussian process on the stored samples
-/// (docs/model.md §2.3). The stored samples are then learned one per later update, on top of the new sample, so that no
-/// update does more than two samples' work.
+/// so far (the intercept is not penalised, the slopes by a unit ridge in input units), kept exactly
+/// by rank-1 updates (it serves the predictions only, and changes nothing of what is learned). At the
+/// B-th sample, the input spreads s_d, the output means μ and spreads σ are taken from them; every
+/// length scale left at 0 becomes ℓ_d = median_factor · median_{i<j} ‖(x_i − x_j) ⊘ s‖ · s_d (the
+/// median heuristic on standardised inputs); with `length_scale_rule: marginal_likelihood` these
+/// values are then refined by type-II maximum likelihood of an ARD Gaussian process on the stored
+/// samples (docs/model.md §2.3). The stored samples are then learned one per later update, on top of
+/// the new sample, so that no update does more than two samples' work.
 ///
 /// Real-time contract: `update` and `predict` allocate nothing, take no lock, do no I/O and do not
-/// throw; the work per call is O(F·D + F² + F·N) (a calibration update is O(D² + D·N), and the
-/// last one adds O(B²·D), or, with the
-/// marginal-likelihood rule, allocates and adds O(iterations · B³): that rule is for offline learning). Invalid input
-/// is rejected with a status and leaves the model untouched. Not safe to use from two threads at once.
+/// throw; the work per call is O(F·D + F² + F·N) (a calibration update is O(D² + D·N), and the last
+/// one adds O(B²·D), or, with the marginal-likelihood rule, allocates and adds O(iterations · B³):
+/// that rule is for offline learning). Invalid input is rejected with a status and leaves the model
+/// untouched. Not safe to use from two threads at once.
 
 #include "mcnn/learning/lwpr_status.hpp"
 #include "mcnn/learning/rff_rls_parameters.hpp"
