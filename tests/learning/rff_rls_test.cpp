@@ -412,24 +412,26 @@ TEST(RffRlsGranularLayer, BadSettingsAreReportedAtTheKey) {
     }
     return std::string("(no error)");
   };
-  const auto starts = [](const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; };
-  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, features: 0}\n"),
-               "c.yaml:4: key 'granular': granular layer 'rff_rls': rff_rls features must be in [2, 20000] (got 0)");
-  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, length_scale: [1, 2, 3]}\n"),
-               "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'length_scale' must have one entry per "
-               "mossy-fibre input (2) (got [1,2,3])");
-  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, solver: qr}\n"),
-               "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'solver' must be cholesky or covariance "
-               "(got \"qr\")");
-  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, calibration_predictor: quadratic}\n"),
-               "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'calibration_predictor' must be mean or "
-               "linear (got \"quadratic\")");
-  EXPECT_PRED2(starts, error_of("granular: {type: rff_rls, length_scale_rule: marginal_likelihood}\n"),
-               "c.yaml:4: key 'granular': granular layer 'rff_rls': setting 'length_scale_rule' is for offline "
-               "learning (mcnn learn)");
-  EXPECT_EQ(error_of("granular: {type: rff_rls, featurs: 10}\n")
-                .rfind("c.yaml:4: key 'granular': granular layer 'rff_rls': unknown setting 'featurs'", 0),
-            0u);
+  // {settings, what the message says after "c.yaml:4: key 'granular': granular layer 'rff_rls': "}.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"features: 0", "setting 'features' must be in [2, 20000] (got 0)"},
+      {"features: 10.5", "setting 'features' must be an integer (got 10.5)"},
+      {"noise: -1", "setting 'noise' must be finite and > 0 (got -1)"},
+      {"length_scale: [1, -2]", "setting 'length_scale' must be finite and >= 0 (got [1,-2])"},
+      {"length_scale: [1, 2, 3]", "setting 'length_scale' must have 2 entries (got [1,2,3])"},
+      {"features: 11", "rff_rls features must be even"},  // a cross-field rule of validate(), after the reading
+      {"n_in: 3", "setting 'n_in' is the circuit's mossy-fibre count"},
+      {"solver: qr", "setting 'solver' must be cholesky or covariance (got \"qr\")"},
+      {"calibration_predictor: quadratic",
+       "setting 'calibration_predictor' must be mean or linear (got \"quadratic\")"},
+      {"length_scale_rule: marginal_likelihood", "setting 'length_scale_rule' is for offline learning (mcnn learn)"},
+      {"featurs: 10", "unknown setting 'featurs'"},
+  };
+  for (const auto& [settings, message] : cases) {
+    const std::string error = error_of("granular: {type: rff_rls, " + settings + "}\n");
+    EXPECT_EQ(error.rfind("c.yaml:4: key 'granular': granular layer 'rff_rls': " + message, 0), 0u)
+        << settings << " gave: " << error;
+  }
 }
 
 }  // namespace

@@ -2,10 +2,12 @@
 /// @file
 /// A random-feature RLS granular layer (docs/model.md §2.3), registered as "rff_rls": F random Fourier
 /// features of the D mossy fibres, shared by the N joints' outputs, learned by exact recursive least
-/// squares. Settings (`granular: {type: rff_rls, ...}`): features, length_scale (a number or one per
-/// input), noise, forgetting, calibration, median_factor, seed, solver, calibration_predictor; the others keep the
-/// defaults of RffRlsParameters, and length scales not given come from the median rule (`length_scale_rule:
-/// marginal_likelihood`, minutes of work in one tick, is refused here).
+/// squares. Settings (`granular: {type: rff_rls, ...}`): every field of RffRlsParameters' table
+/// (features, length_scale as a number or one per input, noise, forgetting, calibration, ...), read
+/// through that table; the dimensions come from the circuit, and `length_scale_rule` /
+/// `likelihood_iterations` (a marginal-likelihood fit, minutes of work in one tick) are refused. What
+/// is not given keeps the defaults of RffRlsParameters; length scales not given come from the median
+/// rule.
 
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 #include "mcnn/cerebellum/granular_layer.hpp"

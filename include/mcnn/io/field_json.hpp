@@ -3,13 +3,16 @@
 /// The JSON object of a struct with a field table (field_table.hpp): numbers and booleans as they
 /// are, enums by name, vectors as lists, matrices as lists of rows, number-list types (e.g. a range)
 /// as their fixed list, nested field-table structs as objects. One writer for every configuration
-/// that results files and checkpoints record.
+/// that results files and checkpoints record, and a reader (`read_fields_json`) for settings that
+/// arrive as a JSON object (a granular layer's `granular:` map).
 
 #include "mcnn/io/field_table.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -53,6 +56,55 @@ nlohmann::json fields_json(const Owner& o, const Table& table) {
 template <class Owner>
 nlohmann::json fields_json(const Owner& o) {
   return fields_json(o, Owner::fields());
+}
+
+/// Reads the members of `obj` that are fields of Owner's table into `o`, each checked against its
+/// field's type, bounds and size as it is read: numbers (an int must be integral), booleans, enums by
+/// name, vectors as a list of `size(o)` numbers or one number for every entry. Keys that are not
+/// fields are left for the caller. A bad value calls `fail(key, problem, value)`, which must not
+/// return (it throws with the caller's context), e.g. fail("solver", "must be cholesky or covariance",
+/// "qr"). Fields of other types cannot be read this way (a compile-time error).
+template <class Owner, class Fail>
+void read_fields_json(const nlohmann::json& obj, Owner& o, Fail&& fail) {
+  for_each_field(Owner::fields(), [&](const auto& f) {
+    using T = typename std::decay_t<decltype(f)>::value_type;
+    const std::string key(f.name);
+    if (!obj.is_object() || !obj.contains(key)) return;
+    const nlohmann::json& v = obj[key];
+    const auto number = [&](const nlohmann::json& x) {
+      if (!x.is_number() || !f.bounds.contains(x.get<double>()))
+        fail(
+            key,
+            f.bounds.describe() == "finite" ? std::string("must be a finite number") : "must be " + f.bounds.describe(),
+            v);
+      return x.get<double>();
+    };
+    if constexpr (std::is_same_v<T, double>) {
+      f.of(o) = number(v);
+    } else if constexpr (std::is_same_v<T, int>) {
+      const double x = number(v);
+      if (std::floor(x) != x || std::abs(x) > 2147483647.0) fail(key, "must be an integer", v);
+      f.of(o) = static_cast<int>(x);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (!v.is_boolean()) fail(key, "must be true or false", v);
+      f.of(o) = v.get<bool>();
+    } else if constexpr (std::is_enum_v<T>) {
+      if (!v.is_string() || !enum_from_name(v.get<std::string>(), f.of(o)))
+        fail(key, "must be " + enum_choices<T>(), v);
+    } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+      const int n = f.size(o);
+      Eigen::VectorXd x(n);
+      if (v.is_array()) {
+        if (static_cast<int>(v.size()) != n) fail(key, fmt::format("must have {} entries", n), v);
+        for (int j = 0; j < n; ++j) x[j] = number(v[static_cast<std::size_t>(j)]);
+      } else {
+        x.setConstant(number(v));
+      }
+      f.of(o) = x;
+    } else {
+      static_assert(sizeof(T) == 0, "read_fields_json: no JSON reading for this field type");
+    }
+  });
 }
 
 }  // namespace mcnn::io
