@@ -13,10 +13,7 @@
 #include <cmath>
 #include <new>
 #include <random>
-#include <array>
-#include <span>
 #include <stdexcept>
-#include <string_view>
 
 namespace mcnn::learning {
 
@@ -28,30 +25,6 @@ constexpr std::int32_t kBinaryVersion = 4;  // 2: length_scale_rule, likelihood_
 /// The oldest version read: version 3 files are version 4 without `calibration_predictor` (mean).
 constexpr std::int32_t kOldestBinaryVersion = 3;
 
-/// A reader of an older format: the keys it lacks are skipped (the value keeps its default); the rest
-/// is read by `BinaryReader`.
-class OlderFormatReader {
- public:
-  static constexpr bool reading = true;
-  OlderFormatReader(io::detail::BinaryReader& r, std::span<const std::string_view> absent) : r_(r), absent_(absent) {}
-  template <class T>
-  void scalar(const char* key, T& v) {
-    if (!is_absent(key)) r_.scalar(key, v);
-  }
-  void vector(const char* key, Eigen::VectorXd& v, int size) {
-    if (!is_absent(key)) r_.vector(key, v, size);
-  }
-  void matrix(const char* key, Eigen::MatrixXd& m, int rows, int cols) {
-    if (!is_absent(key)) r_.matrix(key, m, rows, cols);
-  }
-
- private:
-  bool is_absent(const char* key) const {
-    return std::find(absent_.begin(), absent_.end(), std::string_view(key)) != absent_.end();
-  }
-  io::detail::BinaryReader& r_;
-  std::span<const std::string_view> absent_;
-};
 /// Pairs of calibration samples used by the median heuristic at most (a fixed bound on its work).
 constexpr Eigen::Index kMaxPairs = 50000;
 
@@ -126,7 +99,6 @@ RffRls::RffRls(RffRlsParameters params) : params_(std::move(params)) {
   linear_V_ = Eigen::MatrixXd::Zero(L, N);
   linear_x_mean_ = Eigen::VectorXd::Zero(L);
   linear_delta_ = Eigen::VectorXd::Zero(L);
-  linear_probe_ = Eigen::VectorXd::Zero(L);
   linear_gain_ = Eigen::VectorXd::Zero(L);
   if (B == 0) {
     omega_l_ = omega_ * length_scale_.cwiseInverse().asDiagonal();
@@ -284,8 +256,8 @@ LwprStatus RffRls::predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Re
   if (!calibrated_) {
     y = y_mean_;
     if (linear_V_.size() > 0) {
-      linear_probe_ = x - linear_x_mean_;
-      y.noalias() += linear_V_.transpose() * linear_probe_;
+      linear_delta_ = x - linear_x_mean_;
+      y.noalias() += linear_V_.transpose() * linear_delta_;
     }
     return LwprStatus::ok;
   }
@@ -317,7 +289,7 @@ std::size_t RffRls::allocated_bytes() const noexcept {
   return sizeof(double) *
          (n(omega_) + n(omega_l_) + n(factor_) + n(W_) + n(length_scale_) + n(y_mean_) + n(y_scale_) + n(cal_x_) +
           n(cal_y_) + n(pair_distances_) + n(linear_P_) + n(linear_V_) + n(linear_x_mean_) + n(linear_delta_) +
-          n(linear_probe_) + n(linear_gain_) + n(phi_) + n(angle_) + n(gain_) + n(v_) + n(ytil_) + n(spread_));
+          n(linear_gain_) + n(phi_) + n(angle_) + n(gain_) + n(v_) + n(ytil_) + n(spread_));
 }
 
 /// The learned state, in the order of the binary format (after the parameters).
@@ -360,14 +332,9 @@ RffRls RffRls::from_binary(const std::string& bytes, const std::string& where) {
     const std::string payload =
         io::detail::unseal(bytes, kMagic, kOldestBinaryVersion, kBinaryVersion, "random-feature RLS model", version);
     io::detail::BinaryReader r(payload.data(), payload.size());
-    // Version 3 lacks calibration_predictor (so: mean, whose state is empty).
-    static constexpr std::array<std::string_view, 1> kAbsentInVersion3{"calibration_predictor"};
-    OlderFormatReader v3(r, kAbsentInVersion3);
+    // Version 3 lacks calibration_predictor (Field::since): it stays mean, whose state is empty.
     RffRlsParameters p;
-    if (version == 3)
-      io::describe_fields<io::detail::FormatError>(v3, p);
-    else
-      io::describe_fields<io::detail::FormatError>(r, p);
+    io::describe_fields<io::detail::FormatError>(r, p, version);
     try {
       p.validate();
     } catch (const std::invalid_argument& e) {

@@ -3,7 +3,9 @@
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 #include "../test_temp.hpp"
 #include "mcnn/experiments/experiment_config.hpp"
+#include "io/binary_archive.hpp"
 #include "mcnn/io/atomic_file.hpp"
+#include "mcnn/io/field_archive.hpp"
 #include "mcnn/io/field_yaml.hpp"
 #include "mcnn/learning/lwpr_parameters.hpp"
 #include "mcnn/plants/mujoco_plant.hpp"
@@ -68,6 +70,36 @@ TEST(FieldTable, NamesAreUniqueAndDocumented) {
   check(plants::TwoLinkArmParameters::fields());
   check(plants::MujocoPlantParameters::fields());
   check(plants::MujocoPlantParameters::HeldJoint::fields());
+}
+
+/// A struct whose binary format gained `added` in version 2.
+struct Versioned {
+  double first = 1.0;
+  int added = 7;
+  double last = 3.0;
+  static constexpr auto fields() {
+    return std::make_tuple(field("first", &Versioned::first, "a"), field("added", &Versioned::added, "b").since(2),
+                           field("last", &Versioned::last, "c"));
+  }
+};
+
+TEST(FieldTable, AFieldMarkedSinceAVersionIsAbsentFromOlderFormatsAndKeepsItsDefault) {
+  Versioned written{0.5, 9, 0.25};
+  detail::BinaryWriter v1, v2;
+  describe_fields<detail::FormatError>(v1, written, 1);
+  describe_fields<detail::FormatError>(v2, written, 2);
+  EXPECT_EQ(v1.out.size(), 16u);  // two doubles
+  EXPECT_EQ(v2.out.size(), 20u);  // and the int32 between them
+  Versioned from_v1, from_v2;
+  detail::BinaryReader r1(v1.out.data(), v1.out.size()), r2(v2.out.data(), v2.out.size());
+  describe_fields<detail::FormatError>(r1, from_v1, 1);
+  describe_fields<detail::FormatError>(r2, from_v2);  // the default: the newest format
+  EXPECT_EQ(r1.position(), 16u);
+  EXPECT_EQ(from_v1.first, 0.5);
+  EXPECT_EQ(from_v1.added, 7);  // not in version 1: the default
+  EXPECT_EQ(from_v1.last, 0.25);
+  EXPECT_EQ(from_v2.added, 9);
+  EXPECT_EQ(from_v2.last, 0.25);
 }
 
 TEST(FieldTable, BoundsDescribeThemselvesAndRejectNonFiniteValues) {

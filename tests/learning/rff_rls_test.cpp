@@ -285,14 +285,19 @@ TEST(RffRls, TheLinearCalibrationPredictorIsTheRidgeSolutionAndChangesNothingLea
 }
 
 TEST(RffRls, SavedModelsContinueBitForBitAndCorruptionIsRefused) {
-  for (const int stop : {10, 60, 200, -10}) {  // while calibrating, while replaying, after; linear predictor
+  // Saved while calibrating, while replaying and after, and while calibrating with the linear predictor.
+  const std::vector<std::pair<int, CalibrationPredictor>> saves{{10, CalibrationPredictor::mean},
+                                                                {60, CalibrationPredictor::mean},
+                                                                {200, CalibrationPredictor::mean},
+                                                                {10, CalibrationPredictor::linear}};
+  for (const auto& [stop, predictor] : saves) {
     RffRlsParameters p = RffRlsParameters::defaults(2, 2);
     p.features = 24;
     p.calibration = 50;
-    if (stop < 0) p.calibration_predictor = CalibrationPredictor::linear;
+    p.calibration_predictor = predictor;
     RffRls a(p);
     Stream s;
-    for (int t = 0; t < std::abs(stop); ++t) {
+    for (int t = 0; t < stop; ++t) {
       const Eigen::VectorXd x = s.x(2);
       ASSERT_EQ(a.update(x, Stream::f(x)), LwprStatus::ok);
     }
@@ -306,7 +311,7 @@ TEST(RffRls, SavedModelsContinueBitForBitAndCorruptionIsRefused) {
       ASSERT_EQ(b.update(x, Stream::f(x)), LwprStatus::ok);
       ASSERT_EQ(a.predict(x, ya), LwprStatus::ok);
       ASSERT_EQ(b.predict(x, yb), LwprStatus::ok);
-      ASSERT_EQ(ya, yb) << "stop " << stop << " t " << t;
+      ASSERT_EQ(ya, yb) << "stop " << stop << " predictor " << io::enum_name(predictor) << " t " << t;
     }
     std::string flipped = bytes;
     flipped[bytes.size() / 2] ^= 0x10;

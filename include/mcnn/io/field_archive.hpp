@@ -8,17 +8,21 @@
 
 #include "mcnn/io/field_table.hpp"
 
+#include <limits>
 #include <string>
 #include <type_traits>
 
 namespace mcnn::io {
 
 /// Visits every field of `o` with the archive `a` (reads into `o` when `A::reading`). `Error` is the
-/// exception type thrown for a value out of bounds while reading.
+/// exception type thrown for a value out of bounds while reading. `format_version` is the version of
+/// the file read or written: fields first stored by a later version (Field::since) are skipped and
+/// keep their value; the default visits every field (the newest format).
 template <class Error, class A, class Owner>
-void describe_fields(A& a, Owner& o) {
+void describe_fields(A& a, Owner& o, int format_version = std::numeric_limits<int>::max()) {
   for_each_field(Owner::fields(), [&](const auto& f) {
     using T = typename std::decay_t<decltype(f)>::value_type;
+    if (f.since_version > format_version) return;
     const std::string key(f.name);
     T& v = f.of(o);
     if constexpr (std::is_enum_v<T>) {

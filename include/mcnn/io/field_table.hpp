@@ -126,9 +126,18 @@ struct Field {
   Bounds bounds{};
   int (*size)(const Owner&) = nullptr;
   ScalarMeans scalar_means = ScalarMeans::constant;
+  /// The first version of the owner's binary format that stores this field (0: every version); an
+  /// older file lacks it, and reading one keeps the owner's value (its default).
+  int since_version = 0;
 
   constexpr T& of(Owner& o) const { return o.*member; }
   constexpr const T& of(const Owner& o) const { return o.*member; }
+  /// This field, first stored by format version `version` (see since_version).
+  constexpr Field since(int version) const {
+    Field f = *this;
+    f.since_version = version;
+    return f;
+  }
 };
 
 /// Builds a field; `make_field<&S::x>(...)` is not possible for data members before C++26, so the

@@ -107,11 +107,11 @@ class RffRls {
   Eigen::MatrixXd cal_x_, cal_y_;   ///< calibration samples, D × B and N × B
   Eigen::VectorXd pair_distances_;  ///< scratch of the median heuristic
   // The linear calibration predictor (empty when unused): x̄ (D), P = (S + I)⁻¹ (D × D, lower
-  // triangle), V = P S_xy (D × N), and scratch δ, x − x̄ (mutable: predict is const) and the gain.
+  // triangle), V = P S_xy (D × N), and scratch: δ = x − x̄ (of update and of the const predict) and
+  // the gain.
   Eigen::VectorXd linear_x_mean_;
   Eigen::MatrixXd linear_P_, linear_V_;
-  Eigen::VectorXd linear_delta_;
-  mutable Eigen::VectorXd linear_probe_;
+  mutable Eigen::VectorXd linear_delta_;
   Eigen::VectorXd linear_gain_;
   int cal_count_ = 0, replayed_ = 0;
   bool calibrated_ = false;

@@ -91,7 +91,8 @@ struct RffRlsParameters {
         field("calibration_predictor", &P::calibration_predictor,
               "what predicts during calibration: mean (the running mean of the outputs) or linear (ridge regression "
               "on the inputs, unit ridge on the slopes in input units, intercept free); it does not change what is "
-              "learned"),
+              "learned")
+            .since(4),  // binary format version 3 lacks it: such files load as mean
         io::sized_field("length_scale", &P::length_scale, &P::inputs,
                         "Gaussian-kernel length scale per input, in input units (a number: every input; 0: from the "
                         "calibration rule)",
