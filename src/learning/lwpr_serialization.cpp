@@ -15,6 +15,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +35,8 @@ using io::detail::put_le;
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
 constexpr std::uint32_t kBinaryVersion = 2;  // 2: max_fields
 constexpr int kJsonVersion = 2;              // 2: max_fields
+/// The oldest versions read: version 1 is version 2 without `max_fields` (Field::since), i.e. 0.
+constexpr int kOldestVersion = 1;
 constexpr const char* kJsonFormat = "mcnn-lwpr";
 
 // ---- one description of the contents, used by all four archives ------------------------------
@@ -41,10 +44,11 @@ constexpr const char* kJsonFormat = "mcnn-lwpr";
 // matrix(key, MatrixXd&, rows, cols), push(key) / pop() to enter and leave a named object,
 // count(key, int&) before a list, item(i) / end_item() for its elements.
 
+/// `version`: of the file read (fields it predates keep their defaults); writers use the newest.
 template <class A>
-void describe_parameters(A& a, LwprParameters& p) {
+void describe_parameters(A& a, LwprParameters& p, int version = std::numeric_limits<int>::max()) {
   a.push("parameters");
-  io::describe_fields<FormatError>(a, p);  // the field table's order is the format's order
+  io::describe_fields<FormatError>(a, p, version);  // the field table's order is the format's order
   a.pop();
 }
 
@@ -307,9 +311,9 @@ void check_state(const LwprState& st) {
 }
 
 template <class Reader>
-std::unique_ptr<LwprState> read_state(Reader& reader) {
+std::unique_ptr<LwprState> read_state(Reader& reader, int version) {
   LwprParameters p;
-  describe_parameters(reader, p);
+  describe_parameters(reader, p, version);
   std::unique_ptr<LwprState> st;
   try {
     st = std::make_unique<LwprState>(p);
@@ -338,9 +342,9 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
       BinaryReader header(bytes.data() + sizeof(kMagic), bytes.size() - sizeof(kMagic));
       int version = 0;
       header.scalar("version", version);
-      if (static_cast<std::uint32_t>(version) != kBinaryVersion) {
-        throw FormatError(fmt::format("binary format version {} is not supported (this build reads version {})",
-                                      version, kBinaryVersion));
+      if (version < kOldestVersion || static_cast<std::uint32_t>(version) > kBinaryVersion) {
+        throw FormatError(fmt::format("binary format version {} is not supported (this build reads versions {} to {})",
+                                      version, kOldestVersion, kBinaryVersion));
       }
       std::int64_t payload = 0;
       header.scalar("payload size", payload);
@@ -357,7 +361,7 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
         throw FormatError("checksum mismatch: the file is corrupt");
       }
       BinaryReader body(bytes.data() + start, static_cast<std::size_t>(payload));
-      auto st = read_state(body);
+      auto st = read_state(body, version);
       if (body.position() != static_cast<std::size_t>(payload)) throw FormatError("trailing bytes after the model");
       return st;
     }
@@ -372,9 +376,10 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
           fmt::format("JSON document is not an mcnn LWPR model (key 'format' must be \"{}\")", kJsonFormat));
     }
     if (!root.contains("version") || !root["version"].is_number_integer() ||
-        root["version"].get<int>() != kJsonVersion) {
-      throw FormatError(fmt::format("JSON format version {} is not supported (this build reads version {})",
-                                    root.contains("version") ? root["version"].dump() : "missing", kJsonVersion));
+        root["version"].get<int>() < kOldestVersion || root["version"].get<int>() > kJsonVersion) {
+      throw FormatError(fmt::format("JSON format version {} is not supported (this build reads versions {} to {})",
+                                    root.contains("version") ? root["version"].dump() : "missing", kOldestVersion,
+                                    kJsonVersion));
     }
     if (root.contains("checksum")) {  // written by save_json; a hand-edited model drops it
       const nlohmann::json& sum = root["checksum"];
@@ -386,7 +391,7 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
             "its 'checksum' key; the state is then checked value by value)");
     }
     JsonReader reader(root);
-    return read_state(reader);
+    return read_state(reader, root["version"].get<int>());
   } catch (const FormatError& e) {
     throw std::runtime_error(fmt::format("cannot load LWPR model '{}': {}", path, e.what()));
   }

@@ -1,6 +1,7 @@
 // Save/load of whole models: exact round trips in both formats, and clear errors that leave the
 // caller's model untouched.
 #include "learning/lwpr_test_support.hpp"
+#include "../data/learning/fixture_stream.hpp"
 #include "../test_temp.hpp"
 #include "mcnn/io/atomic_file.hpp"
 #include "mcnn/learning/lwpr_benchmarks.hpp"
@@ -179,6 +180,29 @@ TEST(LwprSerialization, AJsonStateNoUpdateCouldProduceIsRefused) {
   Lwpr unsealed = Lwpr::load(temp_path("unsealed.json"));
   Lwpr source_again = Lwpr::load(path);
   expect_identical_futures(source_again, unsealed);
+}
+
+TEST(LwprSerialization, VersionOneFilesLoadAndContinueAsTheyDidBefore) {
+  // tests/data/learning/README.md: a model in format version 1 (before max_fields; commit fc36983),
+  // binary and JSON, and the predictions that code made after 20 more samples of the stream
+  // (fixture_stream.hpp).
+  const std::vector<double> expected{
+      -0x1.7db46095f7a24p-1, 0x1.fcab8cdf4f925p+1, -0x1.2bee33de9b3f3p-2, 0x1.fb23939948ff4p+1, 0x1.495e3e1874e51p-2,
+      0x1.fab09cd2465d7p+1,  0x1.c880db6bd6e5ap-1, 0x1.f8563c8d6ad33p+1,  0x1.42de3dca29418p+0, 0x1.eee79e8896df8p+1};
+  for (const char* file : {"lwpr_v1_after_60.bin", "lwpr_v1_after_60.json"}) {
+    Lwpr m = Lwpr::load(std::string(MCNN_TEST_DATA_DIR "/learning/") + file);
+    EXPECT_EQ(m.parameters().max_fields, 0) << file;  // absent from version 1: no limit, as that code had
+    EXPECT_EQ(m.num_receptive_fields(0), 7) << file;
+    EXPECT_EQ(m.num_receptive_fields(1), 7) << file;
+    EXPECT_EQ(fixtures::continue_and_predict(m, 60), expected) << file;
+    // Saved again, it is a version 2 file that loads to the same bits.
+    EXPECT_EQ(Lwpr::from_binary(m.to_binary(), "memory").to_binary(), m.to_binary());
+  }
+  // A version this build does not read is named.
+  EXPECT_EQ(fixtures::error_of_version<Lwpr>(
+                Lwpr::load(MCNN_TEST_DATA_DIR "/learning/lwpr_v1_after_60.bin").to_binary(), 3, "new.bin"),
+            "cannot load LWPR model 'new.bin': binary format version 3 is not supported (this build reads versions 1 "
+            "to 2)");
 }
 
 TEST(LwprSerialization, SavingIsAtomic) {

@@ -5,6 +5,7 @@
 #include "mcnn/cerebellum/circuit_config_yaml.hpp"
 #include "mcnn/cerebellum/rff_rls_granular_layer.hpp"
 #include "mcnn/learning/rff_rls.hpp"
+#include "../data/learning/fixture_stream.hpp"
 
 #include <gtest/gtest.h>
 
@@ -327,11 +328,7 @@ TEST(RffRls, SavedModelsContinueBitForBitAndCorruptionIsRefused) {
 
 TEST(RffRls, VersionThreeFilesLoadAndContinueAsTheyDidBefore) {
   // tests/data/learning/README.md: files of format version 3 (commit a3e0d16) and the predictions that
-  // code made after 20 more samples; the stream is make_rff_rls_v3.cpp's.
-  const auto x_of = [](int t) { return Eigen::Vector2d(std::sin(0.37 * t), std::cos(0.23 * t + 1.0)); };
-  const auto y_of = [](const Eigen::Vector2d& x) {
-    return Eigen::Vector2d(std::sin(2 * x[0]) + 0.5 * x[1], 3 + std::cos(x[0] * x[1]));
-  };
+  // code made after 20 more samples of the stream (fixture_stream.hpp).
   const std::vector<std::pair<int, std::vector<double>>> expected{
       {6,
        {-0x1.6d82dd3c002f8p-1, 0x1.04030623bcf16p+2, -0x1.a6e407601924p-3, 0x1.04b70cbdd7601p+2, 0x1.8d7b014edd472p-2,
@@ -345,25 +342,14 @@ TEST(RffRls, VersionThreeFilesLoadAndContinueAsTheyDidBefore) {
     EXPECT_EQ(m.parameters().features, 8);
     EXPECT_EQ(m.updates(), stop);
     EXPECT_EQ(m.calibrated(), stop >= 10);
-    for (int t = stop; t < stop + 20; ++t) ASSERT_EQ(m.update(x_of(t), y_of(x_of(t))), LwprStatus::ok);
-    Eigen::VectorXd y(2);
-    for (int k = 0; k < 5; ++k) {
-      ASSERT_EQ(m.predict(x_of(1000 + k), y), LwprStatus::ok);
-      EXPECT_EQ(y[0], predictions[2 * k]) << "stop " << stop << " probe " << k;
-      EXPECT_EQ(y[1], predictions[2 * k + 1]) << "stop " << stop << " probe " << k;
-    }
+    EXPECT_EQ(fixtures::continue_and_predict(m, stop), predictions) << "stop " << stop;
     // Saved again, it is a version 4 file that loads to the same bits.
     EXPECT_EQ(RffRls::from_binary(m.to_binary(), "memory").to_binary(), m.to_binary());
   }
   // A version this build does not read is named.
-  std::string bytes = RffRls::load(MCNN_TEST_DATA_DIR "/learning/rff_rls_v3_after_6.bin").to_binary();
-  bytes[8] = 2;  // the version's low byte (little-endian int32 after the 8-byte magic)
-  try {
-    (void)RffRls::from_binary(bytes, "old.bin");
-    ADD_FAILURE() << "version 2 was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "old.bin: format version 2 is not supported (this build reads versions 3 to 4)");
-  }
+  EXPECT_EQ(fixtures::error_of_version<RffRls>(
+                RffRls::load(MCNN_TEST_DATA_DIR "/learning/rff_rls_v3_after_6.bin").to_binary(), 2, "old.bin"),
+            "old.bin: format version 2 is not supported (this build reads versions 3 to 4)");
 }
 
 TEST(RffRls, TheSeedFixesTheFeatures) {

@@ -102,7 +102,8 @@ struct LwprParameters {
         field("max_fields", &P::max_fields,
               "mcnn extension: at most this many receptive fields per output; a sample that would create one more "
               "creates none, so the work and memory per update stay bounded (0: no limit, the reference library)",
-              "fields", io::non_negative),
+              "fields", io::non_negative)
+            .since(2),  // format version 1 lacks it: such files load with 0, as that code behaved
         sized_field("norm_in", &P::norm_in, &P::inputs,
                     "input scaling: the model works on x_j / norm_in[j]; set it to the input's spread", "",
                     io::positive),
