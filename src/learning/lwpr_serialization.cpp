@@ -30,13 +30,12 @@ using io::detail::BinaryReader;
 using io::detail::BinaryWriter;
 using io::detail::fnv1a;
 using io::detail::FormatError;
-using io::detail::put_le;
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
-constexpr std::uint32_t kBinaryVersion = 2;  // 2: max_fields
-constexpr int kJsonVersion = 2;              // 2: max_fields
-/// The oldest versions read: version 1 is version 2 without `max_fields` (Field::since), i.e. 0.
-constexpr int kOldestVersion = 1;
+/// The format version of both the binary and the JSON files (2: max_fields).
+constexpr std::int32_t kVersion = 2;
+/// The oldest version read: version 1 is version 2 without `max_fields` (Field::since), i.e. 0.
+constexpr std::int32_t kOldestVersion = 1;
 constexpr const char* kJsonFormat = "mcnn-lwpr";
 
 // ---- one description of the contents, used by all four archives ------------------------------
@@ -339,30 +338,11 @@ std::unique_ptr<LwprState> read_state(Reader& reader, int version) {
 std::unique_ptr<LwprState> parse_model(const std::string& path, const std::string& bytes) {
   try {
     if (bytes.size() >= sizeof(kMagic) && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) == 0) {
-      BinaryReader header(bytes.data() + sizeof(kMagic), bytes.size() - sizeof(kMagic));
-      int version = 0;
-      header.scalar("version", version);
-      if (version < kOldestVersion || static_cast<std::uint32_t>(version) > kBinaryVersion) {
-        throw FormatError(fmt::format("binary format version {} is not supported (this build reads versions {} to {})",
-                                      version, kOldestVersion, kBinaryVersion));
-      }
-      std::int64_t payload = 0;
-      header.scalar("payload size", payload);
-      const std::size_t start = sizeof(kMagic) + header.position();
-      if (payload < 0 || bytes.size() != start + static_cast<std::size_t>(payload) + 8) {
-        throw FormatError(
-            fmt::format("file size {} does not match the recorded payload size {} (truncated or extended file)",
-                        bytes.size(), payload));
-      }
-      BinaryReader trailer(bytes.data() + start + static_cast<std::size_t>(payload), 8);
-      std::int64_t checksum = 0;
-      trailer.scalar("checksum", checksum);
-      if (static_cast<std::uint64_t>(checksum) != fnv1a(bytes.data() + start, static_cast<std::size_t>(payload))) {
-        throw FormatError("checksum mismatch: the file is corrupt");
-      }
-      BinaryReader body(bytes.data() + start, static_cast<std::size_t>(payload));
+      std::int32_t version = 0;
+      const std::string payload = io::detail::unseal(bytes, kMagic, kOldestVersion, kVersion, "LWPR model", version);
+      BinaryReader body(payload.data(), payload.size());
       auto st = read_state(body, version);
-      if (body.position() != static_cast<std::size_t>(payload)) throw FormatError("trailing bytes after the model");
+      if (body.position() != payload.size()) throw FormatError("trailing bytes after the model");
       return st;
     }
     nlohmann::json root;
@@ -375,11 +355,11 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
       throw FormatError(
           fmt::format("JSON document is not an mcnn LWPR model (key 'format' must be \"{}\")", kJsonFormat));
     }
-    if (!root.contains("version") || !root["version"].is_number_integer() ||
-        root["version"].get<int>() < kOldestVersion || root["version"].get<int>() > kJsonVersion) {
+    const nlohmann::json version = root.value("version", nlohmann::json());
+    if (!version.is_number_integer() || version.get<std::int64_t>() < kOldestVersion ||
+        version.get<std::int64_t>() > kVersion) {
       throw FormatError(fmt::format("JSON format version {} is not supported (this build reads versions {} to {})",
-                                    root.contains("version") ? root["version"].dump() : "missing", kOldestVersion,
-                                    kJsonVersion));
+                                    version.is_null() ? "missing" : version.dump(), kOldestVersion, kVersion));
     }
     if (root.contains("checksum")) {  // written by save_json; a hand-edited model drops it
       const nlohmann::json& sum = root["checksum"];
@@ -391,7 +371,7 @@ std::unique_ptr<LwprState> parse_model(const std::string& path, const std::strin
             "its 'checksum' key; the state is then checked value by value)");
     }
     JsonReader reader(root);
-    return read_state(reader, root["version"].get<int>());
+    return read_state(reader, version.get<int>());
   } catch (const FormatError& e) {
     throw std::runtime_error(fmt::format("cannot load LWPR model '{}': {}", path, e.what()));
   }
@@ -407,12 +387,7 @@ std::string Lwpr::to_binary() const {
   BinaryWriter body;
   describe_parameters(body, state_->params);
   describe_state(body, *state_);
-  std::string file(kMagic, sizeof(kMagic));
-  put_le<std::int32_t>(file, static_cast<std::int32_t>(kBinaryVersion));
-  put_le<std::int64_t>(file, static_cast<std::int64_t>(body.out.size()));
-  file += body.out;
-  put_le<std::uint64_t>(file, fnv1a(body.out.data(), body.out.size()));
-  return file;
+  return io::detail::seal(kMagic, kVersion, body.out);
 }
 
 Lwpr Lwpr::from_binary(const std::string& bytes, const std::string& where) {
@@ -424,7 +399,7 @@ void Lwpr::save_binary(const std::string& path) const { io::write_file_atomicall
 void Lwpr::save_json(const std::string& path) const {
   JsonWriter w;
   w.root["format"] = kJsonFormat;
-  w.root["version"] = kJsonVersion;
+  w.root["version"] = kVersion;
   describe_parameters(w, state_->params);
   describe_state(w, *state_);
   w.root["checksum"] = json_checksum(w.root);

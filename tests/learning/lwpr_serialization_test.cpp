@@ -201,7 +201,7 @@ TEST(LwprSerialization, VersionOneFilesLoadAndContinueAsTheyDidBefore) {
   // A version this build does not read is named.
   EXPECT_EQ(fixtures::error_of_version<Lwpr>(
                 Lwpr::load(MCNN_TEST_DATA_DIR "/learning/lwpr_v1_after_60.bin").to_binary(), 3, "new.bin"),
-            "cannot load LWPR model 'new.bin': binary format version 3 is not supported (this build reads versions 1 "
+            "cannot load LWPR model 'new.bin': format version 3 is not supported (this build reads versions 1 "
             "to 2)");
 }
 

@@ -9,10 +9,10 @@
 #include "mcnn/io/field_table.hpp"
 
 #include <Eigen/Core>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -72,11 +72,9 @@ void read_fields_json(const nlohmann::json& obj, Owner& o, Fail&& fail) {
     if (!obj.is_object() || !obj.contains(key)) return;
     const nlohmann::json& v = obj[key];
     const auto number = [&](const nlohmann::json& x) {
+      const bool bounded = std::isfinite(f.bounds.lo) || std::isfinite(f.bounds.hi);
       if (!x.is_number() || !f.bounds.contains(x.get<double>()))
-        fail(
-            key,
-            f.bounds.describe() == "finite" ? std::string("must be a finite number") : "must be " + f.bounds.describe(),
-            v);
+        fail(key, bounded ? "must be " + f.bounds.describe() : std::string("must be a finite number"), v);
       return x.get<double>();
     };
     if constexpr (std::is_same_v<T, double>) {
