@@ -80,7 +80,7 @@ std::vector<Experiment> suite(const ReproduceOptions& o) {
     // The baselines of docs/model.md §9.4: computed torque with the plant's exact inverse dynamics
     // (the floor), iterative learning control on the weak PID from learn_start, and a position PID
     // tuned by its pole-placement rule.
-    add("CT", "I", "  computed_torque: {bandwidth: 2}\n");
+    add("CT", "I", "  computed_torque: {bandwidth: 2, phase_budget: 0.5}\n");
     add("ILC", "I", "  ilc: {gain: 0.05, lead: 1}\n");
     add("PID", "I", "  position_pid: {phase_budget: 0.5}\n");
   }

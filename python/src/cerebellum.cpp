@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
 #include <type_traits>
 
@@ -73,9 +74,16 @@ Eigen::MatrixXd per_channel(py::handle v, const CircuitParameters& p, const std:
 
 void set_plasticity(CircuitParameters& p, const std::string& rule, const std::string& name, py::handle v) {
   with_rule_field(rule, name, [&]<class R>(std::type_identity<R>, const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;  // double, or int (a lag in ticks)
     const Eigen::MatrixXd m = per_channel(v, p, rule + "." + name, field.bounds);
+    if constexpr (std::is_same_v<T, int>) {
+      for (Eigen::Index i = 0; i < m.size(); ++i) {
+        if (m.data()[i] != std::floor(m.data()[i]))
+          throw py::value_error(fmt::format("{}.{}: entries must be integers (got {})", rule, name, m.data()[i]));
+      }
+    }
     for (int n = 0; n < p.joints; ++n)
-      for (int c = 0; c < p.channels; ++c) field.of(p.at(n, c).template rule<R>()) = m(n, c);
+      for (int c = 0; c < p.channels; ++c) field.of(p.at(n, c).template rule<R>()) = static_cast<T>(m(n, c));
   });
 }
 

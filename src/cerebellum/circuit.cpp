@@ -38,7 +38,7 @@ const char* describe(CircuitStatus s) noexcept {
 
 Circuit::Circuit(CircuitParameters params) : params_(std::move(params)) {
   params_.validate();
-  state_.resize(params_.joints, params_.channels);
+  state_.resize(params_.joints, params_.channels, params_.io_history_ticks());
   layer_ = make_granular_layer(params_);
   x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
 }
@@ -52,13 +52,13 @@ Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer)
     params_.lwpr = lwpr->model().parameters();
   }
   params_.validate();
-  state_.resize(params_.joints, params_.channels);
+  state_.resize(params_.joints, params_.channels, params_.io_history_ticks());
   layer_ = std::move(layer);
   x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
 }
 
 void Circuit::reset() {
-  state_.resize(params_.joints, params_.channels);
+  state_.resize(params_.joints, params_.channels, params_.io_history_ticks());
   if (layer_) layer_->reset();
   x_pf_external_.setZero();
   learning_enabled_ = true;
@@ -146,6 +146,8 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
   }
 
   const WeightBounds bound{P.clip_weights, P.weight_min, P.weight_max, P.leak, P.leak_rate};
+  const auto H = static_cast<std::int64_t>(S.io_history.cols() / std::max(C, 1));
+  const auto history_slot = [H](std::int64_t t) { return static_cast<int>(((t % H) + H) % H); };
 
   // (2) Unit learning machines: the C microcircuits of each joint in order, then its DCN (docs/model.md §3).
   for (int n = 0; n < N; ++n) {
@@ -167,11 +169,15 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     const SignalRange range_p{lambda * jp.range_signal.lo, lambda * jp.range_signal.hi};
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
     for (int c = 0; c < C; ++c) {
+      // io(k − L) for the agreement drive: the last tick's, or the history's ring (block t mod H).
+      const int lag = P.at(n, c).rule<IoDcnRule>().agreement_lag;
+      const double io_lagged = lag == 1 ? S.io(n, c) : S.io_history(n, history_slot(S.ticks - lag) * C + c);
+      if (H > 0) S.io_history(n, history_slot(S.ticks - 1) * C + c) = S.io(n, c);  // io(k−1) joins the history
       MicrocircuitWeights w;
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
       const MicrocircuitSignals m =
           microcircuit_step(P.at(n, c), range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
-                            S.x_pf[n], teach[n], x_dcn_previous, S.io(n, c), w);
+                            S.x_pf[n], teach[n], x_dcn_previous, io_lagged, w);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

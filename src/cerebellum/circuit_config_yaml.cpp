@@ -102,8 +102,9 @@ struct Reader {
           io::for_each_field(R::fields(), [&](const auto& f) {
             if (known || f.name != param) return;
             known = true;
-            per_channel<double>(pk.second, rule_key + "." + param, f.bounds,
-                                [&](int n, int c, double v) { f.of(p.at(n, c).template rule<R>()) = v; });
+            using T = typename std::decay_t<decltype(f)>::value_type;  // double, or int (a lag in ticks)
+            per_channel<T>(pk.second, rule_key + "." + param, f.bounds,
+                           [&](int n, int c, T v) { f.of(p.at(n, c).template rule<R>()) = v; });
           });
           if (!known) {
             rd.fail(pk.first, rule_key + "." + param,

@@ -1,5 +1,6 @@
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include <array>
@@ -89,6 +90,12 @@ void check_range(const SignalRange& r, const std::string& name) {
   }
 }
 }  // namespace
+
+int CircuitParameters::io_history_ticks() const {
+  int lag = 1;
+  for (const ChannelParameters& ch : channel) lag = std::max(lag, ch.rule<IoDcnRule>().agreement_lag);
+  return lag - 1;
+}
 
 void CircuitParameters::validate() const {
   io::check_bounds(*this, "circuit parameter ");

@@ -85,10 +85,11 @@ namespace {
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'I', 'R', 'C'};
 constexpr std::int32_t kVersion = 1;
 
-/// The state in the order of the file: the weights (PlasticityRules' order), then the signals of
-/// CircuitState::signal_fields() in their order (the units as one int32 per joint).
+/// The state in the order of the file: the weights (PlasticityRules' order), the signals of
+/// CircuitState::signal_fields() in their order (the units as one int32 per joint), then the io
+/// history of H ticks (N × C·H; nothing when H = 0).
 template <class A>
-void describe_state(A& a, CircuitState& s, int N, int C) {
+void describe_state(A& a, CircuitState& s, int N, int C, int H) {
   for (Eigen::MatrixXd& w : s.weights) a.matrix("state matrix", w, N, C);
   io::for_each_field(CircuitState::signal_fields(), [&](const auto& f) {
     auto& v = s.*f.member;
@@ -101,6 +102,7 @@ void describe_state(A& a, CircuitState& s, int N, int C) {
       for (int n = 0; n < N; ++n) a.scalar("receptive_fields", v[n]);
     }
   });
+  a.matrix("io history", s.io_history, N, C * H);
 }
 }  // namespace
 
@@ -116,7 +118,7 @@ std::string Circuit::state_bytes() const {
   body.scalar("ticks", ticks);
   const int N = params_.joints, C = params_.channels;
   CircuitState s = state_;
-  describe_state(body, s, N, C);
+  describe_state(body, s, N, C, params_.io_history_ticks());
   std::string granular = layer_ ? layer_->save_bytes() : std::string();
   body.scalar("granular", granular);
   return io::detail::seal(kMagic, kVersion, body.out);
@@ -137,7 +139,7 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     CircuitState s = state_;
     body.scalar("ticks", s.ticks);
     const int N = params_.joints, C = params_.channels;
-    describe_state(body, s, N, C);
+    describe_state(body, s, N, C, params_.io_history_ticks());
     std::string granular;
     body.scalar("granular", granular);
     if (body.position() != payload.size()) fail("trailing bytes");

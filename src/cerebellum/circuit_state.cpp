@@ -4,7 +4,7 @@
 
 namespace mcnn::cerebellum {
 
-void CircuitState::resize(int joints, int channels) {
+void CircuitState::resize(int joints, int channels, int history_ticks) {
   for (Eigen::MatrixXd& w : weights) w = Eigen::MatrixXd::Zero(joints, channels);
   io::for_each_field(signal_fields(), [&](const auto& f) {
     auto& v = this->*f.member;
@@ -15,6 +15,7 @@ void CircuitState::resize(int joints, int channels) {
       v = T::Zero(joints);
     }
   });
+  io_history = Eigen::MatrixXd::Zero(joints, static_cast<Eigen::Index>(channels) * history_ticks);
   ticks = 0;
 }
 

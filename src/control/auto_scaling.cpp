@@ -48,6 +48,7 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     if (!keep_agreement) {
       ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
       ch.rule<cerebellum::IoDcnRule>().crossing_penalty = io_crossing_penalty;
+      ch.rule<cerebellum::IoDcnRule>().agreement_lag = 2 * sensor_delay + 1;
     }
   }
 }

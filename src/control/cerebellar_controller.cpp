@@ -18,6 +18,11 @@
 
 namespace mcnn::control {
 
+double ComputedTorqueParameters::omega(double dt) const {
+  constexpr double kCrossover = 2.058;  // |2ω·jx + ω²| = x² at x = ω_c / ω: x² = 2 + √5
+  return std::min(2.0 * std::numbers::pi * bandwidth, phase_budget / (kCrossover * (delay + 1) * dt));
+}
+
 const char* describe(ControllerStatus s) noexcept {
   switch (s) {
     case ControllerStatus::ok:
@@ -61,6 +66,17 @@ void ControllerParameters::validate() const {
     throw std::invalid_argument("controller: learn_start, learn_stop and correct_start must not be NaN");
   }
   io::check_per_joint_limit(torque_limit, N, "controller: torque_limit");
+  if (computed_torque) {
+    const ComputedTorqueParameters& ct = *computed_torque;
+    if (!(ct.bandwidth > 0.0) || !std::isfinite(ct.bandwidth))
+      throw std::invalid_argument(
+          fmt::format("controller: computed_torque: bandwidth must be > 0 (got {})", ct.bandwidth));
+    if (!(ct.phase_budget > 0.0 && ct.phase_budget <= 1.2))
+      throw std::invalid_argument(
+          fmt::format("controller: computed_torque: phase_budget must be in (0, 1.2] (got {})", ct.phase_budget));
+    if (ct.delay < 0)
+      throw std::invalid_argument(fmt::format("controller: computed_torque: delay must be ≥ 0 (got {})", ct.delay));
+  }
   if (position_pid) {
     if (computed_torque) throw std::invalid_argument("controller: position_pid and computed_torque exclude each other");
     if (position_pid->inertia.size() != 0 && position_pid->inertia.size() != N)
@@ -214,7 +230,7 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     constexpr double h = 1e-3;
     planner_->sample(t + h, q_scratch_, qdot_plus_);
     planner_->sample(t - h, q_scratch_, qdot_minus_);
-    const double w = 2.0 * std::numbers::pi * params_.computed_torque->bandwidth;
+    const double w = params_.computed_torque->omega(params_.pid.dt);
     qddot_des_ = (qdot_plus_ - qdot_minus_) / (2.0 * h) + 2.0 * w * s.e_fb + w * w * s.epsilon;
     if (!inverse_model_ || !inverse_model_(q, qdot, qddot_des_, tau_ct_)) return ControllerStatus::no_inverse_model;
     s.dtau_c += tau_ct_;
@@ -364,7 +380,10 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   j["learn_stop"] = time(p.learn_stop);
   j["correct_start"] = time(p.correct_start);
   j["torque_limit"] = vec(p.torque_limit);
-  if (p.computed_torque) j["computed_torque"] = io::fields_json(*p.computed_torque);
+  if (p.computed_torque) {
+    j["computed_torque"] = io::fields_json(*p.computed_torque);
+    j["computed_torque"].update(io::fields_json(*p.computed_torque, ComputedTorqueParameters::derived_fields()));
+  }
   if (p.ilc) j["ilc"] = io::fields_json(*p.ilc);
   if (p.position_pid) {
     j["position_pid"] = io::fields_json(*p.position_pid);

@@ -36,7 +36,7 @@ cerebellum::CircuitParameters parse_circuit(const io::YamlReader& rd, const YAML
 }  // namespace
 
 ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N, double dt,
-                                                     const Eigen::VectorXd& effort_limit) {
+                                                     const Eigen::VectorXd& effort_limit, int sensor_delay) {
   ControllerParameters c;
   c.pid.dt = dt;
   c.pid.kp = c.pid.ki = c.pid.kd = Eigen::VectorXd::Zero(N);
@@ -121,17 +121,19 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     if (const std::string conflict = automatic.purkinje_range_conflict(); !conflict.empty())
       rd.fail(auto_node, "controller.auto.purkinje_range_min", conflict);
     automatic.effort_limit = effort_limit;
+    if (!(auto_node && auto_node.IsMap() && auto_node["sensor_delay"])) automatic.sensor_delay = sensor_delay;
     c.automatic = automatic;
     // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty
     // (docs/model.md §9.3) on every microcircuit whose file sets neither plasticity.io_dcn.agreement
-    // nor crossing_penalty itself.
+    // nor crossing_penalty nor agreement_lag itself.
     for (const char* role : {"inverse", "forward"}) {
       const std::string key = std::string("controller.") + role;
       bool given = false;
       for (const auto& [k, v] : circuit_nodes) {
         if (k == key && v.IsMap() && v["plasticity"] && v["plasticity"].IsMap() && v["plasticity"]["io_dcn"] &&
             v["plasticity"]["io_dcn"].IsMap() &&
-            (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"]))
+            (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"] ||
+             v["plasticity"]["io_dcn"]["agreement_lag"]))
           given = true;
       }
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);

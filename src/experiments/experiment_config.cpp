@@ -89,8 +89,9 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
     rd.fail(
         root["period"], "period",
         fmt::format("gives {:.3g} MAE periods over the duration (at most {:g})", x.duration / x.period, kMaxPeriods));
-  x.controller = control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt, x.effort_limit);
   x.sensors = root["sensors"] ? plants::SensorParameters::from_yaml(rd, root["sensors"]) : plants::SensorParameters{};
+  x.controller =
+      control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt, x.effort_limit, x.sensors.delay);
   if (x.controller.computed_torque || x.controller.position_pid) {
     // The baselines read the plant's exact model: computed torque every tick, the position PID's
     // tuning rule the range of the joints' inertia along the reference (docs/model.md §9.4).
@@ -109,6 +110,7 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
         x.controller.position_pid->delay = x.sensors.delay;
         x.controller.validate();
       }
+      if (x.controller.computed_torque) x.controller.computed_torque->delay = x.sensors.delay;
     } catch (const std::invalid_argument& e) {
       rd.fail(root["controller"][key], fmt::format("controller.{}", key), e.what());
     }

@@ -76,6 +76,48 @@ TEST(Circuit, ConstantPositiveErrorDrivesTheOutputUpWhileTheIoDcnWeightGrows) {
   EXPECT_NEAR(c.state().weight<IoDcnRule>()(0, 0), 500 * (1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100)), 1e-15);
 }
 
+// The agreement drive's lag L (docs/model.md §9.3): a position error of ±0.2 that turns over every 3
+// ticks (+ + + − − −, io = ±0.5) is what a loop with a sensor delay rings at. Signed by io(k − 3)
+// every tick disagrees from tick 3 on, so w_iodcn falls by MTP · 0.5 a tick; signed by io(k − 1) it
+// agrees on 4 ticks of 6 and grows. The io history is state: a circuit saved at tick 20 and reloaded
+// continues bit for bit.
+TEST(Circuit, TheAgreementLagSignsTheErrorByTheOneLTicksEarlier) {
+  const auto circuit = [](int lag) {
+    CircuitParameters p = one_joint_external();
+    for (ChannelParameters& ch : p.channel) {
+      ch.rule<IoDcnRule>().agreement = 1.0;
+      ch.rule<IoDcnRule>().agreement_lag = lag;
+    }
+    return Circuit(p);
+  };
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Zero(1), pf = Eigen::VectorXd::Zero(1), y(1);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
+  const auto run = [&](Circuit& c, int from, int to) {
+    for (int k = from; k < to; ++k) {
+      e(0, 0) = (k / 3) % 2 == 0 ? 0.2 : -0.2;
+      ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+    }
+  };
+  const double mtd = 1e-5 / std::pow(1.5, 100);  // the depression at |io| = 0.5 (negligible)
+  Circuit lagged = circuit(3);
+  EXPECT_EQ(lagged.state().io_history.cols(), 2 * 2) << "C · (L − 1) older ticks";
+  run(lagged, 0, 60);
+  EXPECT_NEAR(lagged.state().weight<IoDcnRule>()(0, 0), -57 * 1e-4 * 0.5 - 60 * mtd, 1e-15);
+  Circuit last = circuit(1);
+  EXPECT_EQ(last.state().io_history.cols(), 0);
+  run(last, 0, 60);
+  // Ticks 1 … 59: agreement except at the 19 turns (k = 3, 6, …, 57), tick 0 has no earlier io.
+  EXPECT_NEAR(last.state().weight<IoDcnRule>()(0, 0), (40 - 19) * 1e-4 * 0.5 - 60 * mtd, 1e-15);
+
+  Circuit whole = circuit(3), first = circuit(3), second = circuit(3);
+  run(whole, 0, 40);
+  run(first, 0, 20);
+  second.load_state_bytes(first.state_bytes(), "memory");
+  run(second, 20, 40);
+  EXPECT_EQ(second.state().weight<IoDcnRule>(), whole.state().weight<IoDcnRule>());
+  EXPECT_EQ(second.state().io_history, whole.state().io_history);
+}
+
 TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
   // io = 0, x_pf = 0 → x_pc = 0 → p = 0: ΔPF–PC = +LTP, ΔPC–DCN = −LTD, ΔMF–DCN = +LTP, ΔIO–DCN = −MTD.
   Circuit c(one_joint_external());

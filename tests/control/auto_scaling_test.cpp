@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -158,6 +159,32 @@ std::string config_error(const std::string& yaml, const Eigen::VectorXd& limits 
     return e.what();
   }
   return "";
+}
+
+// The agreement drive's lag in automatic mode is L = 2d + 1 for a sensor delay of d ticks (docs/model.md
+// §9.3): the experiment's sensors.delay, unless controller.auto.sensor_delay is given; a file that sets
+// plasticity.io_dcn.agreement_lag keeps its own; the thesis's mode keeps L = 1.
+TEST(AutoScaling, TheAgreementLagFollowsTheSensorDelay) {
+  const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
+  const auto lags = [&](const std::string& rest, int sensors_delay) {
+    const ControllerParameters c = controller_parameters_from_yaml(io::YamlReader("c.yaml"), YAML::Load(base + rest), 2,
+                                                                   0.02, Eigen::Vector2d(8, 3), sensors_delay);
+    std::vector<int> out;
+    for (const cerebellum::CircuitParameters* circuit : {&c.inverse_circuit, &c.forward_circuit})
+      for (const cerebellum::ChannelParameters& ch : circuit->channel)
+        out.push_back(ch.rule<cerebellum::IoDcnRule>().agreement_lag);
+    return out;
+  };
+  EXPECT_EQ(lags("}", 0), std::vector<int>(8, 1));
+  EXPECT_EQ(lags("}", 3), std::vector<int>(8, 7));
+  EXPECT_EQ(lags(", auto: {sensor_delay: 1}}", 3), std::vector<int>(8, 3)) << "the file's own delay wins";
+  EXPECT_EQ(lags(", mode: auto, inverse: {plasticity: {io_dcn: {agreement: 1, agreement_lag: 2}}}}", 3),
+            (std::vector<int>{2, 2, 2, 2, 7, 7, 7, 7}));
+  EXPECT_EQ(lags(", inverse: {output_gain: 5}, forward: {output_gain: 1}}", 3), std::vector<int>(8, 1))
+      << "the thesis's mode";
+  EXPECT_NE(config_error(base + ", auto: {sensor_delay: -1}}").find("sensor_delay"), std::string::npos);
+  EXPECT_NE(config_error(base + ", inverse: {plasticity: {io_dcn: {agreement_lag: 0}}}}").find("agreement_lag"),
+            std::string::npos);
 }
 
 TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
@@ -353,8 +380,9 @@ namespace mcnn::control {
 namespace {
 
 // The computed-torque baseline (docs/model.md §9.4) on the 2-link arm: with the plant's exact inverse
-// dynamics the error decays as a critically damped system at ω = 2π·2 rad/s, so after 5 s it is far
-// below the weak PID's; without a model the controller refuses the tick.
+// dynamics the error decays as a critically damped system at ω = 12.15 rad/s (the delay rule at 50 Hz,
+// below 2π·2), so after 5 s it is far below the weak PID's; without a model the controller refuses the
+// tick.
 TEST(ComputedTorque, WithTheExactModelTheArmTracksTheReferenceAndWithoutOneTheTickIsRefused) {
   ControllerParameters p = arm2_spec_setting(Architecture::feedback_only);
   p.computed_torque = ComputedTorqueParameters{};
@@ -375,6 +403,52 @@ TEST(ComputedTorque, WithTheExactModelTheArmTracksTheReferenceAndWithoutOneTheTi
   // The arm starts on the reference's offset; the remaining error comes from the zero-order hold of
   // the 50 Hz command and the finite-difference q̈_r.
   EXPECT_LT(worst, 2e-3);
+}
+
+// The bandwidth rule by hand: ω = min(2π·bandwidth, φ / (2.058 (d + 1) dt)).
+TEST(ComputedTorque, TheBandwidthSpendsThePhaseBudgetOnTheDeadTime) {
+  ComputedTorqueParameters p;                               // 2 Hz, φ = 0.5
+  EXPECT_NEAR(p.omega(0.02), 0.5 / (2.058 * 0.02), 1e-12);  // 12.149 < 4π: the rule binds
+  p.delay = 3;
+  EXPECT_NEAR(p.omega(0.02), 0.5 / (2.058 * 0.08), 1e-12);  // 3.037 rad/s = 0.48 Hz
+  p.bandwidth = 0.25;
+  EXPECT_NEAR(p.omega(0.02), 2.0 * std::numbers::pi * 0.25, 1e-12);  // the cap binds
+  p.delay = 0;
+  p.bandwidth = 2.0;
+  EXPECT_NEAR(p.omega(0.001), 4.0 * std::numbers::pi, 1e-12);  // 1 kHz: 243 rad/s allowed, the cap binds
+}
+
+// Why the rule: the same arm seen through a 3-tick sensor delay (what SensorModel does: the
+// controller gets q, q̇ of 3 ticks ago). The error loop crosses over at 2.06 ω; at ω = 2π·2 the dead
+// time (d + 1) dt = 80 ms costs 119° there, more than the 76° margin, so the loop rings up to the
+// actuator's bound (an error of 1.5 rad); told the delay, the rule lowers ω to 3.04 rad/s and the
+// error stays below 0.07 rad (what the model evaluated at the 60 ms old state leaves).
+TEST(ComputedTorque, ToldTheSensorDelayTheExactModelLoopStaysStable) {
+  const auto worst_error = [](int told_delay) {
+    ControllerParameters p = arm2_spec_setting(Architecture::feedback_only);
+    p.computed_torque = ComputedTorqueParameters{};
+    p.computed_torque->delay = told_delay;
+    plants::TwoLinkArm arm(arm2_spec_plant());
+    CerebellarController c(p, arm2_spec_reference());
+    c.set_inverse_model([&arm](const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+                               const Eigen::Ref<const Eigen::VectorXd>& a,
+                               Eigen::Ref<Eigen::VectorXd> t) { return arm.inverse_dynamics(q, v, a, t); });
+    std::deque<std::pair<Eigen::VectorXd, Eigen::VectorXd>> line(4, {arm.q(), arm.qdot()});  // 3 ticks old at front
+    const auto reference = arm2_spec_reference();
+    Eigen::VectorXd tau(2), q_r(2), qdot_r(2);
+    double worst = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      reference->sample(0.02 * k, q_r, qdot_r);
+      if (k >= 500) worst = std::max(worst, (q_r - arm.q()).cwiseAbs().maxCoeff());  // the true error
+      line.emplace_back(arm.q(), arm.qdot());
+      line.pop_front();
+      if (c.update(0.02 * k, 0.02, line.front().first, line.front().second, tau) != ControllerStatus::ok) return 1e9;
+      arm.step(tau.cwiseMax(-20.0).cwiseMin(20.0), 0.02);  // a bounded actuator: an unstable loop rings, not NaN
+    }
+    return worst;
+  };
+  EXPECT_GT(worst_error(0), 0.5) << "2 Hz under an 80 ms dead time is past the margin: it rings at the limit";
+  EXPECT_LT(worst_error(3), 0.1);
 }
 
 }  // namespace

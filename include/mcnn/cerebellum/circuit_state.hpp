@@ -36,6 +36,9 @@ struct CircuitState {
   Eigen::VectorXd x_pf, dcn_pc, dcn_mf, dcn_io, x_dcn, output;
   // Per joint: the homeostatic Purkinje range's running mean of x_pc² (state) and λ of the last tick.
   Eigen::VectorXd x_pc_power, p_scale;
+  /// io of the H ticks before the last (H = CircuitParameters::io_history_ticks()), for the IO–DCN
+  /// agreement drive's lag: N × (C·H), io of tick t in column block t mod H (state; empty when H = 0).
+  Eigen::MatrixXd io_history;
   Eigen::VectorXi units;   ///< units of the granular layer per joint after the tick (LWPR: receptive fields)
   std::int64_t ticks = 0;  ///< accepted ticks
 
@@ -87,8 +90,8 @@ struct CircuitState {
                                 &S::units});
   }
 
-  /// All matrices N × C and vectors N, zero.
-  void resize(int joints, int channels);
+  /// All matrices N × C and vectors N, and io_history N × (C·history_ticks), zero.
+  void resize(int joints, int channels, int history_ticks);
 };
 
 /// A column of a CSV of circuit signals: its name and where its values are (per joint: `real` or

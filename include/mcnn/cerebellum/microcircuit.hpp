@@ -104,14 +104,14 @@ struct WeightBounds {
 
 /// One tick of a microcircuit, in the order of docs/model.md §3: io; PF–PC change, x_pc; p and d;
 /// PC–DCN change, x_pcdcn; MF–DCN change, x_mfdcn; IO–DCN change, x_iodcn. Each weight changes before
-/// it is used; with `learn` false the weights are only read. `io_previous` is the last tick's io (the
-/// IO–DCN rule's sign-agreement drive; 0 at the first tick). p = Nsym(x_pc; range_p) and
+/// it is used; with `learn` false the weights are only read. `io_lagged` is the io of the tick the IO–DCN
+/// rule's sign-agreement drive compares with, L ticks earlier (0 before tick L). p = Nsym(x_pc; range_p) and
 /// d = Nsym(x_dcn(k−1); range_dcn) (the joint's range_signal times its homeostatic scale λ, and
 /// times its dcn_range_factor).
 inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const SignalRange& range_p,
                                              const SignalRange& range_dcn, const WeightBounds& bound, bool learn,
                                              double error, double x_pf, double x_teach, double x_dcn_previous,
-                                             double io_previous, MicrocircuitWeights& w) {
+                                             double io_lagged, MicrocircuitWeights& w) {
   double& w_pfpc = w[PlasticityRules::index<PfPcRule>()];
   double& w_pcdcn = w[PlasticityRules::index<PcDcnRule>()];
   double& w_mfdcn = w[PlasticityRules::index<MfDcnRule>()];
@@ -126,7 +126,7 @@ inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const 
   s.x_pcdcn = w_pcdcn * s.p;
   if (learn) w_mfdcn = bound.update(w_mfdcn, ch.rule<MfDcnRule>().delta(s.p), s.io);
   s.x_mfdcn = w_mfdcn * x_teach;
-  if (learn) w_iodcn = bound.update(w_iodcn, ch.rule<IoDcnRule>().delta(s.io, io_previous), s.io);
+  if (learn) w_iodcn = bound.update(w_iodcn, ch.rule<IoDcnRule>().delta(s.io, io_lagged), s.io);
   s.x_iodcn = w_iodcn * s.io;
   return s;
 }

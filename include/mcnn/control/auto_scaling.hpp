@@ -55,6 +55,9 @@ struct AutoScalingParameters {
   double mf_dcn_loop_gain = 0.5;   ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
   double pc_dcn_gain = 0.5;        ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
   bool io_dcn_nonnegative = true;  ///< w_iodcn ≥ 0 (the IO–DCN path stays negative feedback on the error)
+  /// d [ticks]: the robot's sensor delay, what its user knows of it (an experiment takes its
+  /// `sensors.delay` unless the file sets this); the IO–DCN agreement drive's lag is L = 2d + 1.
+  int sensor_delay = 0;
   /// K_max: an LWPR granular layer whose max_fields is unset keeps at most max(K_max, capacity) fields per
   /// output, all preallocated (docs/model.md §9.2): no allocation and bounded work per tick.
   int granular_fields = 64;
@@ -93,6 +96,9 @@ struct AutoScalingParameters {
         field("pc_dcn_gain", &P::pc_dcn_gain, "bound on the sum over channels of |w_pcdcn| (0: none)", "",
               io::non_negative),
         field("io_dcn_nonnegative", &P::io_dcn_nonnegative, "keep every w_iodcn at or above 0"),
+        field("sensor_delay", &P::sensor_delay,
+              "the robot's sensor delay; the IO-DCN agreement drive compares io with io 2d + 1 ticks earlier", "ticks",
+              io::Bounds{0.0, 499.0}),
         field("granular_fields", &P::granular_fields,
               "receptive fields per output that an LWPR granular layer preallocates and never exceeds, unless "
               "its max_fields is set",
@@ -114,10 +120,10 @@ struct AutoScalingParameters {
   /// controller's) and the homeostatic Purkinje range (gain γ, floor ρ_p,min / ρ_p, time constant
   /// τ_h / dt ticks, at least 1; `dt` the control period in s), the nuclear-weight bounds β_mf,
   /// β_pc and w_iodcn ≥ 0, and, unless `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 with the
-  /// crossing penalty b on every microcircuit (§9.3), and, when the circuit's lwpr.max_fields is 0
-  /// (no limit), lwpr.max_fields = lwpr.capacity = max(granular_fields, lwpr.capacity). It writes every
-  /// field of JointParameters' table and each channel's range_io, whatever they held: those are the keys
-  /// a file in automatic mode may not set (derived_circuit_keys()).
+  /// crossing penalty b and the lag `agreement_lag` = 2d + 1 on every microcircuit (§9.3), and, when the circuit's
+  /// lwpr.max_fields is 0 (no limit), lwpr.max_fields = lwpr.capacity = max(granular_fields, lwpr.capacity). It writes
+  /// every field of JointParameters' table and each channel's range_io, whatever they held: those are the keys a file
+  /// in automatic mode may not set (derived_circuit_keys()).
   void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;
   /// The circuit keys configure_circuit() derives: the names of JointParameters' fields, then "range_io".
   static std::vector<std::string_view> derived_circuit_keys();

@@ -38,15 +38,29 @@
 namespace mcnn::control {
 
 /// The computed-torque baseline (docs/model.md §9.4): τ_ff = ID(q, q̇, q̈_r + 2ω e_fb + ω² ε), the exact
-/// inverse dynamics of the plant around a critically damped error at ω = 2π·bandwidth. It replaces the
-/// weak PID (τ_fb = 0) and is reported as Δτ_c. The floor of what a model-based controller reaches.
+/// inverse dynamics of the plant around a critically damped error at ω. It replaces the weak PID
+/// (τ_fb = 0) and is reported as Δτ_c. The floor of what a model-based controller reaches. The error
+/// loop crosses over at 2.06 ω; ω is the lower of 2π·bandwidth and the bandwidth whose crossover
+/// spends `phase_budget` on the loop's dead time (d + 1) dt, d the sensor delay:
+/// ω = min(2π·bandwidth, φ / (2.06 (d + 1) dt)).
 struct ComputedTorqueParameters {
-  double bandwidth = 2.0;  ///< [Hz]
+  double bandwidth = 2.0;     ///< [Hz] the highest error-dynamics bandwidth ω / 2π
+  double phase_budget = 0.5;  ///< φ [rad]: phase lag the dead time may cost at crossover
+  int delay = 0;              ///< d: sensor delay [ticks] (the experiment runner fills it in from the sensors)
 
   static constexpr auto fields() {
-    return std::make_tuple(io::field("bandwidth", &ComputedTorqueParameters::bandwidth,
-                                     "error dynamics bandwidth ω / 2π", "Hz", io::positive));
+    using P = ComputedTorqueParameters;
+    return std::make_tuple(
+        io::field("bandwidth", &P::bandwidth, "highest error dynamics bandwidth ω / 2π", "Hz", io::positive),
+        io::field("phase_budget", &P::phase_budget, "phase lag the loop's dead time may cost at crossover", "rad",
+                  io::Bounds{0.0, 1.2, true}));
   }
+  /// The input the runner derives (not read from a file; recorded with the configuration).
+  static constexpr auto derived_fields() {
+    return std::make_tuple(io::field("delay", &ComputedTorqueParameters::delay, "sensor delay", "ticks"));
+  }
+  /// ω [rad/s] for the control period dt (> 0): the rule above.
+  double omega(double dt) const;
 };
 
 /// The iterative-learning-control baseline (docs/model.md §9.4): a feed-forward table u over one period
