@@ -1,8 +1,8 @@
 #include "mcnn/cerebellum/circuit_parameters.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>

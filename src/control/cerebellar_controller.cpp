@@ -67,15 +67,10 @@ void ControllerParameters::validate() const {
   }
   io::check_per_joint_limit(torque_limit, N, "controller: torque_limit");
   if (computed_torque) {
-    const ComputedTorqueParameters& ct = *computed_torque;
-    if (!(ct.bandwidth > 0.0) || !std::isfinite(ct.bandwidth))
+    io::check_bounds(*computed_torque, "controller: computed_torque: ");
+    if (computed_torque->delay < 0)
       throw std::invalid_argument(
-          fmt::format("controller: computed_torque: bandwidth must be > 0 (got {})", ct.bandwidth));
-    if (!(ct.phase_budget > 0.0 && ct.phase_budget <= 1.2))
-      throw std::invalid_argument(
-          fmt::format("controller: computed_torque: phase_budget must be in (0, 1.2] (got {})", ct.phase_budget));
-    if (ct.delay < 0)
-      throw std::invalid_argument(fmt::format("controller: computed_torque: delay must be ≥ 0 (got {})", ct.delay));
+          fmt::format("controller: computed_torque: delay must be ≥ 0 (got {})", computed_torque->delay));
   }
   if (position_pid) {
     if (computed_torque) throw std::invalid_argument("controller: position_pid and computed_torque exclude each other");
