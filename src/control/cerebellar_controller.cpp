@@ -105,7 +105,8 @@ std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameter
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 3;  // 2: the automatic settings' statistics; 3: the position PID's integral
+constexpr std::int32_t kVersion = 4;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+                                      // 4: the dead-time predictor and its signal dqdot_d
 
 }  // namespace
 
@@ -124,7 +125,7 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   mf_ = Eigen::VectorXd::Zero(2 * N);
   teach_ = Eigen::VectorXd::Zero(N);
   out_ = Eigen::VectorXd::Zero(N);
-  tau_prev_ = Eigen::VectorXd::Zero(N);
+  tau_prev_ = tau_applied_ = Eigen::VectorXd::Zero(N);
   e_pid_ = Eigen::VectorXd::Zero(N);
   errors_ = Eigen::MatrixXd::Zero(N, 2);
   for (Eigen::VectorXd* v : {&qddot_des_, &q_scratch_, &qdot_plus_, &qdot_minus_, &tau_ct_})
@@ -138,6 +139,11 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
     if (ticks < 2 || ticks > 10000000)
       throw std::invalid_argument(fmt::format("controller: ilc: the reference period holds {} ticks", ticks));
     ilc_table_ = Eigen::MatrixXd::Zero(ticks, N);
+  }
+  if (params_.automatic && params_.automatic->dead_time_predictor && params_.automatic->sensor_delay > 0 &&
+      params_.uses(CircuitRole::forward)) {
+    const double forgetting = 1.0 - std::min(params_.pid.dt / params_.automatic->predictor_memory, 1.0);
+    predictor_ = DeadTimePredictor(N, params_.automatic->sensor_delay, std::max(forgetting, 1e-6));
   }
   if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);
   position_integral_ = tau_position_ = Eigen::VectorXd::Zero(N);
@@ -189,9 +195,18 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   s.correcting = t >= params_.correct_start;
   s.dqdot_c.setZero();
   s.dtau_c.setZero();
-  s.e_tot = s.e_fb + s.dqdot_c;
   const bool automatic = params_.automatic.has_value();
   if (automatic && s.learning) auto_.finalise();  // the PID-only phase ends: the scales are fixed
+  if (predictor_.active()) {
+    // The torque the robot applied over the last tick: the command saturated at its effort limits.
+    tau_applied_ = tau_prev_;
+    if (const Eigen::VectorXd& limit = params_.automatic->effort_limit; limit.size() == N)
+      tau_applied_ = tau_applied_.cwiseMax(-limit).cwiseMin(limit);
+    predictor_.step(qdot_, tau_applied_, auto_.scale(LoopSignal::tau_prev), auto_.scale(LoopSignal::qdot), s.learning,
+                    s.dqdot_d);
+    if (!s.correcting) s.dqdot_d.setZero();
+  }
+  s.e_tot = s.e_fb + s.dqdot_c + s.dqdot_d;
   ControllerStatus status = ControllerStatus::ok;
   // The circuits in the order of the wiring table (docs/model.md §5).
   for (int i = 0; i < wiring_.circuits; ++i) {
@@ -218,7 +233,7 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     }
     if (cs == cerebellum::CircuitStatus::granular_capacity_grown) status = ControllerStatus::granular_capacity_grown;
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
-    if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c;
+    if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c + s.dqdot_d;
   }
   if (params_.computed_torque) {
     // q̈_r by a central difference of the planner's q̇_r (h = 1 ms), then the critically damped error law.
@@ -280,6 +295,7 @@ void CerebellarController::reset() {
   tau_prev_.setZero();
   auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
   ilc_table_.setZero();
+  if (predictor_.active()) predictor_.reset();
   position_integral_.setZero();
   signals_.learning = signals_.correcting = false;
   failure_ = {};
@@ -294,6 +310,7 @@ struct ControllerStateRecord {
   ControllerSignals signals;
   std::string pid, network;
   AutoScaling automatic;
+  DeadTimePredictor predictor;
 
   template <class A>
   void describe(A& a, int N) {
@@ -307,6 +324,7 @@ struct ControllerStateRecord {
     automatic.describe(a);
     a.matrix("ilc", ilc, static_cast<int>(ilc.rows()), N);
     a.vector("position_integral", position_integral, N);
+    predictor.describe(a);
   }
 };
 }  // namespace
@@ -315,8 +333,8 @@ std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_, signals_,
-                               pid_.save_state(), network_.state_bytes(), auto_};
+  ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_,     signals_,
+                               pid_.save_state(), network_.state_bytes(), auto_,     predictor_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -334,9 +352,10 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_, qdot_, signals_, "", "", auto_};
+    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_, qdot_, signals_, "", "", auto_, predictor_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
+    if (!record.predictor.consistent()) fail("a delay of the dead-time predictor is out of its range");
     // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
     Pid pid_copy = pid_;
     pid_copy.restore_state(record.pid, where);
@@ -348,6 +367,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     auto_ = record.automatic;
     ilc_table_ = record.ilc;
     position_integral_ = record.position_integral;
+    predictor_ = record.predictor;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());

@@ -31,7 +31,8 @@ enum class LoopSignal : std::uint8_t {
   tau_prev,  ///< the command of the previous tick τ_tot(k−1)
   epsilon,   ///< position error ε = q_r − q
   e_fb,      ///< velocity error e_fb = q̇_r − q̇
-  e_tot,     ///< e_fb + Δq̇_c (the forward correction of this tick, 0 before it is computed)
+  e_tot,     ///< e_fb + Δq̇_c (the forward correction of this tick, 0 before it is computed) + Δq̇_d
+             ///< (the dead-time prediction, dead_time_predictor.hpp; 0 without one)
   dtau_c,    ///< the inverse model's torque correction Δτ_c
   dqdot_c,   ///< the forward model's velocity correction Δq̇_c
 };

@@ -58,6 +58,10 @@ struct AutoScalingParameters {
   /// d [ticks]: the robot's sensor delay, what its user knows of it (an experiment takes its
   /// `sensors.delay` unless the file sets this); the IO–DCN agreement drive's lag is L = 2d + 1.
   int sensor_delay = 0;
+  /// With d ≥ 1 and a forward circuit (III, IV): the dead-time predictor (dead_time_predictor.hpp,
+  /// docs/model.md §9.5) adds Δq̇_d to e_tot, the velocity change the delay still hides.
+  bool dead_time_predictor = true;
+  double predictor_memory = 20.0;  ///< [s] its forgetting β = 1 − dt / memory (at least dt)
   /// K_max: an LWPR granular layer whose max_fields is unset keeps at most max(K_max, capacity) fields per
   /// output, all preallocated (docs/model.md §9.2): no allocation and bounded work per tick.
   int granular_fields = 64;
@@ -99,6 +103,10 @@ struct AutoScalingParameters {
         field("sensor_delay", &P::sensor_delay,
               "the robot's sensor delay; the IO-DCN agreement drive compares io with io 2d + 1 ticks earlier", "ticks",
               io::Bounds{0.0, 499.0}),
+        field("dead_time_predictor", &P::dead_time_predictor,
+              "with a sensor delay and a forward circuit, predict the velocity change the delay hides (a learned "
+              "Smith predictor)"),
+        field("predictor_memory", &P::predictor_memory, "the dead-time predictor's forgetting time", "s", io::positive),
         field("granular_fields", &P::granular_fields,
               "receptive fields per output that an LWPR granular layer preallocates and never exceeds, unless "
               "its max_fields is set",

@@ -9,7 +9,8 @@
 /// Per tick, with ε = q_r − q and e_fb = q̇_r − q̇ (docs/model.md §5), the circuits of the
 /// architecture's wiring table (architecture.hpp) tick in order:
 ///  - forward circuit (III, IV): mossy fibres [q̇_r, τ_tot(k−1)], teaching q̇(k), errors [ε, e_fb];
-///    output Δq̇_c; e_tot = e_fb + Δq̇_c.
+///    output Δq̇_c; e_tot = e_fb + Δq̇_c (+ Δq̇_d, the dead-time prediction of automatic settings with a
+///    sensor delay, dead_time_predictor.hpp).
 ///  - inverse circuit (II, IV): mossy fibres [q̇_r, q̇], teaching τ_tot(k−1), errors [ε, e] with
 ///    e = e_fb (II) or e_tot (IV); output Δτ_c.
 ///  - τ_fb = PID(e_fb) (I, II) or PID(e_tot) (III, IV); τ_tot = τ_fb + Δτ_c (II, IV) or τ_fb.
@@ -19,6 +20,7 @@
 #include "mcnn/cerebellum/network.hpp"
 #include "mcnn/control/architecture.hpp"
 #include "mcnn/control/auto_scaling.hpp"
+#include "mcnn/control/dead_time_predictor.hpp"
 #include "mcnn/control/inverse_model.hpp"
 #include "mcnn/control/pid.hpp"
 #include "mcnn/control/planner.hpp"
@@ -122,7 +124,7 @@ struct ControllerParameters {
 
 /// What the controller computed in its last update (N entries each).
 struct ControllerSignals {
-  Eigen::VectorXd q_r, qdot_r, epsilon, e_fb, e_tot, tau_fb, dtau_c, dqdot_c, tau_tot;
+  Eigen::VectorXd q_r, qdot_r, epsilon, e_fb, e_tot, tau_fb, dtau_c, dqdot_c, dqdot_d, tau_tot;
   bool learning = false;    ///< circuits learned in this tick
   bool correcting = false;  ///< corrections were applied in this tick
 
@@ -134,16 +136,18 @@ struct ControllerSignals {
     bool logged;
   };
   /// Every per-joint signal, declared once (the order of the CSV columns and the state file).
-  static constexpr std::array<Signal, 9> fields() {
+  static constexpr std::array<Signal, 10> fields() {
     using S = ControllerSignals;
     return {{{"q_r", "q_r", "rad", "reference position", &S::q_r, true},
              {"qdot_r", "qdot_r", "rad/s", "reference velocity", &S::qdot_r, true},
              {"epsilon", "eps", "rad", "position error ε = q_r − q", &S::epsilon, true},
              {"e_fb", "e_fb", "rad/s", "velocity error e_fb = q̇_r − q̇", &S::e_fb, true},
-             {"e_tot", "e_tot", "rad/s", "e_fb + Δq̇_c (= e_fb without a forward circuit)", &S::e_tot, false},
+             {"e_tot", "e_tot", "rad/s", "e_fb + Δq̇_c + Δq̇_d (= e_fb without a forward circuit)", &S::e_tot, false},
              {"tau_fb", "tau_fb", "N·m", "PID torque", &S::tau_fb, true},
              {"dtau_c", "dtau_c", "N·m", "inverse-model correction (0 when not applied)", &S::dtau_c, true},
              {"dqdot_c", "dqdot_c", "rad/s", "forward-model correction (0 when not applied)", &S::dqdot_c, true},
+             {"dqdot_d", "dqdot_d", "rad/s", "dead-time prediction (0 without one, or when not applied)", &S::dqdot_d,
+              true},
              {"tau_tot", "tau_tot", "N·m", "command τ_tot", &S::tau_tot, true}}};
   }
 };
@@ -230,8 +234,9 @@ class CerebellarController {
   PositionPidGains position_gains_;
   Eigen::VectorXd position_integral_, tau_position_;  // ∫ε dt of the position PID, and its candidate τ
   Eigen::MatrixXd ilc_table_;                         // P × N feed-forward of the ILC baseline (empty without one)
+  DeadTimePredictor predictor_;                       // inactive unless auto, d ≥ 1 and a forward circuit
   // preallocated circuit inputs
-  Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, e_pid_;
+  Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, tau_applied_, e_pid_;
   Eigen::MatrixXd errors_;
 };
 
