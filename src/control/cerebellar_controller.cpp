@@ -105,8 +105,8 @@ std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameter
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 4;  // 2: the automatic settings' statistics; 3: the position PID's integral;
-                                      // 4: the dead-time predictor and its signal dqdot_d
+constexpr std::int32_t kVersion = 5;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+                                      // 4: the dead-time predictor and its signal dqdot_d; 5: the correction filter
 
 }  // namespace
 
@@ -147,6 +147,9 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   }
   if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);
   position_integral_ = tau_position_ = Eigen::VectorXd::Zero(N);
+  if (params_.automatic && params_.automatic->correction_filter > 0.0)
+    correction_filter_gain_ = -std::expm1(-1.0 / params_.automatic->correction_filter);
+  dtau_filtered_ = Eigen::VectorXd::Zero(N);
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
@@ -232,6 +235,11 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
       return ControllerStatus::circuit_rejected;
     }
     if (cs == cerebellum::CircuitStatus::granular_capacity_grown) status = ControllerStatus::granular_capacity_grown;
+    if (w.output == LoopSignal::dtau_c && correction_filter_gain_ < 1.0) {
+      // docs/model.md §9.6: Δτ_c(k) = Δτ_c(k−1) + a (output − Δτ_c(k−1)), from 0 at correct_start.
+      if (s.correcting) dtau_filtered_ += correction_filter_gain_ * (out_ - dtau_filtered_);
+      out_ = dtau_filtered_;
+    }
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
     if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c + s.dqdot_d;
   }
@@ -296,6 +304,7 @@ void CerebellarController::reset() {
   auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
   ilc_table_.setZero();
   if (predictor_.active()) predictor_.reset();
+  dtau_filtered_.setZero();
   position_integral_.setZero();
   signals_.learning = signals_.correcting = false;
   failure_ = {};
@@ -311,6 +320,7 @@ struct ControllerStateRecord {
   std::string pid, network;
   AutoScaling automatic;
   DeadTimePredictor predictor;
+  Eigen::VectorXd dtau_filtered;
 
   template <class A>
   void describe(A& a, int N) {
@@ -325,6 +335,7 @@ struct ControllerStateRecord {
     a.matrix("ilc", ilc, static_cast<int>(ilc.rows()), N);
     a.vector("position_integral", position_integral, N);
     predictor.describe(a);
+    a.vector("dtau_filtered", dtau_filtered, N);
   }
 };
 }  // namespace
@@ -333,8 +344,8 @@ std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_,     signals_,
-                               pid_.save_state(), network_.state_bytes(), auto_,     predictor_};
+  ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_,      signals_,
+                               pid_.save_state(), network_.state_bytes(), auto_,     predictor_, dtau_filtered_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -352,7 +363,8 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_, qdot_, signals_, "", "", auto_, predictor_};
+    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_,     qdot_, signals_, "", "",
+                                 auto_,      predictor_,         dtau_filtered_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     if (!record.predictor.consistent()) fail("a delay of the dead-time predictor is out of its range");
@@ -368,6 +380,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     ilc_table_ = record.ilc;
     position_integral_ = record.position_integral;
     predictor_ = record.predictor;
+    dtau_filtered_ = record.dtau_filtered;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <numbers>
@@ -133,6 +134,38 @@ TEST(AutoScaling, TheControllerFixesItsScalesAtLearnStartAndItsCheckpointsAreExa
     const Eigen::VectorXd a = tick(c, arm, k);
     const Eigen::VectorXd b = tick(d, arm_copy, k);
     ASSERT_EQ(a, b) << "tick " << k;
+  }
+}
+
+// docs/model.md §9.6: in automatic mode the inverse circuit's output o(k) (output_gain ⊙ x_dcn times the
+// torque scale T) reaches the robot as Δτ_c(k) = Δτ_c(k−1) + a (o(k) − Δτ_c(k−1)), a = 1 − e^{−1/n_f},
+// from Δτ_c = 0 at correct_start; with n_f = 0 it is o(k) itself.
+TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotThroughAFirstOrderLowPass) {
+  for (const double n_f : {0.0, 3.0}) {
+    ControllerParameters p = automatic_arm2(2.0);
+    p.automatic->correction_filter = n_f;
+    plants::TwoLinkArm arm(arm2_spec_plant());
+    CerebellarController c(p, arm2_spec_reference());
+    const double a = n_f > 0 ? 1.0 - std::exp(-1.0 / n_f) : 1.0;
+    Eigen::VectorXd tau(2), expected = Eigen::VectorXd::Zero(2);
+    double largest_step = 0.0;  // the largest |o(k) − Δτ_c(k−1)|: the filter must have had work to do
+    for (int k = 0; k < 400; ++k) {
+      ASSERT_TRUE(succeeded(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau)));
+      arm.step(tau, 0.02);
+      if (!c.signals().correcting) {
+        ASSERT_EQ(c.signals().dtau_c, Eigen::VectorXd::Zero(2)) << "tick " << k;
+        continue;
+      }
+      const Eigen::VectorXd output =
+          c.inverse_circuit()->state().output.cwiseProduct(c.auto_scaling().output_gain(LoopSignal::dtau_c));
+      largest_step = std::max(largest_step, (output - expected).cwiseAbs().maxCoeff());
+      expected += a * (output - expected);
+      ASSERT_LT((c.signals().dtau_c - expected).cwiseAbs().maxCoeff(), 1e-12) << "n_f " << n_f << ", tick " << k;
+      if (n_f == 0.0) {
+        ASSERT_EQ(c.signals().dtau_c, output) << "tick " << k;
+      }
+    }
+    EXPECT_GT(largest_step, 5e-3) << "the filter had work to do: the output moved by more than 5 mN·m in a tick";
   }
 }
 
