@@ -104,6 +104,12 @@ std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameter
   return out;
 }
 
+/// x ← min(max(x, −limit), limit) entry by entry; x unchanged when `limit` is empty (no limit).
+template <class Vector>
+void saturate(Vector&& x, const Eigen::VectorXd& limit) noexcept {
+  if (limit.size() != 0) x = x.cwiseMax(-limit).cwiseMin(limit);
+}
+
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
 constexpr std::int32_t kVersion = 5;  // 2: the automatic settings' statistics; 3: the position PID's integral;
                                       // 4: the dead-time predictor and its signal dqdot_d; 5: the correction filter
@@ -203,8 +209,7 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   if (predictor_.active()) {
     // The torque the robot applied over the last tick: the command saturated at its effort limits.
     tau_applied_ = tau_prev_;
-    if (const Eigen::VectorXd& limit = params_.automatic->effort_limit; limit.size() == N)
-      tau_applied_ = tau_applied_.cwiseMax(-limit).cwiseMin(limit);
+    saturate(tau_applied_, params_.automatic->effort_limit);
     predictor_.step(qdot_, tau_applied_, auto_.scale(LoopSignal::tau_prev), auto_.scale(LoopSignal::qdot), s.learning,
                     s.dqdot_d);
     if (!s.correcting) s.dqdot_d.setZero();
@@ -282,13 +287,10 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     const Eigen::Index row = ((ilc_phase - params_.ilc->lead) % P + P) % P;
     const double w = 2.0 * std::numbers::pi / (static_cast<double>(P) * params_.pid.dt);
     ilc_table_.row(row) += params_.ilc->gain * (s.tau_fb + w * params_.pid.kp.cwiseProduct(s.epsilon)).transpose();
-    if (params_.torque_limit.size() != 0)
-      ilc_table_.row(row) =
-          ilc_table_.row(row).cwiseMax(-params_.torque_limit.transpose()).cwiseMin(params_.torque_limit.transpose());
+    saturate(ilc_table_.row(row).transpose(), params_.torque_limit);
   }
   s.tau_tot = s.tau_fb + s.dtau_c;
-  if (params_.torque_limit.size() != 0)
-    s.tau_tot = s.tau_tot.cwiseMax(-params_.torque_limit).cwiseMin(params_.torque_limit);
+  saturate(s.tau_tot, params_.torque_limit);
   tau_prev_ = s.tau_tot;
   tau = s.tau_tot;
   if (automatic && t < params_.learn_start) auto_.observe(s.q_r, s.qdot_r, s.epsilon, s.e_fb, qdot_, s.tau_fb);
