@@ -16,6 +16,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 #include <string_view>
 #include <type_traits>
@@ -167,6 +168,37 @@ TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotThroughAFirstOrderLowPass) {
     }
     EXPECT_GT(largest_step, 5e-3) << "the filter had work to do: the output moved by more than 5 mN·m in a tick";
   }
+}
+
+// What the filter is for (docs/model.md §9.6): on the 2-link arm with the suite's controller section,
+// after 300 s the unfiltered correction alternates from tick to tick; the filtered one changes far less
+// per tick, and the arm tracks about as well. Mean over both joints of |Δτ_c(k) − Δτ_c(k − 1)| over the
+// last 20 s (measured 0.66 → 0.20 N·m), and of |ε| over the last 8 s (0.036 → 0.039 rad).
+TEST(AutoScaling, TheCorrectionFilterCalmsTheLateCorrectionWithoutLosingTheTracking) {
+  const auto run = [](double n_f) {
+    ControllerParameters p = controller_parameters_from_yaml(
+        io::YamlReader("c.yaml"),
+        YAML::Load("{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005, window: 10}, learn_start: 20, "
+                   "correct_start: 28, auto: {correction_filter: " +
+                   std::to_string(n_f) + "}}"),
+        2, 0.02, Eigen::Vector2d(8, 3));
+    CerebellarController c(p, arm2_spec_reference());
+    plants::TwoLinkArm arm(arm2_spec_plant());
+    Eigen::VectorXd tau(2), previous = Eigen::VectorXd::Zero(2);
+    double change = 0.0, error = 0.0;
+    for (int k = 0; k < 15000; ++k) {
+      EXPECT_TRUE(succeeded(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau)));
+      arm.step(tau.cwiseMax(-Eigen::Vector2d(8, 3)).cwiseMin(Eigen::Vector2d(8, 3)), 0.02);
+      if (k >= 14000) change += (c.signals().dtau_c - previous).cwiseAbs().mean() / 1000.0;
+      if (k >= 14600) error += c.signals().epsilon.cwiseAbs().mean() / 400.0;
+      previous = c.signals().dtau_c;
+    }
+    return std::make_pair(change, error);
+  };
+  const auto [change_raw, error_raw] = run(0.0);
+  const auto [change_filtered, error_filtered] = run(2.0);
+  EXPECT_LT(change_filtered, 0.5 * change_raw) << change_filtered << " against " << change_raw << " N·m per tick";
+  EXPECT_LT(error_filtered, 1.3 * error_raw) << error_filtered << " against " << error_raw << " rad";
 }
 
 TEST(AutoScaling, NoPidOnlyPhaseIsAnErrorNamingWhatIsMissing) {
