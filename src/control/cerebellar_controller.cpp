@@ -111,8 +111,9 @@ void saturate(Vector&& x, const Eigen::VectorXd& limit) noexcept {
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 5;  // 2: the automatic settings' statistics; 3: the position PID's integral;
-                                      // 4: the dead-time predictor and its signal dqdot_d; 5: the correction filter
+constexpr std::int32_t kVersion = 6;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+                                      // 4: the dead-time predictor and its signal dqdot_d; 5: the correction
+                                      // filter (a first-order low-pass); 6: the correction average
 
 }  // namespace
 
@@ -153,9 +154,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   }
   if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);
   position_integral_ = tau_position_ = Eigen::VectorXd::Zero(N);
-  if (params_.automatic && params_.automatic->correction_filter > 0.0)
-    correction_filter_gain_ = -std::expm1(-1.0 / params_.automatic->correction_filter);
-  dtau_filtered_ = Eigen::VectorXd::Zero(N);
+  correction_history_ = Eigen::MatrixXd::Zero(N, params_.automatic ? params_.automatic->correction_average - 1 : 0);
+  correction_output_ = Eigen::VectorXd::Zero(N);
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
@@ -240,10 +240,15 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
       return ControllerStatus::circuit_rejected;
     }
     if (cs == cerebellum::CircuitStatus::granular_capacity_grown) status = ControllerStatus::granular_capacity_grown;
-    if (w.output == LoopSignal::dtau_c && correction_filter_gain_ < 1.0) {
-      // docs/model.md §9.6: Δτ_c(k) = Δτ_c(k−1) + a (output − Δτ_c(k−1)), from 0 at correct_start.
-      if (s.correcting) dtau_filtered_ += correction_filter_gain_ * (out_ - dtau_filtered_);
-      out_ = dtau_filtered_;
+    if (w.output == LoopSignal::dtau_c && correction_history_.cols() > 0) {
+      // docs/model.md §9.6: Δτ_c(k) = (o(k) + o(k−1) + … + o(k−M+1)) / M, the o of ticks before correct_start 0.
+      const Eigen::Index M = correction_history_.cols() + 1;
+      correction_output_ = out_;  // o(k)
+      out_ = (correction_output_ + correction_history_.rowwise().sum()) / static_cast<double>(M);
+      if (s.correcting) {
+        correction_history_.col(correction_slot_) = correction_output_;
+        correction_slot_ = static_cast<int>((correction_slot_ + 1) % (M - 1));
+      }
     }
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
     if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c + s.dqdot_d;
@@ -306,7 +311,8 @@ void CerebellarController::reset() {
   auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
   ilc_table_.setZero();
   if (predictor_.active()) predictor_.reset();
-  dtau_filtered_.setZero();
+  correction_history_.setZero();
+  correction_slot_ = 0;
   position_integral_.setZero();
   signals_.learning = signals_.correcting = false;
   failure_ = {};
@@ -322,7 +328,8 @@ struct ControllerStateRecord {
   std::string pid, network;
   AutoScaling automatic;
   DeadTimePredictor predictor;
-  Eigen::VectorXd dtau_filtered;
+  Eigen::MatrixXd correction_history;
+  int correction_slot = 0;
 
   template <class A>
   void describe(A& a, int N) {
@@ -337,7 +344,8 @@ struct ControllerStateRecord {
     a.matrix("ilc", ilc, static_cast<int>(ilc.rows()), N);
     a.vector("position_integral", position_integral, N);
     predictor.describe(a);
-    a.vector("dtau_filtered", dtau_filtered, N);
+    a.matrix("correction history", correction_history, N, static_cast<int>(correction_history.cols()));
+    a.scalar("correction slot", correction_slot);
   }
 };
 }  // namespace
@@ -347,7 +355,8 @@ std::string CerebellarController::save_state() const {
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
   ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_,      signals_,
-                               pid_.save_state(), network_.state_bytes(), auto_,     predictor_, dtau_filtered_};
+                               pid_.save_state(), network_.state_bytes(), auto_,     predictor_, correction_history_,
+                               correction_slot_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -365,11 +374,14 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_,     qdot_, signals_, "", "",
-                                 auto_,      predictor_,         dtau_filtered_};
+    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_,           qdot_,           signals_, "", "",
+                                 auto_,      predictor_,         correction_history_, correction_slot_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     if (!record.predictor.consistent()) fail("a delay of the dead-time predictor is out of its range");
+    if (record.correction_slot < 0 ||
+        (record.correction_slot > 0 && record.correction_slot >= correction_history_.cols()))
+      fail("the correction average's slot is out of its range");
     // Check on copies, then commit by copy-assignment (the arrays keep their addresses).
     Pid pid_copy = pid_;
     pid_copy.restore_state(record.pid, where);
@@ -382,7 +394,8 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     ilc_table_ = record.ilc;
     position_integral_ = record.position_integral;
     predictor_ = record.predictor;
-    dtau_filtered_ = record.dtau_filtered;
+    correction_history_ = record.correction_history;
+    correction_slot_ = record.correction_slot;
     failure_ = {};
   } catch (const io::detail::FormatError& e) {
     fail(e.what());

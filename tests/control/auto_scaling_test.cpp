@@ -139,17 +139,17 @@ TEST(AutoScaling, TheControllerFixesItsScalesAtLearnStartAndItsCheckpointsAreExa
 }
 
 // docs/model.md §9.6: in automatic mode the inverse circuit's output o(k) (output_gain ⊙ x_dcn times the
-// torque scale T) reaches the robot as Δτ_c(k) = Δτ_c(k−1) + a (o(k) − Δτ_c(k−1)), a = 1 − e^{−1/n_f},
-// from Δτ_c = 0 at correct_start; with n_f = 0 it is o(k) itself.
-TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotThroughAFirstOrderLowPass) {
-  for (const double n_f : {0.0, 3.0}) {
+// torque scale T) reaches the robot as Δτ_c(k) = (o(k) + … + o(k−M+1)) / M, the o of ticks before
+// correct_start counted as 0; with M = 1 it is o(k) itself.
+TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotAsTheMeanOfTheCircuitsLastOutputs) {
+  for (const int M : {1, 2, 3}) {
     ControllerParameters p = automatic_arm2(2.0);
-    p.automatic->correction_filter = n_f;
+    p.automatic->correction_average = M;
     plants::TwoLinkArm arm(arm2_spec_plant());
     CerebellarController c(p, arm2_spec_reference());
-    const double a = n_f > 0 ? 1.0 - std::exp(-1.0 / n_f) : 1.0;
-    Eigen::VectorXd tau(2), expected = Eigen::VectorXd::Zero(2);
-    double largest_step = 0.0;  // the largest |o(k) − Δτ_c(k−1)|: the filter must have had work to do
+    Eigen::VectorXd tau(2);
+    std::deque<Eigen::VectorXd> outputs;  // o of the correcting ticks, newest first
+    double largest_step = 0.0;            // the largest |o(k) − o(k−1)|: the average had work to do
     for (int k = 0; k < 400; ++k) {
       ASSERT_TRUE(succeeded(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau)));
       arm.step(tau, 0.02);
@@ -159,46 +159,50 @@ TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotThroughAFirstOrderLowPass) {
       }
       const Eigen::VectorXd output =
           c.inverse_circuit()->state().output.cwiseProduct(c.auto_scaling().output_gain(LoopSignal::dtau_c));
-      largest_step = std::max(largest_step, (output - expected).cwiseAbs().maxCoeff());
-      expected += a * (output - expected);
-      ASSERT_LT((c.signals().dtau_c - expected).cwiseAbs().maxCoeff(), 1e-12) << "n_f " << n_f << ", tick " << k;
-      if (n_f == 0.0) {
+      if (!outputs.empty()) largest_step = std::max(largest_step, (output - outputs.front()).cwiseAbs().maxCoeff());
+      outputs.push_front(output);
+      if (static_cast<int>(outputs.size()) > M) outputs.pop_back();
+      Eigen::VectorXd expected = Eigen::VectorXd::Zero(2);
+      for (const Eigen::VectorXd& o : outputs) expected += o / M;
+      ASSERT_LT((c.signals().dtau_c - expected).cwiseAbs().maxCoeff(), 1e-12) << "M " << M << ", tick " << k;
+      if (M == 1) {
         ASSERT_EQ(c.signals().dtau_c, output) << "tick " << k;
       }
     }
-    EXPECT_GT(largest_step, 5e-3) << "the filter had work to do: the output moved by more than 5 mN·m in a tick";
+    EXPECT_GT(largest_step, 5e-3) << "the average had work to do: the output moved by more than 5 mN·m in a tick";
   }
 }
 
-// What the filter is for (docs/model.md §9.6): on the 2-link arm with the suite's controller section,
-// after 300 s the unfiltered correction alternates from tick to tick; the filtered one changes far less
-// per tick, and the arm tracks about as well. Mean over both joints of |Δτ_c(k) − Δτ_c(k − 1)| over the
-// last 20 s (measured 0.66 → 0.20 N·m), and of |ε| over the last 8 s (0.036 → 0.039 rad).
-TEST(AutoScaling, TheCorrectionFilterCalmsTheLateCorrectionWithoutLosingTheTracking) {
-  const auto run = [](double n_f) {
+// What the average is for (docs/model.md §9.6): on the 2-link arm with the suite's controller section,
+// after 600 s the correction applied as it is alternates from tick to tick; averaged over 2 ticks it
+// changes far less per tick, and the arm tracks about as well. Mean over both joints of
+// |Δτ_c(k) − Δτ_c(k − 1)| over the last 20 s (measured 0.75 → 0.18 N·m), and of |ε| over the last 8 s
+// (0.029 → 0.033 rad).
+TEST(AutoScaling, TheCorrectionAverageCalmsTheLateCorrectionWithoutLosingTheTracking) {
+  const auto run = [](int M) {
     ControllerParameters p = controller_parameters_from_yaml(
         io::YamlReader("c.yaml"),
         YAML::Load("{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005, window: 10}, learn_start: 20, "
-                   "correct_start: 28, auto: {correction_filter: " +
-                   std::to_string(n_f) + "}}"),
+                   "correct_start: 28, auto: {correction_average: " +
+                   std::to_string(M) + "}}"),
         2, 0.02, Eigen::Vector2d(8, 3));
     CerebellarController c(p, arm2_spec_reference());
     plants::TwoLinkArm arm(arm2_spec_plant());
     Eigen::VectorXd tau(2), previous = Eigen::VectorXd::Zero(2);
     double change = 0.0, error = 0.0;
-    for (int k = 0; k < 15000; ++k) {
+    for (int k = 0; k < 30000; ++k) {
       EXPECT_TRUE(succeeded(c.update(0.02 * k, 0.02, arm.q(), arm.qdot(), tau)));
       arm.step(tau.cwiseMax(-Eigen::Vector2d(8, 3)).cwiseMin(Eigen::Vector2d(8, 3)), 0.02);
-      if (k >= 14000) change += (c.signals().dtau_c - previous).cwiseAbs().mean() / 1000.0;
-      if (k >= 14600) error += c.signals().epsilon.cwiseAbs().mean() / 400.0;
+      if (k >= 29000) change += (c.signals().dtau_c - previous).cwiseAbs().mean() / 1000.0;
+      if (k >= 29600) error += c.signals().epsilon.cwiseAbs().mean() / 400.0;
       previous = c.signals().dtau_c;
     }
     return std::make_pair(change, error);
   };
-  const auto [change_raw, error_raw] = run(0.0);
-  const auto [change_filtered, error_filtered] = run(2.0);
-  EXPECT_LT(change_filtered, 0.5 * change_raw) << change_filtered << " against " << change_raw << " N·m per tick";
-  EXPECT_LT(error_filtered, 1.3 * error_raw) << error_filtered << " against " << error_raw << " rad";
+  const auto [change_raw, error_raw] = run(1);
+  const auto [change_averaged, error_averaged] = run(2);
+  EXPECT_LT(change_averaged, 0.5 * change_raw) << change_averaged << " against " << change_raw << " N·m per tick";
+  EXPECT_LT(error_averaged, 1.3 * error_raw) << error_averaged << " against " << error_raw << " rad";
 }
 
 TEST(AutoScaling, NoPidOnlyPhaseIsAnErrorNamingWhatIsMissing) {

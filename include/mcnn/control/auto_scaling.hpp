@@ -62,10 +62,9 @@ struct AutoScalingParameters {
   /// docs/model.md §9.5) adds Δq̇_d to e_tot, the velocity change the delay still hides.
   bool dead_time_predictor = true;
   double predictor_memory = 20.0;  ///< [s] its forgetting β = 1 − dt / memory (at least dt)
-  /// n_f [ticks]: time constant of the first-order low-pass through which the inverse circuit's torque
-  /// correction reaches the robot (docs/model.md §9.6), against the learned loop's tick-rate chatter
-  /// (0: applied as it is).
-  double correction_filter = 2.0;
+  /// M [ticks]: the inverse circuit's torque correction reaches the robot as the mean of its last M
+  /// outputs (docs/model.md §9.6), against the learned loop's tick-rate chatter (1: applied as it is).
+  int correction_average = 2;
   /// K_max: an LWPR granular layer whose max_fields is unset keeps at most max(K_max, capacity) fields per
   /// output, all preallocated (docs/model.md §9.2): no allocation and bounded work per tick.
   int granular_fields = 64;
@@ -111,9 +110,9 @@ struct AutoScalingParameters {
               "with a sensor delay and a forward circuit, predict the velocity change the delay hides (a learned "
               "Smith predictor)"),
         field("predictor_memory", &P::predictor_memory, "the dead-time predictor's forgetting time", "s", io::positive),
-        field("correction_filter", &P::correction_filter,
-              "time constant of the low-pass on the inverse circuit's torque correction (0: none)", "ticks",
-              io::Bounds{0.0, 1e6}),
+        field("correction_average", &P::correction_average,
+              "the inverse circuit's torque correction is the mean of its last this many outputs (1: none)", "ticks",
+              io::Bounds{1.0, 100.0}),
         field("granular_fields", &P::granular_fields,
               "receptive fields per output that an LWPR granular layer preallocates and never exceeds, unless "
               "its max_fields is set",

@@ -14,7 +14,7 @@
 ///  - inverse circuit (II, IV): mossy fibres [q̇_r, q̇], teaching τ_tot(k−1), errors [ε, e] with
 ///    e = e_fb (II) or e_tot (IV); output Δτ_c.
 ///  - τ_fb = PID(e_fb) (I, II) or PID(e_tot) (III, IV); τ_tot = τ_fb + Δτ_c (II, IV) or τ_fb. In
-///    automatic mode Δτ_c is the circuit's output through a first-order low-pass (docs/model.md §9.6).
+///    automatic mode Δτ_c is the mean of the circuit's last M outputs (docs/model.md §9.6).
 /// The circuits learn only for learn_start ≤ t < learn_stop, and their outputs are applied only for
 /// t ≥ correct_start (before that Δq̇_c = Δτ_c = 0, while the circuits still tick).
 
@@ -236,8 +236,11 @@ class CerebellarController {
   Eigen::VectorXd position_integral_, tau_position_;  // ∫ε dt of the position PID, and its candidate τ
   Eigen::MatrixXd ilc_table_;                         // P × N feed-forward of the ILC baseline (empty without one)
   DeadTimePredictor predictor_;                       // inactive unless auto, d ≥ 1 and a forward circuit
-  double correction_filter_gain_ = 1.0;               // a = 1 − exp(−1 / n_f) of the correction filter (1: none)
-  Eigen::VectorXd dtau_filtered_;  // the filter's state: the last applied Δτ_c (0 before correcting)
+  // The correction average's state: the inverse circuit's outputs o(k − 1) … o(k − M + 1) while correcting (0
+  // before), N × (M − 1) columns used as a ring whose next column to overwrite is correction_slot_.
+  Eigen::MatrixXd correction_history_;
+  int correction_slot_ = 0;
+  Eigen::VectorXd correction_output_;  // scratch: o(k) of this tick
   // preallocated circuit inputs
   Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, tau_applied_, e_pid_;
   Eigen::MatrixXd errors_;
