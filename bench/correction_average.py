@@ -1,16 +1,16 @@
-"""The correction filter swept on the plant suite (docs/benchmarks.md § Plant suite, "The correction
-filter"; docs/model.md §9.6).
+"""The correction average swept on the plant suite (docs/benchmarks.md § Plant suite, "The correction
+average"; docs/model.md §9.6).
 
-For every plant given, runs IV in automatic mode with `controller.auto.correction_filter` = n_f for
-each n_f given (0: no filter), --reps repetitions of the suite's 1 200 s with `mcnn run --csv 1`, and
+For every plant given, runs IV in automatic mode with `controller.auto.correction_average` = M for
+each M given (1: no average), --reps repetitions of the suite's 1 200 s with `mcnn run --csv 1`, and
 prints a markdown table: final-period MAE per joint [rad] (mean over the repetitions) and the chatter
 of repetition 0, the mean |Δτ_c(k) − Δτ_c(k − 1)| [N·m per tick] over the last 20 s of the correction
 the robot receives. With --figure PNG it also draws the last 2 s of Δτ_c of repetition 0 for the
-smallest and the largest n_f, one panel per plant (first joint).
+smallest and the largest M, one panel per plant (first joint).
 
-Run: /usr/bin/python3 bench/correction_filter.py --mcnn build/apps/mcnn --reps 2 --filters 0 1 2 4 8 \\
-         --plants pendulum_delay arm2 mujoco_arm3_vertical --out /tmp/correction_filter --figure f.png
-(about 2 minutes for these three plants and five values on 2 cores).
+Run: /usr/bin/python3 bench/correction_average.py --mcnn build/apps/mcnn --reps 2 --averages 1 2 3 4 \\
+         --plants pendulum_delay arm2 mujoco_arm3_vertical --out /tmp/correction_average --figure f.png
+(about 2 minutes for these three plants and four values on 2 cores).
 """
 import argparse
 import csv
@@ -23,12 +23,12 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
-def run(mcnn, out, plant, n_f, reps, jobs):
-    """Runs one plant with one n_f; returns (final-period MAE per joint, time, Δτ_c columns of repetition 0)."""
-    name = f"{plant}_nf{n_f:g}"
+def run(mcnn, out, plant, M, reps, jobs):
+    """Runs one plant with one M; returns (final-period MAE per joint, time, Δτ_c columns of repetition 0)."""
+    name = f"{plant}_M{M}"
     exp = out / f"{name}.yaml"
     exp.write_text(f"extends: ['{ROOT / 'examples' / 'suite' / (plant + '.yaml')}']\nname: {name}\n"
-                   f"controller: {{architecture: IV, auto: {{correction_filter: {n_f:g}}}}}\n")
+                   f"controller: {{architecture: IV, auto: {{correction_average: {M}}}}}\n")
     folder = out / name
     subprocess.run([mcnn, "run", str(exp), "--reps", str(reps), "--jobs", str(jobs), "--csv", "1", "--no-report",
                     "--out", str(folder)], check=True, capture_output=True, text=True)
@@ -52,20 +52,20 @@ def main():
     a.add_argument("--mcnn", default=str(ROOT / "build" / "apps" / "mcnn"))
     a.add_argument("--reps", type=int, default=2)
     a.add_argument("--jobs", type=int, default=2)
-    a.add_argument("--filters", type=float, nargs="+", default=[0, 1, 2, 4, 8])
+    a.add_argument("--averages", type=int, nargs="+", default=[1, 2, 3, 4])
     a.add_argument("--plants", nargs="+", default=["pendulum_delay", "arm2", "mujoco_arm3_vertical"])
-    a.add_argument("--out", default="/tmp/correction_filter")
+    a.add_argument("--out", default="/tmp/correction_average")
     a.add_argument("--figure", default="")
     args = a.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     results = {}
-    print("| plant | n_f | final MAE [rad] | chatter, last 20 s [N·m/tick] |\n|---|---|---|---|")
+    print("| plant | M | final MAE [rad] | chatter, last 20 s [N·m/tick] |\n|---|---|---|---|")
     for plant in args.plants:
-        for n_f in args.filters:
-            mae, t, dtau = run(args.mcnn, out, plant, n_f, args.reps, args.jobs)
-            results[(plant, n_f)] = (t, dtau)
-            print(f"| {plant} | {n_f:g} | {' / '.join(f'{x:.3f}' for x in mae)} | "
+        for M in args.averages:
+            mae, t, dtau = run(args.mcnn, out, plant, M, args.reps, args.jobs)
+            results[(plant, M)] = (t, dtau)
+            print(f"| {plant} | {M} | {' / '.join(f'{x:.3f}' for x in mae)} | "
                   f"{' / '.join(f'{x:.2f}' for x in chatter(t, dtau))} |", flush=True)
     if args.figure:
         import matplotlib
@@ -73,10 +73,10 @@ def main():
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, len(args.plants), figsize=(4.2 * len(args.plants), 3.0), squeeze=False)
         for ax, plant in zip(axes[0], args.plants):
-            for n_f, colour in ((min(args.filters), "tab:red"), (max(args.filters), "tab:blue")):
-                t, dtau = results[(plant, n_f)]
+            for M, colour in ((min(args.averages), "tab:red"), (max(args.averages), "tab:blue")):
+                t, dtau = results[(plant, M)]
                 last = t >= t[-1] - 2.0
-                ax.step(t[last], dtau[last, 0], where="post", color=colour, lw=1, label=f"n_f = {n_f:g}")
+                ax.step(t[last], dtau[last, 0], where="post", color=colour, lw=1, label=f"M = {M}")
             ax.set_title(f"{plant}, joint 1", fontsize=9)
             ax.set_xlabel("t [s]")
             ax.set_ylabel("Δτ_c [N·m]")
