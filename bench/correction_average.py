@@ -4,8 +4,8 @@ average"; docs/model.md §9.6).
 For every plant given, runs IV in automatic mode with `controller.auto.correction_average` = M for
 each M given (1: no average), --reps repetitions of the suite's 1 200 s with `mcnn run --csv 1`, and
 prints a markdown table: final-period MAE per joint [rad] (mean over the repetitions) and the chatter
-of repetition 0, the mean |Δτ_c(k) − Δτ_c(k − 1)| [N·m per tick] over the last 20 s of the correction
-the robot receives. With --figure PNG it also draws the last 2 s of Δτ_c of repetition 0 for the
+of repetition 0 as the suite report measures it (scripts/suite_report.py: the mean |Δτ_c(k) − Δτ_c(k − 1)|
+[N·m per tick] over the last 20 s of the correction the robot receives). With --figure PNG it also draws the last 2 s of Δτ_c of repetition 0 for the
 smallest and the largest M, one panel per plant (first joint).
 
 Run: /usr/bin/python3 bench/correction_average.py --mcnn build/apps/mcnn --reps 2 --averages 1 2 3 4 \\
@@ -13,38 +13,30 @@ Run: /usr/bin/python3 bench/correction_average.py --mcnn build/apps/mcnn --reps 
 (about 2 minutes for these three plants and four values on 2 cores).
 """
 import argparse
-import csv
 import json
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "scripts"))
+from reproduction_report import load_run  # noqa: E402  (a run CSV as {column: array})
+from suite_report import chatter  # noqa: E402  (the suite report's chatter: early and late windows)
 
 
 def run(mcnn, out, plant, M, reps, jobs):
-    """Runs one plant with one M; returns (final-period MAE per joint, time, Δτ_c columns of repetition 0)."""
+    """Runs one plant with one M; returns (final-period MAE per joint, repetition 0's run CSV columns)."""
     name = f"{plant}_M{M}"
     exp = out / f"{name}.yaml"
     exp.write_text(f"extends: ['{ROOT / 'examples' / 'suite' / (plant + '.yaml')}']\nname: {name}\n"
                    f"controller: {{architecture: IV, auto: {{correction_average: {M}}}}}\n")
-    folder = out / name
     subprocess.run([mcnn, "run", str(exp), "--reps", str(reps), "--jobs", str(jobs), "--csv", "1", "--no-report",
-                    "--out", str(folder)], check=True, capture_output=True, text=True)
-    mae = np.array(json.loads((folder / "summary.json").read_text())["mae_mean"])[:, -1]
-    with open(folder / "run_0.csv") as f:
-        rows = csv.reader(f)
-        head = next(rows)
-        columns = [0] + [i for i, h in enumerate(head) if h.startswith("dtau_c_")]
-        data = np.array([[float(r[i]) for i in columns] for r in rows])
-    return mae, data[:, 0], data[:, 1:]
-
-
-def chatter(t, dtau, window=20.0):
-    """Mean |Δτ_c(k) − Δτ_c(k − 1)| per joint over the last `window` seconds."""
-    last = t >= t[-1] - window
-    return np.mean(np.abs(np.diff(dtau[last], axis=0)), axis=0)
+                    "--out", str(out / name)], check=True, capture_output=True, text=True)
+    mae = np.array(json.loads((out / name / "summary.json").read_text())["mae_mean"])[:, -1]
+    joints = len(mae)
+    return mae, load_run(str(out), name, columns={"time", *(f"dtau_c_{n}" for n in range(1, joints + 1))})
 
 
 def main():
@@ -63,10 +55,11 @@ def main():
     print("| plant | M | final MAE [rad] | chatter, last 20 s [N·m/tick] |\n|---|---|---|---|")
     for plant in args.plants:
         for M in args.averages:
-            mae, t, dtau = run(args.mcnn, out, plant, M, args.reps, args.jobs)
-            results[(plant, M)] = (t, dtau)
+            mae, columns = run(args.mcnn, out, plant, M, args.reps, args.jobs)
+            results[(plant, M)] = columns
+            late = chatter(columns, len(mae))[1]
             print(f"| {plant} | {M} | {' / '.join(f'{x:.3f}' for x in mae)} | "
-                  f"{' / '.join(f'{x:.2f}' for x in chatter(t, dtau))} |", flush=True)
+                  f"{' / '.join(f'{x:.2f}' for x in late)} |", flush=True)
     if args.figure:
         import matplotlib
         matplotlib.use("Agg")
@@ -74,9 +67,9 @@ def main():
         fig, axes = plt.subplots(1, len(args.plants), figsize=(4.2 * len(args.plants), 3.0), squeeze=False)
         for ax, plant in zip(axes[0], args.plants):
             for M, colour in ((min(args.averages), "tab:red"), (max(args.averages), "tab:blue")):
-                t, dtau = results[(plant, M)]
+                t, dtau = results[(plant, M)]["time"], results[(plant, M)]["dtau_c_1"]
                 last = t >= t[-1] - 2.0
-                ax.step(t[last], dtau[last, 0], where="post", color=colour, lw=1, label=f"M = {M}")
+                ax.step(t[last], dtau[last], where="post", color=colour, lw=1, label=f"M = {M}")
             ax.set_title(f"{plant}, joint 1", fontsize=9)
             ax.set_xlabel("t [s]")
             ax.set_ylabel("Δτ_c [N·m]")
