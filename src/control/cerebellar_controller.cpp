@@ -111,9 +111,10 @@ void saturate(Vector&& x, const Eigen::VectorXd& limit) noexcept {
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 6;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+constexpr std::int32_t kVersion = 7;  // 2: the automatic settings' statistics; 3: the position PID's integral;
                                       // 4: the dead-time predictor and its signal dqdot_d; 5: the correction
-                                      // filter (a first-order low-pass); 6: the correction average
+                                      // filter (a first-order low-pass); 6: the correction average; 7: its
+                                      // ring holds the last M outputs (M − 1 before)
 
 }  // namespace
 
@@ -154,8 +155,8 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   }
   if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);
   position_integral_ = tau_position_ = Eigen::VectorXd::Zero(N);
-  correction_history_ = Eigen::MatrixXd::Zero(N, params_.automatic ? params_.automatic->correction_average - 1 : 0);
-  correction_output_ = Eigen::VectorXd::Zero(N);
+  const int average = params_.automatic ? params_.automatic->correction_average : 1;
+  correction_history_ = Eigen::MatrixXd::Zero(N, average > 1 ? average : 0);
 }
 
 const cerebellum::Circuit* CerebellarController::circuit_named(const char* name) const noexcept {
@@ -240,14 +241,16 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
       return ControllerStatus::circuit_rejected;
     }
     if (cs == cerebellum::CircuitStatus::granular_capacity_grown) status = ControllerStatus::granular_capacity_grown;
-    if (w.output == LoopSignal::dtau_c && correction_history_.cols() > 0) {
-      // docs/model.md §9.6: Δτ_c(k) = (o(k) + o(k−1) + … + o(k−M+1)) / M, the o of ticks before correct_start 0.
-      const Eigen::Index M = correction_history_.cols() + 1;
-      correction_output_ = out_;  // o(k)
-      out_ = (correction_output_ + correction_history_.rowwise().sum()) / static_cast<double>(M);
+    if (w.output == LoopSignal::dtau_c && correction_history_.cols() > 1) {
+      // docs/model.md §9.6: Δτ_c(k) = (o(k) + o(k−1) + … + o(k−M+1)) / M, the o of ticks before correct_start 0
+      // (before it the ring is all zero and only o(k) counts).
+      const Eigen::Index M = correction_history_.cols();
       if (s.correcting) {
-        correction_history_.col(correction_slot_) = correction_output_;
-        correction_slot_ = static_cast<int>((correction_slot_ + 1) % (M - 1));
+        correction_history_.col(correction_slot_) = out_;  // o(k) replaces o(k − M)
+        correction_slot_ = static_cast<int>((correction_slot_ + 1) % M);
+        out_ = correction_history_.rowwise().sum() / static_cast<double>(M);
+      } else {
+        out_ /= static_cast<double>(M);
       }
     }
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;

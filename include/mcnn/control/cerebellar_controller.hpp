@@ -236,11 +236,10 @@ class CerebellarController {
   Eigen::VectorXd position_integral_, tau_position_;  // ∫ε dt of the position PID, and its candidate τ
   Eigen::MatrixXd ilc_table_;                         // P × N feed-forward of the ILC baseline (empty without one)
   DeadTimePredictor predictor_;                       // inactive unless auto, d ≥ 1 and a forward circuit
-  // The correction average's state: the inverse circuit's outputs o(k − 1) … o(k − M + 1) while correcting (0
-  // before), N × (M − 1) columns used as a ring whose next column to overwrite is correction_slot_.
+  // The correction average's state: the inverse circuit's last M outputs while correcting (0 before), N × M
+  // columns used as a ring whose next column to overwrite (the oldest) is correction_slot_.
   Eigen::MatrixXd correction_history_;
   int correction_slot_ = 0;
-  Eigen::VectorXd correction_output_;  // scratch: o(k) of this tick
   // preallocated circuit inputs
   Eigen::VectorXd qdot_, mf_, teach_, out_, tau_prev_, tau_applied_, e_pid_;
   Eigen::MatrixXd errors_;
