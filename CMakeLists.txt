@@ -94,6 +94,7 @@ add_library(mcnn
   src/plants/two_link_arm.cpp
   src/plants/joint_chain.cpp
   src/plants/sensor_model.cpp
+  src/plants/actuator_model.cpp
   src/plants/torque_disturbance.cpp
   src/plants/mujoco_plant.cpp
   src/plants/plant_registry.cpp

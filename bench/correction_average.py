@@ -13,9 +13,7 @@ Run: /usr/bin/python3 bench/correction_average.py --mcnn build/apps/mcnn --reps 
 (about 2 minutes for these three plants and four values on 2 cores).
 """
 import argparse
-import json
 import pathlib
-import subprocess
 import sys
 
 import numpy as np
@@ -24,17 +22,15 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 from reproduction_report import load_run  # noqa: E402  (a run CSV as {column: array})
 from suite_report import chatter  # noqa: E402  (the suite report's chatter: early and late windows)
+from suite_variant import run_variant  # noqa: E402  (a suite plant with extra keys)
 
 
 def run(mcnn, out, plant, M, reps, jobs):
     """Runs one plant with one M; returns (final-period MAE per joint, repetition 0's run CSV columns)."""
     name = f"{plant}_M{M}"
-    exp = out / f"{name}.yaml"
-    exp.write_text(f"extends: ['{ROOT / 'examples' / 'suite' / (plant + '.yaml')}']\nname: {name}\n"
-                   f"controller: {{architecture: IV, auto: {{correction_average: {M}}}}}\n")
-    subprocess.run([mcnn, "run", str(exp), "--reps", str(reps), "--jobs", str(jobs), "--csv", "1", "--no-report",
-                    "--out", str(out / name)], check=True, capture_output=True, text=True)
-    mae = np.array(json.loads((out / name / "summary.json").read_text())["mae_mean"])[:, -1]
+    summary = run_variant(mcnn, out, plant, name, f"controller: {{architecture: IV, auto: {{correction_average: {M}}}}}\n",
+                          reps, jobs)
+    mae = np.array(summary["mae_mean"])[:, -1]
     joints = len(mae)
     return mae, load_run(str(out), name, columns={"time", *(f"dtau_c_{n}" for n in range(1, joints + 1))})
 

@@ -164,14 +164,16 @@ py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint
   return summary;
 }
 
-/// A Gymnasium-style environment: the experiment's plant, reference, sensors and disturbance; the
-/// action is the joint torque (added to the experiment's own controller's τ_tot when `controller`).
+/// A Gymnasium-style environment: the experiment's plant, reference, sensors, actuator lag and disturbance;
+/// the action is the joint torque command (added to the experiment's own controller's τ_tot when
+/// `controller`), which reaches the plant through the actuator lag.
 class Environment {
  public:
   Environment(py::handle source, bool with_controller) : x_(experiment_from(source)) {
     const int N = x_.joints;
     plant_ = x_.make_plant();
     sensors_.emplace(N, x_.sensors);
+    actuators_.emplace(N, x_.actuators, x_.dt);
     disturbance_.emplace(x_.make_disturbance());
     if (with_controller) controller_.emplace(x_.controller, x_.reference);
     ticks_ = static_cast<long>(std::floor(x_.duration / x_.dt + 0.5));
@@ -202,7 +204,7 @@ class Environment {
     } else {
       tau_ = am;
     }
-    command_ = tau_ + disturbance_->at(t);
+    command_ = actuators_->apply(tau_) + disturbance_->at(t);
     plant_->step(command_, x_.dt);
     ++k_;
     sensors_->sense(plant_->q(), plant_->qdot());
@@ -227,6 +229,7 @@ class Environment {
   void reset_state(std::uint64_t seed) {
     plant_->reset(seed);
     sensors_->reset(seed ^ 0x5e5e5e5eULL);
+    actuators_->reset();
     disturbance_->reset(seed ^ 0xd15ULL);
     if (controller_) controller_->reset();
     k_ = 0;
@@ -260,6 +263,7 @@ class Environment {
   experiments::ExperimentConfig x_;
   std::unique_ptr<plants::Plant> plant_;
   std::optional<plants::SensorModel> sensors_;
+  std::optional<plants::ActuatorModel> actuators_;
   std::optional<plants::TorqueDisturbance> disturbance_;
   std::optional<control::CerebellarController> controller_;
   long k_ = 0, ticks_ = 0;
@@ -321,14 +325,14 @@ what the experiment implies: name, joints, duration, dt, period, periods (the nu
 periods), repetitions, seed and architecture.)doc");
 
   py::class_<Environment>(m, "Environment", R"doc(
-A Gymnasium-style environment over an experiment's plant, reference, sensors and disturbance
-(Gymnasium itself is not needed): Environment(experiment, controller=False).
+A Gymnasium-style environment over an experiment's plant, reference, sensors, actuator lag and
+disturbance (Gymnasium itself is not needed): Environment(experiment, controller=False).
 
 reset(seed=None) -> (obs, info) and step(action) -> (obs, reward, terminated, truncated, info), as in
 Gymnasium ≥ 0.26. obs = [q̃, q̃̇, q_r, q̇_r] (4N: the sensed state, with the experiment's delay and
-noise, and the reference); action = τ (N) applied for one control period dt (plus the disturbance;
-with controller=True, added to the experiment's cerebellar controller's τ_tot, for residual
-learning); reward = −Σ_n |q_r,n − q_n| of the true state after the step; terminated = the state
+noise, and the reference); action = τ (N) applied for one control period dt (through the experiment's
+actuator lag, plus the disturbance; with controller=True, added to the experiment's cerebellar
+controller's τ_tot, for residual learning); reward = −Σ_n |q_r,n − q_n| of the true state after the step; terminated = the state
 diverged (non-finite or |q| > divergence_limit); truncated = the experiment's duration is reached.)doc")
       .def(py::init<py::handle, bool>(), py::arg("experiment"), py::arg("controller") = false)
       .def("reset", &Environment::reset, py::arg("seed") = py::none())

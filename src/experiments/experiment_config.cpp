@@ -60,7 +60,7 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
   bool period_given = false;
   rd.for_each_key(root, "",
                   {"name", "duration", "dt", "period", "repetitions", "seed", "plant", "reference", "controller",
-                   "sensors", "disturbance", "divergence_limit"},
+                   "sensors", "actuators", "disturbance", "divergence_limit"},
                   [&](const std::string& k, const YAML::Node& v) {
                     if (k == "name") x.name = rd.scalar<std::string>(v, k, "a name");
                     if (k == "duration") x.duration = rd.number(v, k);
@@ -90,6 +90,8 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
         root["period"], "period",
         fmt::format("gives {:.3g} MAE periods over the duration (at most {:g})", x.duration / x.period, kMaxPeriods));
   x.sensors = root["sensors"] ? plants::SensorParameters::from_yaml(rd, root["sensors"]) : plants::SensorParameters{};
+  x.actuators =
+      root["actuators"] ? plants::ActuatorParameters::from_yaml(rd, root["actuators"]) : plants::ActuatorParameters{};
   x.controller =
       control::controller_parameters_from_yaml(rd, root["controller"], x.joints, x.dt, x.effort_limit, x.sensors.delay);
   if (x.controller.computed_torque || x.controller.position_pid) {

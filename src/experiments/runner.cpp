@@ -141,7 +141,7 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
 }
 
 constexpr char kRepetitionMagic[8] = {'M', 'C', 'N', 'N', 'R', 'E', 'P', '1'};
-constexpr std::int32_t kRepetitionVersion = 2;  // 2: with the Δτ_c sums
+constexpr std::int32_t kRepetitionVersion = 3;  // 2: with the Δτ_c sums; 3: with the actuator lag
 
 /// Identifies the experiment a checkpoint belongs to: its resolved file and the repetition's seed.
 std::uint64_t fingerprint(const ExperimentConfig& x, std::uint64_t seed) {
@@ -165,7 +165,8 @@ void describe_sums(A& a, const PeriodSums& sums) {
 
 std::string save_repetition(const ExperimentConfig& x, std::uint64_t seed, int index, long k, PeriodSums sums,
                             const control::CerebellarController& controller, const plants::Plant& plant,
-                            const plants::SensorModel& sensors, const plants::TorqueDisturbance& disturbance) {
+                            const plants::SensorModel& sensors, const plants::ActuatorModel& actuators,
+                            const plants::TorqueDisturbance& disturbance) {
   io::detail::BinaryWriter w;
   auto id = static_cast<std::int64_t>(fingerprint(x, seed));
   std::int64_t tick = k;
@@ -176,11 +177,12 @@ std::string save_repetition(const ExperimentConfig& x, std::uint64_t seed, int i
   w.scalar("periods", periods);
   w.scalar("tick", tick);
   describe_sums(w, sums);
-  std::string c = controller.save_state(), p = plant.save_state(), s = sensors.save_state(),
+  std::string c = controller.save_state(), p = plant.save_state(), s = sensors.save_state(), a = actuators.save_state(),
               d = disturbance.save_state();
   w.scalar("controller", c);
   w.scalar("plant", p);
   w.scalar("sensors", s);
+  w.scalar("actuators", a);
   w.scalar("disturbance", d);
   return io::detail::seal(kRepetitionMagic, kRepetitionVersion, w.out);
 }
@@ -190,7 +192,7 @@ std::string save_repetition(const ExperimentConfig& x, std::uint64_t seed, int i
 long restore_repetition(const std::string& bytes, const std::string& path, const ExperimentConfig& x,
                         std::uint64_t seed, int periods, const PeriodSums& sums,
                         control::CerebellarController& controller, plants::Plant& plant, plants::SensorModel& sensors,
-                        plants::TorqueDisturbance& disturbance) {
+                        plants::ActuatorModel& actuators, plants::TorqueDisturbance& disturbance) {
   const auto fail = [&](const std::string& why) {
     throw std::runtime_error(fmt::format("cannot resume from '{}': {}", path, why));
   };
@@ -209,15 +211,17 @@ long restore_repetition(const std::string& bytes, const std::string& path, const
     r.scalar("tick", tick);
     if (tick < 0 || tick > std::lround(x.duration / x.dt)) fail("its tick is outside the experiment");
     describe_sums(r, sums);
-    std::string c, p, s, d;
+    std::string c, p, s, a, d;
     r.scalar("controller", c);
     r.scalar("plant", p);
     r.scalar("sensors", s);
+    r.scalar("actuators", a);
     r.scalar("disturbance", d);
     if (r.position() != payload.size()) fail("trailing bytes");
     controller.restore_state(c, path);
     plant.restore_state(p, path);
     sensors.restore_state(s, path);
+    actuators.restore_state(a, path);
     disturbance.restore_state(d, path);
     return static_cast<long>(tick);
   } catch (const io::detail::FormatError& e) {
@@ -238,6 +242,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   plant->reset(mix(seed));
   plants::SensorModel sensors(N, x.sensors);
   sensors.reset(mix(seed ^ 0x5e5e5e5eULL));
+  plants::ActuatorModel actuators(N, x.actuators, x.dt);
   plants::TorqueDisturbance disturbance = x.make_disturbance();
   disturbance.reset(mix(seed ^ 0xd15ULL));
   control::CerebellarController controller(x.controller, x.reference);
@@ -259,8 +264,8 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   long k_start = 0;
   if (!o.resume.empty()) {
     const std::string path = repetition_state_path(o.resume, index);
-    k_start =
-        restore_repetition(io::read_file(path), path, x, seed, periods, sums, controller, *plant, sensors, disturbance);
+    k_start = restore_repetition(io::read_file(path), path, x, seed, periods, sums, controller, *plant, sensors,
+                                 actuators, disturbance);
   }
   const std::vector<CircuitColumns> columns = circuit_columns(controller);  // after a restore: views of the state
   // The CSV is streamed to a temporary file in pieces of ~1 MB (memory flat in the duration) and
@@ -332,7 +337,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
         csv.clear();
       }
     }
-    command = tau + disturbance.at(t);
+    command = actuators.apply(tau) + disturbance.at(t);
     plant->step(command, x.dt);
     if (o.observer) o.observer(index, plant->time(), *plant);
     const Eigen::VectorXd& q = plant->q();
@@ -346,7 +351,8 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   const bool paused = !stopped && !r.diverged && !r.stopped_early && k < ticks;
   if (paused && !o.save_state.empty()) {
     const std::string path = repetition_state_path(o.save_state, index);
-    io::write_file_atomically(path, save_repetition(x, seed, index, k, sums, controller, *plant, sensors, disturbance));
+    io::write_file_atomically(
+        path, save_repetition(x, seed, index, k, sums, controller, *plant, sensors, actuators, disturbance));
     r.message = fmt::format("paused at t = {:.2f} s; state saved to {}", static_cast<double>(k) * x.dt, path);
   } else if (paused) {
     r.message = fmt::format("paused at t = {:.2f} s", static_cast<double>(k) * x.dt);

@@ -195,6 +195,8 @@ TEST(ExperimentConfig, ErrorsNameTheKeyAndWhatWasExpected) {
                        {{"type: sinusoid", "type: table\n  file: missing.txt"},
                         {"  amplitude: [0.4, 0.5]\n  frequency: 0.25\n  offset: [-1.0, 0.5]\n", ""}}));
   EXPECT_TRUE(has(e, "key 'reference.file'") && has(e, "missing.txt: cannot open")) << e;
+  e = error_of(variant("e9.yaml", 1, {{"name: arm2_IV", "name: x\nactuators: {time_constant: -0.1}"}}));
+  EXPECT_TRUE(has(e, "key 'actuators.time_constant'")) << e;
   EXPECT_TRUE(has(error_of(temp("does_not_exist.yaml")), "cannot open"));
 }
 
@@ -593,8 +595,10 @@ void expect_resume_is_exact(const std::string& file, const std::string& tag, dou
 }
 
 TEST(Checkpoints, AResumedTwoLinkArmRunEqualsTheUninterruptedOne) {
-  // With sensor noise (its generator is part of the checkpoint) and learning under way at 37 s.
-  expect_resume_is_exact(variant("ck_arm.yaml", 60), "arm", 37.02);
+  // With sensor noise (its generator is part of the checkpoint), an actuator lag (its torque too) and
+  // learning under way at 37 s.
+  expect_resume_is_exact(
+      variant("ck_arm.yaml", 60, {{"name: arm2_IV", "name: arm2_IV\nactuators: {time_constant: 0.05}"}}), "arm", 37.02);
 }
 
 TEST(Checkpoints, AResumedMujocoIcubRunWithTheBallEqualsTheUninterruptedOne) {

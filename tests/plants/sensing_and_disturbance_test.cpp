@@ -1,3 +1,4 @@
+#include "mcnn/plants/actuator_model.hpp"
 #include "mcnn/plants/sensor_model.hpp"
 #include "mcnn/plants/torque_disturbance.hpp"
 
@@ -44,6 +45,29 @@ TEST(SensorModel, GaussianNoiseHasTheGivenStandardDeviation) {
     sq += s.qdot()[0] * s.qdot()[0];
   }
   EXPECT_NEAR(std::sqrt(sq / 20000), 0.2, 0.005);
+}
+
+TEST(ActuatorModel, AStepCommandRisesAsTheSampledFirstOrderLag) {
+  // τ_a = dt / ln 2 gives the pole a = 1/2: a unit step reaches 1/2, 3/4, 7/8, … of itself (1 − 2^−(k+1)).
+  const double dt = 0.02;
+  ActuatorModel lag(2, ActuatorParameters{dt / std::log(2.0)}, dt);
+  EXPECT_NEAR(lag.pole(), 0.5, 1e-15);
+  const Eigen::Vector2d u(1.0, -4.0);
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::VectorXd y = lag.apply(u);
+    EXPECT_NEAR(y[0], 1.0 - std::pow(0.5, k + 1), 1e-15) << k;
+    EXPECT_NEAR(y[1], -4.0 * (1.0 - std::pow(0.5, k + 1)), 1e-14) << k;
+  }
+  // Its state round-trips exactly, and the next tick continues from it.
+  ActuatorModel copy(2, ActuatorParameters{dt / std::log(2.0)}, dt);
+  copy.restore_state(lag.save_state(), "test");
+  EXPECT_EQ(copy.apply(Eigen::Vector2d::Zero()), lag.apply(Eigen::Vector2d::Zero()));
+  EXPECT_THROW(ActuatorModel(3, {}, dt).restore_state(lag.save_state(), "test"), std::runtime_error);
+  // Without a lag the command passes unchanged.
+  ActuatorModel none(2, ActuatorParameters{}, dt);
+  EXPECT_EQ(none.apply(u), Eigen::VectorXd(u));
+  EXPECT_THROW(ActuatorModel(2, ActuatorParameters{-1.0}, dt), std::invalid_argument);
+  EXPECT_THROW(ActuatorModel(2, ActuatorParameters{0.1}, 0.0), std::invalid_argument);
 }
 
 TEST(TorqueDisturbance, StepsSinusoidsAndSeededRandomTorques) {

@@ -144,3 +144,17 @@ def test_ctrl_c_stops_a_run_and_raises_keyboard_interrupt(tmp_path, source_dir):
     assert time.time() - t0 < 10 and p.returncode != 0 and "KeyboardInterrupt" in err
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["interrupted"] is True
+
+
+def test_environment_applies_the_actuator_lag_to_the_action(source_dir):
+    # τ_a = dt / ln 2: the pole is 1/2, so a step command reaches the plant as 1/2, 3/4, 7/8, ... of itself.
+    x = arm2_short(source_dir, duration=1.0)
+    x.pop("disturbance", None)
+    x["actuators"] = {"time_constant": 0.02 / np.log(2.0)}
+    env = Environment(x)
+    env.reset(seed=1)
+    for k in range(4):
+        info = env.step(np.array([1.0, -2.0]))[-1]
+        assert info["tau"] == pytest.approx(np.array([1.0, -2.0]) * (1 - 0.5 ** (k + 1)), abs=1e-14)
+    env.reset(seed=1)  # the reset empties the lag
+    assert env.step(np.array([1.0, -2.0]))[-1]["tau"] == pytest.approx([0.5, -1.0], abs=1e-14)

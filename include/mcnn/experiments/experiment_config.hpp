@@ -24,11 +24,13 @@
 ///       inverse: {range_io: ..., output_gain: 5, ...}   # circuit keys; joints/channels/inputs are implied
 ///       forward: {...}
 ///     sensors: {noise: uniform, position: 0.0, velocity: 0.0, delay: 0}
+///     actuators: {time_constant: 0.0}      # a first-order lag on the applied torque [s]
 ///     disturbance: {steps: [{time: 30, torque: [0.5, 0]}], sinusoids: [...], random: {amplitude: [...], hold: 0.5}}
 ///
 /// Errors name the file, the line, the key and what was expected.
 
 #include "mcnn/control/cerebellar_controller.hpp"
+#include "mcnn/plants/actuator_model.hpp"
 #include "mcnn/plants/rigid_body_plant.hpp"
 #include "mcnn/plants/sensor_model.hpp"
 #include "mcnn/plants/torque_disturbance.hpp"
@@ -64,6 +66,7 @@ struct ExperimentConfig {
   std::shared_ptr<const control::Planner> reference;
   control::ControllerParameters controller;
   plants::SensorParameters sensors;
+  plants::ActuatorParameters actuators;  ///< the lag between the command and the plant (docs/model.md §9.7)
   std::function<plants::TorqueDisturbance()> make_disturbance;
   double divergence_limit = 100.0;  ///< |q| above this [rad] stops a repetition as diverged
 };
