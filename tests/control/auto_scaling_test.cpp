@@ -7,6 +7,7 @@
 #include "mcnn/control/presets.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/plants/two_link_arm.hpp"
+#include "control/suite_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -180,12 +181,8 @@ TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotAsTheMeanOfTheCircuitsLastOu
 // (0.029 → 0.033 rad).
 TEST(AutoScaling, TheCorrectionAverageCalmsTheLateCorrectionWithoutLosingTheTracking) {
   const auto run = [](int M) {
-    ControllerParameters p = controller_parameters_from_yaml(
-        io::YamlReader("c.yaml"),
-        YAML::Load("{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005, window: 10}, learn_start: 20, "
-                   "correct_start: 28, auto: {correction_average: " +
-                   std::to_string(M) + "}}"),
-        2, 0.02, Eigen::Vector2d(8, 3));
+    const ControllerParameters p =
+        test_support::suite_controller("{correction_average: " + std::to_string(M) + "}", 2, 0.02, Eigen::Vector2d(8, 3));
     CerebellarController c(p, arm2_spec_reference());
     plants::TwoLinkArm arm(arm2_spec_plant());
     Eigen::VectorXd tau(2), previous = Eigen::VectorXd::Zero(2);

@@ -7,6 +7,7 @@
 #include "mcnn/control/presets.hpp"
 #include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/plants/two_link_arm.hpp"
+#include "control/suite_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -87,12 +88,8 @@ TEST(DeadTimePredictor, StopsTheDelayedArmRingingAndIsCheckpointed) {
   constexpr int d = 3;
   const auto run = [&](bool predict, bool checkpoint) {
     // The suite's controller section (examples/suite/shared/common.yaml), told the delay as a runner tells it.
-    ControllerParameters p = controller_parameters_from_yaml(
-        io::YamlReader("c.yaml"),
-        YAML::Load("{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005, window: 10}, learn_start: 20, "
-                   "correct_start: 28, auto: {dead_time_predictor: " +
-                   std::string(predict ? "true" : "false") + "}}"),
-        2, 0.02, Eigen::Vector2d(8, 3), d);
+    const ControllerParameters p = test_support::suite_controller(
+        std::string("{dead_time_predictor: ") + (predict ? "true" : "false") + "}", 2, 0.02, Eigen::Vector2d(8, 3), d);
     CerebellarController c(p, arm2_spec_reference());
     plants::TwoLinkArm arm(arm2_spec_plant());
     std::deque<std::pair<Eigen::VectorXd, Eigen::VectorXd>> seen;
