@@ -16,11 +16,11 @@ Run: /usr/bin/python3 bench/suite_granular_layers.py --mcnn build/apps/mcnn --re
 (about 10 minutes on 2 cores without the 7-DOF arm; add --plants ... mujoco_arm7 for it).
 """
 import argparse
-import json
 import pathlib
-import subprocess
 
 import numpy as np
+
+from suite_variant import run_variant  # a suite plant with extra keys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 PLANTS = ["arm2", "arm2_heavy_payload", "arm2_noise_delay", "arm2_reference_change", "chain3_random_torque",
@@ -39,13 +39,8 @@ def controllers(features):
 
 
 def run(mcnn, out, plant, variant, controller, reps, jobs):
-    folder = out / f"{plant}_{variant}"
-    exp = out / f"{plant}_{variant}.yaml"
-    exp.write_text(f"extends: ['{ROOT / 'examples' / 'suite' / (plant + '.yaml')}']\n"
-                   f"name: {plant}_{variant}\ncontroller: {controller}\n")
-    subprocess.run([mcnn, "run", str(exp), "--reps", str(reps), "--jobs", str(jobs), "--csv", "none",
-                    "--out", str(folder)], check=True, capture_output=True, text=True)
-    d = json.loads((folder / "summary.json").read_text())
+    """Final-period MAE per joint and its ratio to the MAE of the period starting at 100 s."""
+    d = run_variant(mcnn, out, plant, f"{plant}_{variant}", f"controller: {controller}\n", reps, jobs, csv=False)
     mae = np.array(d["mae_mean"])  # joint x period
     start = int(round(100.0 / d["config"]["period"]))
     return mae[:, -1], mae[:, -1] / mae[:, start]

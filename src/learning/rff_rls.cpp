@@ -332,8 +332,10 @@ RffRls RffRls::from_binary(const std::string& bytes, const std::string& where) {
     const std::string payload =
         io::detail::unseal(bytes, kMagic, kOldestBinaryVersion, kBinaryVersion, "random-feature RLS model", version);
     io::detail::BinaryReader r(payload.data(), payload.size());
-    // Version 3 lacks calibration_predictor (Field::since): it stays mean, whose state is empty.
+    // Version 3 lacks calibration_predictor (Field::since): such a file was written with mean, the
+    // default then, whose state is empty; later versions store it.
     RffRlsParameters p;
+    p.calibration_predictor = CalibrationPredictor::mean;
     io::describe_fields<io::detail::FormatError>(r, p, version);
     try {
       p.validate();

@@ -231,11 +231,10 @@ TEST(CircuitRealTime, TickWithARegisteredUserGranularLayerAllocatesNothing) {
 }
 
 TEST(CircuitRealTime, TickWithTheRandomFeatureLayerAllocatesNothingThroughCalibrationAndReplay) {
-  // Both solvers (the covariance one with the linear calibration predictor too), forgetting on; the
+  // Both solvers (the covariance one with the mean calibration predictor too), forgetting on; the
   // 5 000 ticks cover the calibration (500 samples), the median heuristic on its tick, the replay of
   // the stored samples and plain RLS updates.
-  for (const char* solver :
-       {R"("cholesky")", R"("covariance")", R"("covariance", "calibration_predictor": "linear")"}) {
+  for (const char* solver : {R"("cholesky")", R"("covariance")", R"("covariance", "calibration_predictor": "mean")"}) {
     cerebellum::CircuitParameters p = cerebellum::CircuitParameters::make(3, 2, 6);
     p.granular = "rff_rls";
     p.granular_settings = fmt::format(R"({{"features": 60, "forgetting": 0.999, "solver": {}}})", solver);

@@ -106,6 +106,7 @@ TEST(RffRls, CalibrationSetsTheMedianHeuristicAndReplaysTheStoredSamples) {
   p.calibration = 40;
   p.median_factor = 0.5;
   p.length_scale[1] = 0.25;  // given: kept
+  p.calibration_predictor = CalibrationPredictor::mean;
   RffRls m(p);
   Stream s;
   std::vector<Eigen::VectorXd> xs, ys;
@@ -227,6 +228,7 @@ TEST(RffRls, TheLinearCalibrationPredictorIsTheRidgeSolutionAndChangesNothingLea
   RffRlsParameters p = RffRlsParameters::defaults(3, 2);
   p.features = 30;
   p.calibration = 25;
+  p.calibration_predictor = CalibrationPredictor::mean;
   RffRlsParameters q = p;
   q.calibration_predictor = CalibrationPredictor::linear;
   RffRls mean_model(p), linear_model(q);

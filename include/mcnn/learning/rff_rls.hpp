@@ -11,10 +11,10 @@
 /// its Cholesky factor (a rank-1 update per sample) or as P = A⁻¹ (the inversion lemma).
 ///
 /// Calibration (when `RffRlsParameters::calibration` B > 0): the first B samples are stored, and
-/// predictions are their running mean ȳ, or, with `calibration_predictor: linear`, the ridge
-/// regression ŷ = ȳ + Vᵀ(x − x̄), V = (S + I)⁻¹ S_xy, S and S_xy the scatter matrices of the samples
-/// so far (the intercept is not penalised, the slopes by a unit ridge in input units), kept exactly
-/// by rank-1 updates (it serves the predictions only, and changes nothing of what is learned). At the
+/// predictions are the ridge regression ŷ = ȳ + Vᵀ(x − x̄), V = (S + I)⁻¹ S_xy, S and S_xy the scatter
+/// matrices of the samples so far (the intercept is not penalised, the slopes by a unit ridge in input
+/// units), kept exactly by rank-1 updates, or with `calibration_predictor: mean` their running mean ȳ
+/// (either serves the predictions only, and changes nothing of what is learned). At the
 /// B-th sample, the input spreads s_d, the output means μ and spreads σ are taken from them; every
 /// length scale left at 0 becomes ℓ_d = median_factor · median_{i<j} ‖(x_i − x_j) ⊘ s‖ · s_d (the
 /// median heuristic on standardised inputs); with `length_scale_rule: marginal_likelihood` these

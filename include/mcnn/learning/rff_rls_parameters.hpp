@@ -51,7 +51,7 @@ struct RffRlsParameters {
   RlsSolver solver = RlsSolver::covariance;
   LengthScaleRule length_scale_rule = LengthScaleRule::median;
   int likelihood_iterations = 100;
-  CalibrationPredictor calibration_predictor = CalibrationPredictor::mean;
+  CalibrationPredictor calibration_predictor = CalibrationPredictor::linear;
 
   static int inputs(const RffRlsParameters& p) { return p.n_in; }
 
@@ -89,9 +89,9 @@ struct RffRlsParameters {
               "iterations of the marginal-likelihood fit (length_scale_rule: marginal_likelihood)", "",
               io::Bounds{1.0, 100000.0}),
         field("calibration_predictor", &P::calibration_predictor,
-              "what predicts during calibration: mean (the running mean of the outputs) or linear (ridge regression "
-              "on the inputs, unit ridge on the slopes in input units, intercept free); it does not change what is "
-              "learned")
+              "what predicts during calibration: linear (the default: ridge regression on the inputs, unit ridge on "
+              "the slopes in input units, intercept free) or mean (the running mean of the outputs); it does not "
+              "change what is learned")
             .since(4),  // binary format version 3 lacks it: such files load as mean
         io::sized_field("length_scale", &P::length_scale, &P::inputs,
                         "Gaussian-kernel length scale per input, in input units (a number: every input; 0: from the "
