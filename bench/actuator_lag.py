@@ -23,10 +23,7 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 from suite_report import CREEP_LIMIT, CREEP_TIME, TARGET_DROP, TARGET_WHERE, final, period_at  # noqa: E402
-from suite_variant import run_variant  # noqa: E402  (a suite plant with extra keys)
-
-PLANTS = ["pendulum_delay", "arm2", "arm2_heavy_payload", "arm2_noise_delay", "arm2_reference_change",
-          "chain3_random_torque", "chain5_coulomb", "mujoco_arm3_vertical", "mujoco_arm4_gripper", "mujoco_arm7"]
+from suite_variant import run_variant, suite_plants  # noqa: E402  (a suite plant with extra keys)
 
 
 def sensor_delay_and_dt(summary):
@@ -55,7 +52,7 @@ def main():
     a.add_argument("--jobs", type=int, default=2)
     a.add_argument("--lags", type=float, nargs="+", default=[0.0, 0.02, 0.05, 0.1])
     a.add_argument("--declare", action="store_true", help="also run IV told the lag as extra sensor delay")
-    a.add_argument("--plants", nargs="+", default=PLANTS)
+    a.add_argument("--plants", nargs="+", default=suite_plants())
     a.add_argument("--out", default="/tmp/actuator_lag")
     args = a.parse_args()
     out = pathlib.Path(args.out)

@@ -8,6 +8,11 @@ import subprocess
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
+def suite_plants():
+    """The plants of the suite: the experiment files of examples/suite/, by name."""
+    return sorted(p.stem for p in (ROOT / "examples" / "suite").glob("*.yaml"))
+
+
 def run_variant(mcnn, out, plant, name, keys, reps, jobs, csv=True):
     """Writes OUT/NAME.yaml (examples/suite/PLANT.yaml extended by the YAML text `keys`), runs it with
     `mcnn run --reps REPS --jobs JOBS --no-report` (with repetition 0's CSV if `csv`) into OUT/NAME, and

@@ -241,17 +241,13 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
       return ControllerStatus::circuit_rejected;
     }
     if (cs == cerebellum::CircuitStatus::granular_capacity_grown) status = ControllerStatus::granular_capacity_grown;
-    if (w.output == LoopSignal::dtau_c && correction_history_.cols() > 1) {
+    if (w.output == LoopSignal::dtau_c && correction_history_.cols() > 1 && s.correcting) {
       // docs/model.md §9.6: Δτ_c(k) = (o(k) + o(k−1) + … + o(k−M+1)) / M, the o of ticks before correct_start 0
-      // (before it the ring is all zero and only o(k) counts).
+      // (the ring starts all zero). Before correct_start the output reaches nothing, so nothing is averaged.
       const Eigen::Index M = correction_history_.cols();
-      if (s.correcting) {
-        correction_history_.col(correction_slot_) = out_;  // o(k) replaces o(k − M)
-        correction_slot_ = static_cast<int>((correction_slot_ + 1) % M);
-        out_ = correction_history_.rowwise().sum() / static_cast<double>(M);
-      } else {
-        out_ /= static_cast<double>(M);
-      }
+      correction_history_.col(correction_slot_) = out_;  // o(k) replaces o(k − M)
+      correction_slot_ = static_cast<int>((correction_slot_ + 1) % M);
+      out_ = correction_history_.rowwise().sum() / static_cast<double>(M);
     }
     if (s.correcting) (w.output == LoopSignal::dqdot_c ? s.dqdot_c : s.dtau_c) = out_;
     if (w.output == LoopSignal::dqdot_c) s.e_tot = s.e_fb + s.dqdot_c + s.dqdot_d;
