@@ -22,7 +22,7 @@ import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
-from suite_report import CREEP_LIMIT, CREEP_TIME, TARGET_DROP, TARGET_WHERE, final, period_at  # noqa: E402
+from suite_report import CREEP_LIMIT, final, verdicts  # noqa: E402
 from suite_variant import run_variant, suite_plants  # noqa: E402  (a suite plant with extra keys)
 
 
@@ -38,11 +38,11 @@ def scores(s_i, s_iv):
     joints = len(s_iv["mae_mean"])
     i_f = [final(s_i, n) for n in range(joints)]
     iv_f = [final(s_iv, n) for n in range(joints)]
-    where = [n for n in range(joints) if i_f[n] > TARGET_WHERE]
-    met = sum(1 for n in where if iv_f[n] <= (1 - TARGET_DROP) * i_f[n])
-    at = [s_iv["mae_mean"][n][period_at(s_iv, CREEP_TIME)] for n in range(joints)]
-    creep = sum(1 for n in range(joints) if at[n] > 0 and iv_f[n] / at[n] <= CREEP_LIMIT)
-    return sum(i_f), sum(iv_f), max(iv_f), f"{met}/{len(where)}", f"{creep}/{joints}"
+    v = [verdicts(s_i, s_iv, n) for n in range(joints)]
+    met = sum(1 for _, target, _ in v if target == "met")
+    where = sum(1 for _, target, _ in v if target != "n/a")
+    creep = sum(1 for _, _, c in v if c <= CREEP_LIMIT)
+    return sum(i_f), sum(iv_f), max(iv_f), f"{met}/{where}", f"{creep}/{joints}"
 
 
 def main():

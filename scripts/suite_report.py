@@ -61,6 +61,22 @@ def period_at(summary, t):
     return index
 
 
+def verdicts(s_i, s_iv, n):
+    """Joint n's (change, target, creep) of IV against I: the relative change of the final-period MAE;
+    "met", "missed" or "n/a" for the target (IV at least TARGET_DROP below I where I's final MAE exceeds
+    TARGET_WHERE; a diverged run, NaN, misses); IV's final MAE over its MAE in the period containing
+    CREEP_TIME (NaN when IV did not complete)."""
+    i_final, iv_final = final(s_i, n), final(s_iv, n)
+    change = (iv_final - i_final) / i_final if i_final > 0 else float("nan")
+    if i_final > TARGET_WHERE or math.isnan(i_final):
+        target = "met" if change <= -TARGET_DROP else "missed"  # False when either diverged (NaN)
+    else:
+        target = "n/a"
+    at = s_iv["mae_mean"][n][period_at(s_iv, CREEP_TIME)] if completed(s_iv) else float("nan")
+    creep = iv_final / at if at > 0 else float("nan")
+    return change, target, creep
+
+
 def chatter(run, joints, window=20.0, start=CREEP_TIME):
     """IV's torque-correction chatter per joint: the mean |Δτ_c(k) − Δτ_c(k−1)| [N·m per tick] over
     [start, start + window) and over the run's last `window` seconds, as two lists (None without the columns)."""
@@ -167,17 +183,11 @@ def main():
         fig, axes = plt.subplots(1, joints, figsize=(3.2 * joints, 2.8), squeeze=False)
         for n in range(joints):
             cells = [cell(s[a], n) for a in ARCHS]
-            i_final, iv_final = final(s["I"], n), final(s["IV"], n)
-            change = (iv_final - i_final) / i_final if i_final > 0 else float("nan")
-            if i_final > TARGET_WHERE or math.isnan(i_final):
-                ok = change <= -TARGET_DROP  # False when either diverged (NaN)
-                met += ok
-                missed += not ok
-                verdict = "met" if ok else "**missed**"
-            else:
-                verdict = "n/a"
-            at = s["IV"]["mae_mean"][n][period_at(s["IV"], CREEP_TIME)] if completed(s["IV"]) else float("nan")
-            creep = iv_final / at if at > 0 else float("nan")
+            iv_final = final(s["IV"], n)
+            change, target, creep = verdicts(s["I"], s["IV"], n)
+            met += target == "met"
+            missed += target == "missed"
+            verdict = "**missed**" if target == "missed" else target
             creep_cell = f"{creep:.2f}" if creep <= CREEP_LIMIT else f"**{creep:.2f}**"  # NaN (diverged) in bold
             extra = " | ".join(cell(baseline[b], n) if baseline[b] else "—" for b in BASELINES)
             lines.append(f"| {n + 1} | " + " | ".join(cells) + f" | {change:+.0%} | {verdict} | {creep_cell} | {extra} |")

@@ -17,6 +17,7 @@ add_executable(mcnn_unit_tests
   io/field_table_test.cpp
   io/yaml_reader_test.cpp
   io/per_joint_limit_test.cpp
+  io/state_record_test.cpp
   cerebellum/plasticity_rules_test.cpp
   cerebellum/circuit_test.cpp
   cerebellum/circuit_config_yaml_test.cpp

@@ -189,4 +189,30 @@ inline std::string unseal(const std::string& bytes, const char (&magic)[8], std:
   return unseal(bytes, magic, version, version, what, read);
 }
 
+/// A sealed record of one format version whose payload `describe(writer)` writes (the state files of
+/// plants, sensors and actuators).
+template <class Describe>
+std::string write_record(const char (&magic)[8], std::int32_t version, Describe&& describe) {
+  BinaryWriter w;
+  describe(w);
+  return seal(magic, version, w.out);
+}
+
+/// Reads a record of `write_record`: unseals it, runs `describe(reader)`, which reads into the caller's
+/// temporaries and may throw FormatError for bad values, and requires the whole payload to be read.
+/// Any FormatError becomes std::runtime_error "cannot restore <what> '<where>': <why>", so the caller
+/// commits its temporaries only once this returns.
+template <class Describe>
+void read_record(const std::string& bytes, const char (&magic)[8], std::int32_t version, const char* what,
+                 const std::string& where, Describe&& describe) {
+  try {
+    const std::string payload = unseal(bytes, magic, version, what);
+    BinaryReader r(payload.data(), payload.size());
+    describe(r);
+    if (r.position() != payload.size()) throw FormatError("trailing bytes");
+  } catch (const FormatError& e) {
+    throw std::runtime_error(fmt::format("cannot restore {} '{}': {}", what, where, e.what()));
+  }
+}
+
 }  // namespace mcnn::io::detail

@@ -30,24 +30,18 @@ constexpr char kActuatorMagic[8] = {'M', 'C', 'N', 'N', 'A', 'C', 'T', 'U'};
 }
 
 std::string ActuatorModel::save_state() const {
-  io::detail::BinaryWriter w;
   Eigen::VectorXd y = y_;
-  w.vector("applied torque", y, static_cast<int>(y.size()));
-  return io::detail::seal(kActuatorMagic, 1, w.out);
+  return io::detail::write_record(kActuatorMagic, 1,
+                                  [&](auto& w) { w.vector("applied torque", y, static_cast<int>(y.size())); });
 }
 
 void ActuatorModel::restore_state(const std::string& bytes, const std::string& where) {
-  try {
-    const std::string payload = io::detail::unseal(bytes, kActuatorMagic, 1, "actuator state");
-    io::detail::BinaryReader r(payload.data(), payload.size());
-    Eigen::VectorXd y = y_;
+  Eigen::VectorXd y = y_;
+  io::detail::read_record(bytes, kActuatorMagic, 1, "actuator state", where, [&](auto& r) {
     r.vector("applied torque", y, static_cast<int>(y_.size()));
-    if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
     if (!y.allFinite()) throw io::detail::FormatError("an applied torque is not finite");
-    y_ = y;
-  } catch (const io::detail::FormatError& e) {
-    throw std::runtime_error(fmt::format("cannot restore actuator state '{}': {}", where, e.what()));
-  }
+  });
+  y_ = y;
 }
 
 ActuatorParameters ActuatorParameters::from_yaml(const io::YamlReader& rd, const YAML::Node& section) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -278,77 +279,69 @@ void describe_data(A& a, mjData_* d) {
 }  // namespace
 
 std::string MujocoPlant::save_state() const {
-  io::detail::BinaryWriter w;
   int nbuffer = data_->nbuffer;
-  w.scalar("nbuffer", nbuffer);
-  describe_data(w, data_);
   std::string buffer(static_cast<const char*>(data_->buffer), static_cast<std::size_t>(nbuffer));
-  w.scalar("buffer", buffer);
   int drops = drops_;
-  w.scalar("drops", drops);
   std::mt19937_64 rng = rng_;
-  io::detail::random_state(w, "rng", rng);
   int held = static_cast<int>(held_.size());
-  w.scalar("held", held);
-  for (const Held& h : held_) {
-    double offset = h.offset;
-    w.scalar("held offset", offset);
-  }
-  return io::detail::seal(kMujocoMagic, 1, w.out);
+  return io::detail::write_record(kMujocoMagic, 1, [&](auto& w) {
+    w.scalar("nbuffer", nbuffer);
+    describe_data(w, data_);
+    w.scalar("buffer", buffer);
+    w.scalar("drops", drops);
+    io::detail::random_state(w, "rng", rng);
+    w.scalar("held", held);
+    for (const Held& h : held_) {
+      double offset = h.offset;
+      w.scalar("held offset", offset);
+    }
+  });
 }
 
 void MujocoPlant::restore_state(const std::string& bytes, const std::string& where) {
-  try {
-    const std::string payload = io::detail::unseal(bytes, kMujocoMagic, 1, "MuJoCo plant state");
-    io::detail::BinaryReader r(payload.data(), payload.size());
-    int nbuffer = 0;
+  // Everything is read into temporaries (the scalars of mjData into a scratch mjData) and committed
+  // only once the whole record has been read.
+  const std::unique_ptr<mjData_, void (*)(mjData_*)> scratch(mj_makeData(model_), &mj_deleteData);
+  if (!scratch)
+    throw std::runtime_error(
+        fmt::format("cannot restore MuJoCo plant state '{}': MuJoCo could not allocate data", where));
+  std::string buffer;
+  int drops = 0;
+  std::mt19937_64 rng;
+  std::vector<double> offsets(held_.size());
+  io::detail::read_record(bytes, kMujocoMagic, 1, "MuJoCo plant state", where, [&](auto& r) {
+    int nbuffer = 0, held = 0;
     r.scalar("nbuffer", nbuffer);
     if (nbuffer != data_->nbuffer) {
       throw io::detail::FormatError(
           fmt::format("its MuJoCo data has {} bytes, this model's {}: another model", nbuffer, data_->nbuffer));
     }
-    mjData_* scratch = mj_makeData(model_);
-    if (!scratch) throw io::detail::FormatError("MuJoCo could not allocate data");
-    try {
-      describe_data(r, scratch);
-      std::string buffer;
-      r.scalar("buffer", buffer);
-      if (buffer.size() != static_cast<std::size_t>(nbuffer)) throw io::detail::FormatError("buffer of the wrong size");
-      int drops = 0, held = 0;
-      r.scalar("drops", drops);
-      std::mt19937_64 rng;
-      io::detail::random_state(r, "rng", rng);
-      r.scalar("held", held);
-      if (held != static_cast<int>(held_.size())) throw io::detail::FormatError("another number of held joints");
-      std::vector<double> offsets(held_.size());
-      for (double& o : offsets) r.scalar("held offset", o);
-      if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
-      // Commit.
-      std::memcpy(data_->buffer, buffer.data(), buffer.size());
-      data_->time = scratch->time;
-      data_->energy[0] = scratch->energy[0];
-      data_->energy[1] = scratch->energy[1];
-      data_->solver_fwdinv[0] = scratch->solver_fwdinv[0];
-      data_->solver_fwdinv[1] = scratch->solver_fwdinv[1];
-      data_->ne = scratch->ne;
-      data_->nf = scratch->nf;
-      data_->nefc = scratch->nefc;
-      data_->ncon = scratch->ncon;
-      data_->solver_iter = scratch->solver_iter;
-      data_->solver_nnz = scratch->solver_nnz;
-      drops_ = drops;
-      rng_ = rng;
-      for (std::size_t i = 0; i < held_.size(); ++i) held_[i].offset = offsets[i];
-      apply_mass_changes(data_->time);  // the masses follow from the time
-      read_state();
-    } catch (...) {
-      mj_deleteData(scratch);
-      throw;
-    }
-    mj_deleteData(scratch);
-  } catch (const io::detail::FormatError& e) {
-    throw std::runtime_error(fmt::format("cannot restore MuJoCo plant state '{}': {}", where, e.what()));
-  }
+    describe_data(r, scratch.get());
+    r.scalar("buffer", buffer);
+    if (buffer.size() != static_cast<std::size_t>(nbuffer)) throw io::detail::FormatError("buffer of the wrong size");
+    r.scalar("drops", drops);
+    io::detail::random_state(r, "rng", rng);
+    r.scalar("held", held);
+    if (held != static_cast<int>(held_.size())) throw io::detail::FormatError("another number of held joints");
+    for (double& o : offsets) r.scalar("held offset", o);
+  });
+  std::memcpy(data_->buffer, buffer.data(), buffer.size());
+  data_->time = scratch->time;
+  data_->energy[0] = scratch->energy[0];
+  data_->energy[1] = scratch->energy[1];
+  data_->solver_fwdinv[0] = scratch->solver_fwdinv[0];
+  data_->solver_fwdinv[1] = scratch->solver_fwdinv[1];
+  data_->ne = scratch->ne;
+  data_->nf = scratch->nf;
+  data_->nefc = scratch->nefc;
+  data_->ncon = scratch->ncon;
+  data_->solver_iter = scratch->solver_iter;
+  data_->solver_nnz = scratch->solver_nnz;
+  drops_ = drops;
+  rng_ = rng;
+  for (std::size_t i = 0; i < held_.size(); ++i) held_[i].offset = offsets[i];
+  apply_mass_changes(data_->time);  // the masses follow from the time
+  read_state();
 }
 
 PlantFactory MujocoPlant::from_yaml(const io::YamlReader& rd, const YAML::Node& section, const std::string& dir) {

@@ -146,26 +146,24 @@ constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'B', 'P', '1'};
 }
 
 std::string RigidBodyPlant::save_state() const {
-  io::detail::BinaryWriter w;
   int joints = joints_, changes = static_cast<int>(changes_.size()), applied = static_cast<int>(next_change_);
   double t = t_;
   Eigen::VectorXd q = q_, qdot = qdot_;
-  w.scalar("joints", joints);
-  w.scalar("scheduled changes", changes);
-  w.scalar("applied changes", applied);
-  w.scalar("time", t);
-  w.vector("q", q, joints);
-  w.vector("qdot", qdot, joints);
-  return io::detail::seal(kMagic, 1, w.out);
+  return io::detail::write_record(kMagic, 1, [&](auto& w) {
+    w.scalar("joints", joints);
+    w.scalar("scheduled changes", changes);
+    w.scalar("applied changes", applied);
+    w.scalar("time", t);
+    w.vector("q", q, joints);
+    w.vector("qdot", qdot, joints);
+  });
 }
 
 void RigidBodyPlant::restore_state(const std::string& bytes, const std::string& where) {
-  try {
-    const std::string payload = io::detail::unseal(bytes, kMagic, 1, "plant state");
-    io::detail::BinaryReader r(payload.data(), payload.size());
-    int joints = 0, changes = 0, applied = 0;
-    double t = 0.0;
-    Eigen::VectorXd q, qdot;
+  int joints = 0, changes = 0, applied = 0;
+  double t = 0.0;
+  Eigen::VectorXd q, qdot;
+  io::detail::read_record(bytes, kMagic, 1, "plant state", where, [&](auto& r) {
     r.scalar("joints", joints);
     r.scalar("scheduled changes", changes);
     if (joints != joints_ || changes != static_cast<int>(changes_.size())) {
@@ -178,17 +176,14 @@ void RigidBodyPlant::restore_state(const std::string& bytes, const std::string& 
     r.scalar("time", t);
     r.vector("q", q, joints);
     r.vector("qdot", qdot, joints);
-    if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
-    for (std::size_t i = next_change_; i-- > 0;) *changes_[i].target = changes_[i].original;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(applied); ++i) *changes_[i].target = changes_[i].value;
-    next_change_ = static_cast<std::size_t>(applied);
-    parameters_changed();
-    t_ = t;
-    q_ = q;
-    qdot_ = qdot;
-  } catch (const io::detail::FormatError& e) {
-    throw std::runtime_error(fmt::format("cannot restore plant state '{}': {}", where, e.what()));
-  }
+  });
+  for (std::size_t i = next_change_; i-- > 0;) *changes_[i].target = changes_[i].original;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(applied); ++i) *changes_[i].target = changes_[i].value;
+  next_change_ = static_cast<std::size_t>(applied);
+  parameters_changed();
+  t_ = t;
+  q_ = q;
+  qdot_ = qdot;
 }
 
 const std::set<std::string>& RigidBodyPlant::common_keys() {

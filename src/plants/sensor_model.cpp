@@ -67,6 +67,13 @@ void SensorModel::sense(const Eigen::Ref<const Eigen::VectorXd>& q,
 namespace {
 constexpr char kSensorMagic[8] = {'M', 'C', 'N', 'N', 'S', 'E', 'N', 'S'};
 
+/// The sensor's random generators, as saved.
+struct Generators {
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> uniform;
+  std::normal_distribution<double> normal;
+};
+
 template <class A, class Model>
 void describe(A& a, Model& m, Eigen::MatrixXd& q_line, Eigen::MatrixXd& v_line, Eigen::VectorXd& q_out,
               Eigen::VectorXd& v_out, int& head, int& filled) {
@@ -84,47 +91,33 @@ void describe(A& a, Model& m, Eigen::MatrixXd& q_line, Eigen::MatrixXd& v_line, 
 }  // namespace
 
 std::string SensorModel::save_state() const {
-  io::detail::BinaryWriter w;
   Eigen::MatrixXd q_line = q_line_, v_line = v_line_;
   Eigen::VectorXd q_out = q_out_, v_out = qdot_out_;
   int head = head_, filled = filled_;
-  struct {
-    std::mt19937_64 rng;
-    std::uniform_real_distribution<double> uniform;
-    std::normal_distribution<double> normal;
-  } m{rng_, uniform_, normal_};
-  describe(w, m, q_line, v_line, q_out, v_out, head, filled);
-  return io::detail::seal(kSensorMagic, 1, w.out);
+  Generators m{rng_, uniform_, normal_};
+  return io::detail::write_record(kSensorMagic, 1,
+                                  [&](auto& w) { describe(w, m, q_line, v_line, q_out, v_out, head, filled); });
 }
 
 void SensorModel::restore_state(const std::string& bytes, const std::string& where) {
-  try {
-    const std::string payload = io::detail::unseal(bytes, kSensorMagic, 1, "sensor state");
-    io::detail::BinaryReader r(payload.data(), payload.size());
-    Eigen::MatrixXd q_line = q_line_, v_line = v_line_;
-    Eigen::VectorXd q_out = q_out_, v_out = qdot_out_;
-    int head = 0, filled = 0;
-    struct {
-      std::mt19937_64 rng;
-      std::uniform_real_distribution<double> uniform;
-      std::normal_distribution<double> normal;
-    } m;
+  Eigen::MatrixXd q_line = q_line_, v_line = v_line_;
+  Eigen::VectorXd q_out = q_out_, v_out = qdot_out_;
+  int head = 0, filled = 0;
+  Generators m;
+  io::detail::read_record(bytes, kSensorMagic, 1, "sensor state", where, [&](auto& r) {
     describe(r, m, q_line, v_line, q_out, v_out, head, filled);
-    if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
     if (head < -1 || head >= q_line.cols() || filled < 0 || filled > q_line.cols())
       throw io::detail::FormatError("bad delay-line indices");
-    q_line_ = q_line;
-    v_line_ = v_line;
-    q_out_ = q_out;
-    qdot_out_ = v_out;
-    head_ = head;
-    filled_ = filled;
-    rng_ = m.rng;
-    uniform_ = m.uniform;
-    normal_ = m.normal;
-  } catch (const io::detail::FormatError& e) {
-    throw std::runtime_error(fmt::format("cannot restore sensor state '{}': {}", where, e.what()));
-  }
+  });
+  q_line_ = q_line;
+  v_line_ = v_line;
+  q_out_ = q_out;
+  qdot_out_ = v_out;
+  head_ = head;
+  filled_ = filled;
+  rng_ = m.rng;
+  uniform_ = m.uniform;
+  normal_ = m.normal;
 }
 
 SensorParameters SensorParameters::from_yaml(const io::YamlReader& rd, const YAML::Node& section) {

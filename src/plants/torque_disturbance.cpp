@@ -77,39 +77,38 @@ namespace {
 constexpr char kDisturbanceMagic[8] = {'M', 'C', 'N', 'N', 'D', 'I', 'S', 'T'};
 }
 
+namespace {
+/// The fields of the state, in the order of the record.
+template <class A>
+void describe(A& a, int joints, Eigen::VectorXd& value, double& next, std::mt19937_64& rng,
+              std::uniform_real_distribution<double>& uniform) {
+  a.vector("random value", value, joints);
+  a.scalar("next draw", next);
+  io::detail::random_state(a, "rng", rng);
+  io::detail::random_state(a, "uniform", uniform);
+}
+}  // namespace
+
 std::string TorqueDisturbance::save_state() const {
-  io::detail::BinaryWriter w;
   Eigen::VectorXd value = random_value_;
   double next = next_draw_;
   std::mt19937_64 rng = rng_;
   std::uniform_real_distribution<double> uniform = uniform_;
-  w.vector("random value", value, joints());
-  w.scalar("next draw", next);
-  io::detail::random_state(w, "rng", rng);
-  io::detail::random_state(w, "uniform", uniform);
-  return io::detail::seal(kDisturbanceMagic, 1, w.out);
+  return io::detail::write_record(kDisturbanceMagic, 1,
+                                  [&](auto& w) { describe(w, joints(), value, next, rng, uniform); });
 }
 
 void TorqueDisturbance::restore_state(const std::string& bytes, const std::string& where) {
-  try {
-    const std::string payload = io::detail::unseal(bytes, kDisturbanceMagic, 1, "disturbance state");
-    io::detail::BinaryReader r(payload.data(), payload.size());
-    Eigen::VectorXd value;
-    double next = 0.0;
-    std::mt19937_64 rng;
-    std::uniform_real_distribution<double> uniform;
-    r.vector("random value", value, joints());
-    r.scalar("next draw", next);
-    io::detail::random_state(r, "rng", rng);
-    io::detail::random_state(r, "uniform", uniform);
-    if (r.position() != payload.size()) throw io::detail::FormatError("trailing bytes");
-    random_value_ = value;
-    next_draw_ = next;
-    rng_ = rng;
-    uniform_ = uniform;
-  } catch (const io::detail::FormatError& e) {
-    throw std::runtime_error(fmt::format("cannot restore disturbance state '{}': {}", where, e.what()));
-  }
+  Eigen::VectorXd value;
+  double next = 0.0;
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> uniform;
+  io::detail::read_record(bytes, kDisturbanceMagic, 1, "disturbance state", where,
+                          [&](auto& r) { describe(r, joints(), value, next, rng, uniform); });
+  random_value_ = value;
+  next_draw_ = next;
+  rng_ = rng;
+  uniform_ = uniform;
 }
 
 TorqueDisturbance TorqueDisturbance::from_yaml(const io::YamlReader& rd, const YAML::Node& node, int N) {
