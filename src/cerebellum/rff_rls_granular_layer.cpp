@@ -21,6 +21,7 @@ learning::RffRlsParameters rff_rls_parameters(const CircuitParameters& params) {
       "layer uses the median rule (docs/model.md §2.3)";
   const std::vector<RefusedGranularSetting> refused = {{"length_scale_rule", offline},
                                                        {"likelihood_iterations", offline},
+                                                       {"likelihood_samples", offline},
                                                        {"n_in", "is the circuit's mossy-fibre count"},
                                                        {"n_out", "is the circuit's joint count"}};
   std::vector<std::string> allowed;  // every other field of the table

@@ -20,8 +20,8 @@ namespace mcnn::learning {
 namespace {
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'R', 'F', 'F', '\0'};
-constexpr std::int32_t kBinaryVersion = 4;  // 2: length_scale_rule, likelihood_iterations; 3: the rule applied;
-                                            // 4: calibration_predictor and its state
+constexpr std::int32_t kBinaryVersion = 5;  // 2: length_scale_rule, likelihood_iterations; 3: the rule applied;
+                                            // 4: calibration_predictor and its state; 5: likelihood_samples
 /// The oldest version read: version 3 files are version 4 without `calibration_predictor` (mean).
 constexpr std::int32_t kOldestBinaryVersion = 3;
 
@@ -149,8 +149,15 @@ void RffRls::finish_calibration() noexcept {
     // (B × B matrices); should memory run out, the median rule's values stay, and
     // length_scale_rule_applied() says so.
     try {
-      const Eigen::MatrixXd Z = spread_.cwiseInverse().asDiagonal() * cal_x_;
-      const Eigen::MatrixXd Y = y_scale_.cwiseInverse().asDiagonal() * (cal_y_.colwise() - y_mean_);
+      // Every s-th stored sample, s = ⌈B / M⌉, so that at most M samples spread over the whole window.
+      const int M = params_.likelihood_samples;
+      const int stride = M > 0 && M < B ? (B + M - 1) / M : 1;
+      const int used = (B + stride - 1) / stride;
+      Eigen::MatrixXd Z(D, used), Y(params_.n_out, used);
+      for (int j = 0; j < used; ++j) {
+        Z.col(j) = spread_.cwiseInverse().cwiseProduct(cal_x_.col(j * stride));  // as (diag(1/s) X) did
+        Y.col(j) = y_scale_.cwiseInverse().cwiseProduct(cal_y_.col(j * stride) - y_mean_);
+      }
       Eigen::VectorXd theta(D + 2);
       theta.head(D) = length_scale_.cwiseQuotient(spread_).array().log().matrix();
       theta[D] = 0.0;
@@ -333,9 +340,11 @@ RffRls RffRls::from_binary(const std::string& bytes, const std::string& where) {
         io::detail::unseal(bytes, kMagic, kOldestBinaryVersion, kBinaryVersion, "random-feature RLS model", version);
     io::detail::BinaryReader r(payload.data(), payload.size());
     // Version 3 lacks calibration_predictor (Field::since): such a file was written with mean, the
-    // default then, whose state is empty; later versions store it.
+    // default then, whose state is empty; later versions store it. Likewise likelihood_samples
+    // (version 5).
     RffRlsParameters p;
     p.calibration_predictor = CalibrationPredictor::mean;
+    p.likelihood_samples = 0;  // versions before 5 lack it: their fit used all B samples
     io::describe_fields<io::detail::FormatError>(r, p, version);
     try {
       p.validate();

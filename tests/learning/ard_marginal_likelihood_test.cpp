@@ -127,6 +127,49 @@ TEST(ArdMarginalLikelihood, RffRlsCalibratesItsLengthScalesByTheRule) {
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
+// likelihood_samples M < B: the fit sees every ⌈B/M⌉-th calibration sample, standardised by the
+// scales of all B, from the median rule's values; M ≥ B is M = 0, all of them.
+TEST(ArdMarginalLikelihood, ASubsampledFitUsesEveryStrideThCalibrationSample) {
+  const int B = 150;
+  RffRlsParameters p = RffRlsParameters::defaults(3, 2);
+  p.features = 20;
+  p.calibration = B;
+  p.length_scale_rule = LengthScaleRule::marginal_likelihood;
+  p.likelihood_iterations = 30;
+  RffRlsParameters sub = p, all_again = p, median = p;
+  sub.likelihood_samples = 50;  // stride 3: samples 0, 3, …, 147
+  all_again.likelihood_samples = B;
+  median.length_scale_rule = LengthScaleRule::median;
+  RffRls full(p), fitted(sub), same(all_again), heuristic(median);
+  const Problem train = problem(B, 31);
+  for (int b = 0; b < B; ++b) {
+    for (RffRls* m : {&full, &fitted, &same, &heuristic})
+      ASSERT_EQ(m->update(train.Z.col(b), train.Y.col(b)), LwprStatus::ok);
+  }
+  EXPECT_EQ(same.length_scale(), full.length_scale());
+  // The expected fit, built here from the data: the inputs' population standard deviations, the
+  // outputs' scales and the median rule's length scales as the start.
+  Eigen::VectorXd s(3);
+  for (int d = 0; d < 3; ++d) {
+    const Eigen::ArrayXd row = train.Z.row(d).transpose().array();
+    s[d] = std::sqrt((row - row.mean()).square().mean());
+  }
+  Eigen::MatrixXd Z(3, 50), Y(2, 50);
+  for (int j = 0; j < 50; ++j) {
+    Z.col(j) = s.cwiseInverse().cwiseProduct(train.Z.col(3 * j));
+    Y.col(j) = heuristic.output_scale().cwiseInverse().cwiseProduct(train.Y.col(3 * j) - heuristic.output_mean());
+  }
+  Eigen::VectorXd theta(5);
+  theta.head(3) = heuristic.length_scale().cwiseQuotient(s).array().log().matrix();
+  theta[3] = 0.0;
+  theta[4] = std::log(p.noise);
+  theta = detail::fit_ard(Z, Y, theta, Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(5, true), 30);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(fitted.length_scale()[d], std::exp(theta[d]) * s[d], 1e-9 * fitted.length_scale()[d]) << d;
+    EXPECT_GT(std::abs(fitted.length_scale()[d] - full.length_scale()[d]), 1e-6) << d;  // not all samples
+  }
+}
+
 // When the fit's B × B matrices cannot be allocated (here 10⁶ samples: 8·10¹² bytes, with the address
 // space capped at 16 GiB so that it fails whatever the kernel's overcommit policy), the layer keeps the
 // median rule's length scales and says so.
@@ -138,6 +181,7 @@ TEST(ArdMarginalLikelihood, AFitThatCannotAllocateKeepsTheMedianRuleAndSaysSo) {
   p.features = 10;
   p.calibration = 1000000;
   p.length_scale_rule = LengthScaleRule::marginal_likelihood;
+  p.likelihood_samples = 0;  // all 10⁶: the B × B matrices
   RffRlsParameters median = p;
   median.length_scale_rule = LengthScaleRule::median;
   RffRls fitted(p), heuristic(median);

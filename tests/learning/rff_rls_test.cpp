@@ -7,6 +7,7 @@
 #include "mcnn/learning/rff_rls.hpp"
 #include "../data/learning/fixture_stream.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -328,9 +329,9 @@ TEST(RffRls, SavedModelsContinueBitForBitAndCorruptionIsRefused) {
   }
 }
 
-TEST(RffRls, VersionThreeFilesLoadAndContinueAsTheyDidBefore) {
-  // tests/data/learning/README.md: files of format version 3 (commit a3e0d16) and the predictions that
-  // code made after 20 more samples of the stream (fixture_stream.hpp).
+TEST(RffRls, VersionThreeAndFourFilesLoadAndContinueAsTheyDidBefore) {
+  // tests/data/learning/README.md: files of format versions 3 (commit a3e0d16) and 4 (commit 75b0fe5)
+  // and the predictions that code made after 20 more samples of the stream (fixture_stream.hpp).
   const std::vector<std::pair<int, std::vector<double>>> expected{
       {6,
        {-0x1.6d82dd3c002f8p-1, 0x1.04030623bcf16p+2, -0x1.a6e407601924p-3, 0x1.04b70cbdd7601p+2, 0x1.8d7b014edd472p-2,
@@ -338,20 +339,27 @@ TEST(RffRls, VersionThreeFilesLoadAndContinueAsTheyDidBefore) {
       {30,
        {-0x1.8766e9fa54706p-1, 0x1.fbce848b86063p+1, -0x1.1a457fd389a2ep-2, 0x1.fc47206a7faf4p+1, 0x1.4265f6d06222ep-2,
         0x1.f831945173615p+1, 0x1.b911de1377fa6p-1, 0x1.f095237ef7902p+1, 0x1.408f63c89ab85p+0, 0x1.e8fd30611c53cp+1}}};
-  for (const auto& [stop, predictions] : expected) {
-    RffRls m = RffRls::load(MCNN_TEST_DATA_DIR "/learning/rff_rls_v3_after_" + std::to_string(stop) + ".bin");
-    EXPECT_EQ(m.parameters().calibration_predictor, CalibrationPredictor::mean);
-    EXPECT_EQ(m.parameters().features, 8);
-    EXPECT_EQ(m.updates(), stop);
-    EXPECT_EQ(m.calibrated(), stop >= 10);
-    EXPECT_EQ(fixtures::continue_and_predict(m, stop), predictions) << "stop " << stop;
-    // Saved again, it is a version 4 file that loads to the same bits.
-    EXPECT_EQ(RffRls::from_binary(m.to_binary(), "memory").to_binary(), m.to_binary());
+  for (const int version : {3, 4}) {
+    for (const auto& [stop, predictions] : expected) {
+      const std::string file = fmt::format("{}/learning/rff_rls_v{}_after_{}.bin", MCNN_TEST_DATA_DIR, version, stop);
+      RffRls m = RffRls::load(file);
+      // Version 3 predated the calibration predictor (mean then), version 4 likelihood_samples (all).
+      EXPECT_EQ(m.parameters().calibration_predictor,
+                version == 3 ? CalibrationPredictor::mean : CalibrationPredictor::linear)
+          << file;
+      EXPECT_EQ(m.parameters().likelihood_samples, 0) << file;
+      EXPECT_EQ(m.parameters().features, 8);
+      EXPECT_EQ(m.updates(), stop);
+      EXPECT_EQ(m.calibrated(), stop >= 10);
+      EXPECT_EQ(fixtures::continue_and_predict(m, stop), predictions) << file;
+      // Saved again, it is a file of today's version that loads to the same bits.
+      EXPECT_EQ(RffRls::from_binary(m.to_binary(), "memory").to_binary(), m.to_binary());
+    }
   }
   // A version this build does not read is named.
   EXPECT_EQ(fixtures::error_of_version<RffRls>(
                 RffRls::load(MCNN_TEST_DATA_DIR "/learning/rff_rls_v3_after_6.bin").to_binary(), 2, "old.bin"),
-            "old.bin: format version 2 is not supported (this build reads versions 3 to 4)");
+            "old.bin: format version 2 is not supported (this build reads versions 3 to 5)");
 }
 
 TEST(RffRls, TheSeedFixesTheFeatures) {

@@ -51,6 +51,7 @@ struct RffRlsParameters {
   RlsSolver solver = RlsSolver::covariance;
   LengthScaleRule length_scale_rule = LengthScaleRule::median;
   int likelihood_iterations = 100;
+  int likelihood_samples = 300;
   CalibrationPredictor calibration_predictor = CalibrationPredictor::linear;
 
   static int inputs(const RffRlsParameters& p) { return p.n_in; }
@@ -93,6 +94,12 @@ struct RffRlsParameters {
               "the slopes in input units, intercept free) or mean (the running mean of the outputs); it does not "
               "change what is learned")
             .since(4),  // binary format version 3 lacks it: such files load as mean
+        field("likelihood_samples", &P::likelihood_samples,
+              "calibration samples the marginal-likelihood fit uses at most (length_scale_rule: marginal_likelihood): "
+              "every ceil(B / M)-th of them, spread over the whole calibration window, at O(M^3) per iteration (0: "
+              "all B)",
+              "samples", io::Bounds{0.0, 1000000.0})
+            .since(5),  // earlier formats lack it: such files load as 0 (all)
         io::sized_field("length_scale", &P::length_scale, &P::inputs,
                         "Gaussian-kernel length scale per input, in input units (a number: every input; 0: from the "
                         "calibration rule)",
