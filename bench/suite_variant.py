@@ -1,6 +1,6 @@
 """One suite plant run with extra experiment keys: the shared step of the bench scripts that sweep a
 setting over examples/suite/ (bench/correction_average.py, bench/actuator_lag.py,
-bench/suite_granular_layers.py)."""
+bench/suite_granular_layers.py, bench/long_run.py)."""
 import json
 import pathlib
 import subprocess
