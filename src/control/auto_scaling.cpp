@@ -43,6 +43,7 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     circuit.lwpr.max_fields = std::max(granular_fields, circuit.lwpr.capacity);
     circuit.lwpr.capacity = circuit.lwpr.max_fields;
   }
+  if (granular_nearest_offset) circuit.lwpr.nearest_offset = true;  // docs/model.md §9.2
   for (cerebellum::ChannelParameters& ch : circuit.channel) {
     ch.range_io = {-1.0, 1.0};
     if (!keep_agreement) {

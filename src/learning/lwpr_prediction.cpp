@@ -42,7 +42,8 @@ void for_each_trusted_field(const LwprState& st, const OutputFields& of, const d
 }
 
 /// ŷ of one output (normalised units): Σ w ŷ_k / Σ w over trustworthy fields with w > cutoff; where
-/// there is none, 0 or (untrusted_offsets) the w-weighted mean of the active fields' offsets β0.
+/// there is none, (untrusted_offsets) the w-weighted mean of the active fields' offsets β0, else
+/// (nearest_offset) the offset β0 of the trustworthy field of least q, else 0.
 template <int N>
 double predict_output(const LwprState& st, const OutputFields& of, const double* xn, double cutoff, double q_lim) {
   const int n = dim<N>(st.params.n_in);
@@ -69,6 +70,13 @@ double predict_output(const LwprState& st, const OutputFields& of, const double*
   }
   if (sum_w > 0.0) return sum_wy / sum_w;
   if (st.params.untrusted_offsets && sum_w_untrusted > 0.0) return sum_wb_untrusted / sum_w_untrusted;
+  if (st.params.nearest_offset) {  // q_all holds every field's distance (fields_within)
+    int nearest = -1;
+    for (int k = 0; k < of.count; ++k) {
+      if (st.field(of, k).trustworthy() && (nearest < 0 || q_all[k] < q_all[nearest])) nearest = k;
+    }
+    if (nearest >= 0) return st.field(of, nearest).beta0();
+  }
   return 0.0;
 }
 

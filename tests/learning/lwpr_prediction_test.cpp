@@ -87,6 +87,55 @@ TEST(LwprPrediction, UntrustedOffsetsPredictTheLocalMeanInsteadOfZero) {
   EXPECT_NEAR(predict1(extended, vec({0.05})), 7.0, 1e-9);
 }
 
+TEST(LwprPrediction, NearestOffsetPredictsTheNearestTrustworthyFieldsOffsetWhereNoFieldIsActive) {
+  // Narrow fields (D = 100: w = exp(−50 (x − c)²)) at x = 0 (y = 2) and x = 1 (y = 5), each made by
+  // one sample and trustworthy after 5 more (n_data > 2·n_in before an update), and one at x = 2 made
+  // by one sample (y = 9), not trustworthy.
+  LwprParameters p = LwprParameters::defaults(1, 1);
+  p.set_init_D_spherical(100.0);
+  p.update_D = false;
+  Lwpr reference(p);
+  p.nearest_offset = true;
+  Lwpr extended(p);
+  for (Lwpr* m : {&reference, &extended}) {
+    for (int k = 0; k < 6; ++k) {
+      update1(*m, vec({0.0}), 2.0);
+      update1(*m, vec({1.0}), 5.0);
+    }
+    update1(*m, vec({2.0}), 9.0);
+    ASSERT_EQ(m->num_receptive_fields(0), 3);
+  }
+  const auto offset_at = [&](double centre) {
+    for (int k = 0; k < 3; ++k) {
+      const ReceptiveFieldSummary f = extended.receptive_field(0, k);
+      if (f.center[0] == centre) return f.offset;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  ASSERT_NEAR(offset_at(1.0), 5.0, 1e-12);
+  ASSERT_NEAR(offset_at(0.0), 2.0, 1e-12);
+  // Inside a field both predict the same; at x = 3 (q ≥ 100, w ≤ e^−50: none active) the reference
+  // predicts 0 and the extension the offset of the field at 1, skipping the untrusted one at 2; at
+  // x = −1, the field at 0.
+  EXPECT_EQ(predict1(extended, vec({0.98})), predict1(reference, vec({0.98})));
+  EXPECT_EQ(predict1(reference, vec({3.0})), 0.0);
+  EXPECT_EQ(predict1(extended, vec({3.0})), offset_at(1.0));
+  EXPECT_EQ(predict1(extended, vec({-1.0})), offset_at(0.0));
+  // The other prediction calls agree: the same value, no confidence (σ = ∞) and a zero slope.
+  Eigen::VectorXd y(1), sigma(1);
+  Eigen::MatrixXd jacobian(1, 1);
+  ASSERT_EQ(extended.predict_with_confidence(vec({3.0}), y, sigma), LwprStatus::ok);
+  EXPECT_EQ(y[0], offset_at(1.0));
+  EXPECT_EQ(sigma[0], std::numeric_limits<double>::infinity());
+  ASSERT_EQ(extended.predict_with_jacobian(vec({3.0}), y, jacobian), LwprStatus::ok);
+  EXPECT_EQ(y[0], offset_at(1.0));
+  EXPECT_EQ(jacobian(0, 0), 0.0);
+  // With no trustworthy field at all it predicts 0, as the reference.
+  Lwpr fresh(p);
+  update1(fresh, vec({0.0}), 3.0);
+  EXPECT_EQ(predict1(fresh, vec({3.0})), 0.0);
+}
+
 TEST(LwprPrediction, InvalidInputIsRejectedAndLeavesTheModelUntouched) {
   Lwpr m = trained_cross(true);
   const Eigen::VectorXd probe = vec({0.3, -0.1});

@@ -195,14 +195,30 @@ TEST(LwprSerialization, VersionOneFilesLoadAndContinueAsTheyDidBefore) {
     EXPECT_EQ(m.num_receptive_fields(0), 7) << file;
     EXPECT_EQ(m.num_receptive_fields(1), 7) << file;
     EXPECT_EQ(fixtures::continue_and_predict(m, 60), expected) << file;
-    // Saved again, it is a version 2 file that loads to the same bits.
+    EXPECT_FALSE(m.parameters().nearest_offset) << file;  // absent before version 3
+    // Saved again, it is a file of today's version that loads to the same bits.
     EXPECT_EQ(Lwpr::from_binary(m.to_binary(), "memory").to_binary(), m.to_binary());
   }
   // A version this build does not read is named.
   EXPECT_EQ(fixtures::error_of_version<Lwpr>(
-                Lwpr::load(MCNN_TEST_DATA_DIR "/learning/lwpr_v1_after_60.bin").to_binary(), 3, "new.bin"),
-            "cannot load LWPR model 'new.bin': format version 3 is not supported (this build reads versions 1 "
-            "to 2)");
+                Lwpr::load(MCNN_TEST_DATA_DIR "/learning/lwpr_v1_after_60.bin").to_binary(), 4, "new.bin"),
+            "cannot load LWPR model 'new.bin': format version 4 is not supported (this build reads versions 1 "
+            "to 3)");
+}
+
+TEST(LwprSerialization, VersionTwoFilesLoadAndContinueAsTheyDidBefore) {
+  // tests/data/learning/README.md: a model in format version 2 (before nearest_offset; commit 9d07503,
+  // max_fields 5), binary and JSON, and the predictions that code made after 20 more samples.
+  const std::vector<double> expected{
+      -0x1.79e6d070c297bp-1, 0x1.016abe7c64172p+2, -0x1.98e5c503ca039p-3, 0x1.fd0708a7ab426p+1, 0x1.7c06b7939d5eap-2,
+      0x1.f95ceb32dabbcp+1,  0x1.c616a1d04d3e5p-1, 0x1.f6e4c4f281bc1p+1,  0x1.48b69f623fd91p+0, 0x1.f490b2c432dfep+1};
+  for (const char* file : {"lwpr_v2_after_60.bin", "lwpr_v2_after_60.json"}) {
+    Lwpr m = Lwpr::load(std::string(MCNN_TEST_DATA_DIR "/learning/") + file);
+    EXPECT_EQ(m.parameters().max_fields, 5) << file;
+    EXPECT_FALSE(m.parameters().nearest_offset) << file;
+    EXPECT_EQ(m.num_receptive_fields(0), 5) << file;
+    EXPECT_EQ(fixtures::continue_and_predict(m, 60), expected) << file;
+  }
 }
 
 TEST(LwprSerialization, SavingIsAtomic) {

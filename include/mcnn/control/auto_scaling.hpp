@@ -68,6 +68,9 @@ struct AutoScalingParameters {
   /// K_max: an LWPR granular layer whose max_fields is unset keeps at most max(K_max, capacity) fields per
   /// output, all preallocated (docs/model.md §9.2): no allocation and bounded work per tick.
   int granular_fields = 64;
+  /// An LWPR granular layer predicts the offset of its nearest trustworthy field where none of its
+  /// fields is active (lwpr nearest_offset; docs/model.md §9.2), instead of 0.
+  bool granular_nearest_offset = true;
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -116,7 +119,10 @@ struct AutoScalingParameters {
         field("granular_fields", &P::granular_fields,
               "receptive fields per output that an LWPR granular layer preallocates and never exceeds, unless "
               "its max_fields is set",
-              "fields", io::at_least_one));
+              "fields", io::at_least_one),
+        field("granular_nearest_offset", &P::granular_nearest_offset,
+              "an LWPR granular layer predicts the offset of its nearest trustworthy field where none of its fields "
+              "is active, instead of 0 (its lwpr nearest_offset)"));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {
@@ -135,7 +141,8 @@ struct AutoScalingParameters {
   /// τ_h / dt ticks, at least 1; `dt` the control period in s), the nuclear-weight bounds β_mf,
   /// β_pc and w_iodcn ≥ 0, and, unless `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 with the
   /// crossing penalty b and the lag `agreement_lag` = 2d + 1 on every microcircuit (§9.3), and, when the circuit's
-  /// lwpr.max_fields is 0 (no limit), lwpr.max_fields = lwpr.capacity = max(granular_fields, lwpr.capacity). It writes
+  /// lwpr.max_fields is 0 (no limit), lwpr.max_fields = lwpr.capacity = max(granular_fields, lwpr.capacity), and
+  /// with granular_nearest_offset lwpr.nearest_offset = true. It writes
   /// every field of JointParameters' table and each channel's range_io, whatever they held: those are the keys a file
   /// in automatic mode may not set (derived_circuit_keys()).
   void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;

@@ -52,6 +52,7 @@ struct LwprParameters {
   bool untrusted_offsets = false;
   int capacity = 64;
   int max_fields = 0;
+  bool nearest_offset = false;
 
   static int inputs(const LwprParameters& p) { return p.n_in; }
   static int outputs(const LwprParameters& p) { return p.n_out; }
@@ -104,6 +105,11 @@ struct LwprParameters {
               "creates none, so the work and memory per update stay bounded (0: no limit, the reference library)",
               "fields", io::non_negative)
             .since(2),  // format version 1 lacks it: such files load with 0, as that code behaved
+        field("nearest_offset", &P::nearest_offset,
+              "mcnn extension: where no field is active enough to predict (and untrusted_offsets finds none), predict "
+              "the offset β0 of the nearest trustworthy field instead of 0, as a bounded store needs where it has no "
+              "field (false: the reference library)")
+            .since(3),  // versions 1 and 2 lack it: such files load with false, as that code behaved
         sized_field("norm_in", &P::norm_in, &P::inputs,
                     "input scaling: the model works on x_j / norm_in[j]; set it to the input's spread", "",
                     io::positive),
