@@ -25,7 +25,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 from reproduction_report import load_run  # noqa: E402  (a run CSV as {column: array})
-from suite_report import period_at  # noqa: E402  (the MAE period containing a time)
+from suite_report import chatter, period_at  # noqa: E402  (the correction's chatter; the MAE period containing a time)
 from suite_variant import run_variant, suite_plants  # noqa: E402  (a suite plant with extra keys)
 
 
@@ -39,21 +39,12 @@ def mae_at(summary, n, t, window=200.0):
     return float(np.mean(chosen)) if chosen else float("nan")
 
 
-def at_marks(run, column, marks, dt, chatter=False):
-    """Repetition 0's column at each mark: its value at the mark, or with `chatter` the mean
-    |x(k) − x(k − 1)| over the 20 s before it."""
+def at_marks(run, column, marks, dt):
+    """Repetition 0's column at each mark (its value at the mark)."""
     if run is None or column not in run:
         return [float("nan")] * len(marks)
     x = run[column]
-    out = []
-    for t in marks:
-        k = min(len(x), int(round(t / dt)))
-        if chatter:
-            seg = x[max(0, k - int(round(20.0 / dt))):k]
-            out.append(float(np.mean(np.abs(np.diff(seg)))) if len(seg) > 1 else float("nan"))
-        else:
-            out.append(float(x[k - 1]) if k > 0 else float("nan"))
-    return out
+    return [float(x[k - 1]) if (k := min(len(x), int(round(t / dt)))) > 0 else float("nan") for t in marks]
 
 
 def main():
@@ -82,15 +73,17 @@ def main():
         joints = len(s["mae_mean"])
         dt = s["config"]["dt"]
         wanted = {f"inv_w_iodcn_{n}_1" for n in range(1, joints + 1)} | \
-                 {f"inv_w_pfpc_{n}_2" for n in range(1, joints + 1)} | {f"dtau_c_{n}" for n in range(1, joints + 1)}
+                 {f"inv_w_pfpc_{n}_2" for n in range(1, joints + 1)} | {f"dtau_c_{n}" for n in range(1, joints + 1)} | {"time"}
         run = load_run(str(out), name, columns=wanted)
         curves[plant] = (s["periods"], s["mae_mean"])
+        # The suite report's chatter over the 20 s before each mark (its first window, started there).
+        jitter = [chatter(run, joints, 20.0, t - 20.0) if run else None for t in marks]
         for n in range(joints):
             m = [mae_at(s, n, t) for t in marks]
             ratio = m[-1] / mae_at(s, n, 1200.0) if 1200.0 in marks and mae_at(s, n, 1200.0) > 0 else math.nan
             w_io = at_marks(run, f"inv_w_iodcn_{n + 1}_1", marks, dt)
             w_pf = at_marks(run, f"inv_w_pfpc_{n + 1}_2", marks, dt)
-            jit = at_marks(run, f"dtau_c_{n + 1}", marks, dt, chatter=True)
+            jit = [j[0][n] if j else float("nan") for j in jitter]
             cell = "**{:.2f}**" if ratio > 1.2 else "{:.2f}"
             print(f"| {plant} | {n + 1} | " + " / ".join(f"{v:.4f}" for v in m) + " | " + cell.format(ratio) + " | " +
                   " / ".join(f"{v:.2f}" for v in w_io) + " | " + " / ".join(f"{v:.0f}" for v in w_pf) + " | " +

@@ -153,11 +153,10 @@ void RffRls::finish_calibration() noexcept {
       const int M = params_.likelihood_samples;
       const int stride = M > 0 && M < B ? (B + M - 1) / M : 1;
       const int used = (B + stride - 1) / stride;
-      Eigen::MatrixXd Z(D, used), Y(params_.n_out, used);
-      for (int j = 0; j < used; ++j) {
-        Z.col(j) = spread_.cwiseInverse().cwiseProduct(cal_x_.col(j * stride));  // as (diag(1/s) X) did
-        Y.col(j) = y_scale_.cwiseInverse().cwiseProduct(cal_y_.col(j * stride) - y_mean_);
-      }
+      const auto columns = Eigen::seqN(0, used, stride);
+      const Eigen::MatrixXd Z = spread_.cwiseInverse().asDiagonal() * cal_x_(Eigen::all, columns);
+      const Eigen::MatrixXd Y =
+          y_scale_.cwiseInverse().asDiagonal() * (cal_y_(Eigen::all, columns).colwise() - y_mean_);
       Eigen::VectorXd theta(D + 2);
       theta.head(D) = length_scale_.cwiseQuotient(spread_).array().log().matrix();
       theta[D] = 0.0;

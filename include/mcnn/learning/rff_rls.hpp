@@ -24,7 +24,8 @@
 ///
 /// Real-time contract: `update` and `predict` allocate nothing, take no lock, do no I/O and do not
 /// throw; the work per call is O(F·D + F² + F·N) (a calibration update is O(D² + D·N), and the last
-/// one adds O(B²·D), or, with the marginal-likelihood rule, allocates and adds O(iterations · B³):
+/// one adds O(B²·D), or, with the marginal-likelihood rule, allocates and adds O(iterations · B'³), B' =
+/// min(B, likelihood_samples):
 /// that rule is for offline learning). Invalid input is rejected with a status and leaves the model
 /// untouched. Not safe to use from two threads at once.
 
