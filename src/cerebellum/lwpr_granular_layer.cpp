@@ -8,14 +8,13 @@ namespace mcnn::cerebellum {
 GranularStatus LwprGranularLayer::step(const Eigen::Ref<const Eigen::VectorXd>& mf,
                                        const Eigen::Ref<const Eigen::VectorXd>& teach, bool learn,
                                        Eigen::Ref<Eigen::VectorXd> x_pf) noexcept {
-  bool grew = false;
-  if (learn) {
-    const learning::LwprStatus s = model_.update(mf, teach);
+  if (learn) {  // the update and the prediction of the updated model in one pass
+    const learning::LwprStatus s = model_.update(mf, teach, x_pf);
     if (!learning::succeeded(s)) return GranularStatus::rejected;
-    grew = s == learning::LwprStatus::capacity_grown;
+    return s == learning::LwprStatus::capacity_grown ? GranularStatus::grew : GranularStatus::ok;
   }
   if (!learning::succeeded(model_.predict(mf, x_pf))) return GranularStatus::rejected;
-  return grew ? GranularStatus::grew : GranularStatus::ok;
+  return GranularStatus::ok;
 }
 
 void LwprGranularLayer::load_bytes(const std::string& bytes, const std::string& where) {

@@ -187,9 +187,36 @@ void repair_fields(LwprState& st, OutputFields& of, const int* fields, int count
   }
 }
 
-/// One update of the fields of one output with the normalised sample (xn, yn). Returns true if the store grew.
+/// The normalised prediction of the updated output at xn when only the fields updated by this sample
+/// can contribute to it: Σ w_k ŷ_k / Σ w_k over them (each field's new metric, β0, mean and slope), in
+/// index order, with predict()'s default cutoff. It is what predict_output computes after the update,
+/// bit for bit: a field the sample did not update has w ≤ kUpdateActivation before and after it.
+struct UpdatedPrediction {
+  double sum_w = 0.0, sum_wy = 0.0;
+  bool valid = true;  ///< false: a field was created, pruned or repaired, or none is trustworthy
+};
+
+/// Adds updated field k's post-update term to `acc` (see UpdatedPrediction).
 template <int N>
-bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn) {
+void add_updated_field(const LwprState& st, const OutputFields& of, int k, const double* xn, UpdatedPrediction& acc) {
+  const double q = squared_distance<N>(st, of, k, xn);
+  if (!(q < q_limit(st.params.kernel, kUpdateActivation))) return;
+  const ConstField f = st.field(of, k);
+  const double w = kernel_value(st.params.kernel, q).w;
+  if (!(w > kUpdateActivation)) return;
+  if (!f.trustworthy()) return;  // only the untrusted fallbacks read them, and those fall back to predict()
+  const int n = dim<N>(st.params.n_in);
+  const double* slope = f.slope();
+  const double* mean_x = f.mean_x();
+  const double yk = sum_terms<N>(n, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
+  acc.sum_w += w;
+  acc.sum_wy += w * yk;
+}
+
+/// One update of the fields of one output with the normalised sample (xn, yn). Returns true if the store
+/// grew. With `after` non-null it also accumulates the updated fields' prediction (UpdatedPrediction).
+template <int N>
+bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn, UpdatedPrediction* after) {
   const LwprParameters& p = st.params;
   const double q_active = q_limit(p.kernel, kUpdateActivation);
   // Pass 1 (no unpredictable branches): all distances, the two nearest fields (w decreases with q;
@@ -229,9 +256,13 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
       update_field<N>(st, of, k, xn, yn, kv);
       nonfinite += field_nonfinite_marker<N>(st.field(static_cast<const OutputFields&>(of), k),
                                              of.metric.data() + static_cast<std::size_t>(k) * st.n_metric, st.n_metric);
+      if (after) add_updated_field<N>(st, of, k, xn, *after);
     }
   }
-  if (!(nonfinite == 0.0)) repair_fields<N>(st, of, active, n_active, yn);
+  if (!(nonfinite == 0.0)) {
+    repair_fields<N>(st, of, active, n_active, yn);
+    if (after) after->valid = false;
+  }
   if (w_max < 0.0) w_max = kernel_value(p.kernel, q_max).w;
   if (w_sec < 0.0) w_sec = kernel_value(p.kernel, q_sec).w;
 
@@ -240,9 +271,11 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
     const int template_k = (i_max >= 0 && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
     init_field(st, of, of.count, xn, yn, template_k);
     ++of.count;
+    if (after) after->valid = false;
     return grew;
   }
   if (w_sec > p.w_prune) {
+    if (after) after->valid = false;
     // Prune the narrower field (larger trace of D), as the reference documentation specifies.
     const int victim = metric_trace(st, of, i_max) > metric_trace(st, of, i_sec) ? i_max : i_sec;
     remove_field(st, of, victim);
@@ -254,6 +287,17 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn)
 
 LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x,
                         const Eigen::Ref<const Eigen::VectorXd>& y) noexcept {
+  return update_impl(x, y, nullptr);
+}
+
+LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y,
+                        Eigen::Ref<Eigen::VectorXd> y_after) noexcept {
+  if (y_after.size() != state_->params.n_out) return LwprStatus::wrong_output_size;
+  return update_impl(x, y, &y_after);
+}
+
+LwprStatus Lwpr::update_impl(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y,
+                             Eigen::Ref<Eigen::VectorXd>* y_after) noexcept {
   LwprState& st = *state_;
   if (x.size() != st.params.n_in) return LwprStatus::wrong_input_size;
   if (y.size() != st.params.n_out) return LwprStatus::wrong_output_size;
@@ -266,12 +310,26 @@ LwprStatus Lwpr::update(const Eigen::Ref<const Eigen::VectorXd>& x,
   ++st.n_data;
 
   bool grew = false;
+  bool reuse = y_after != nullptr;  // every output's prediction from its updated fields (UpdatedPrediction)
   with_dimension(st.params.n_in, [&](auto N) {
     for (int i = 0; i < st.params.n_out; ++i) {
-      grew |= update_output<N.value>(st, st.outputs[static_cast<std::size_t>(i)], ws.xn.data(), ws.yn[i]);
+      UpdatedPrediction after;
+      grew |= update_output<N.value>(st, st.outputs[static_cast<std::size_t>(i)], ws.xn.data(), ws.yn[i],
+                                     y_after ? &after : nullptr);
+      if (!reuse) continue;
+      if (!after.valid || !(after.sum_w > 0.0)) {
+        reuse = false;
+      } else {
+        (*y_after)[i] = after.sum_wy / after.sum_w * st.params.norm_out[i];
+      }
     }
   });
-  return grew ? LwprStatus::capacity_grown : LwprStatus::ok;
+  const LwprStatus status = grew ? LwprStatus::capacity_grown : LwprStatus::ok;
+  if (y_after && !reuse) {
+    // A field was created, pruned or repaired, or no trustworthy field is active: the full prediction.
+    if (const LwprStatus s = predict(x, *y_after); s != LwprStatus::ok) return s;
+  }
+  return status;
 }
 
 }  // namespace mcnn::learning

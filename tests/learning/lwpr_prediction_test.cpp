@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace mcnn::learning {
 namespace {
@@ -134,6 +135,44 @@ TEST(LwprPrediction, NearestOffsetPredictsTheNearestTrustworthyFieldsOffsetWhere
   Lwpr fresh(p);
   update1(fresh, vec({0.0}), 3.0);
   EXPECT_EQ(predict1(fresh, vec({3.0})), 0.0);
+}
+
+/// Trains `fused` with update(x, y, y_after) and `plain` with update(x, y) then predict(x) on the same
+/// seeded stream; the predictions and the models must agree bit for bit at every step.
+void expect_fused_update_predicts_as_predict_after_update(LwprParameters p, int steps) {
+  Lwpr fused(p), plain(p);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x(p.n_in), y(p.n_out), y_fused(p.n_out), y_plain(p.n_out);
+  for (int t = 0; t < steps; ++t) {
+    for (int j = 0; j < p.n_in; ++j) x[j] = u(rng);
+    for (int i = 0; i < p.n_out; ++i) y[i] = std::sin(2.0 * x[0] + i) * std::cos(x[p.n_in - 1]) + 0.05 * u(rng);
+    ASSERT_TRUE(succeeded(fused.update(x, y, y_fused)));
+    ASSERT_TRUE(succeeded(plain.update(x, y)));
+    ASSERT_EQ(plain.predict(x, y_plain), LwprStatus::ok);
+    for (int i = 0; i < p.n_out; ++i) ASSERT_EQ(y_fused[i], y_plain[i]) << "step " << t << ", output " << i;
+  }
+  EXPECT_GT(fused.num_receptive_fields(0), 3);  // fields were created along the way
+  EXPECT_EQ(fused.to_binary(), plain.to_binary());
+}
+
+TEST(LwprPrediction, TheUpdatesOwnPredictionEqualsPredictAfterTheUpdateBitForBit) {
+  LwprParameters p = cross_benchmark_parameters();  // 2 inputs, diagonal metric, compiled dimension
+  expect_fused_update_predicts_as_predict_after_update(p, 3000);
+  p.diag_only = false;  // full metric
+  p.untrusted_offsets = true;
+  expect_fused_update_predicts_as_predict_after_update(p, 1500);
+  LwprParameters q = LwprParameters::defaults(9, 2);  // a run-time dimension, two outputs, the nearest-offset fallback
+  q.init_D = Eigen::MatrixXd::Identity(9, 9) * 2.0;
+  q.init_alpha = Eigen::MatrixXd::Constant(9, 9, 50.0);
+  q.nearest_offset = true;
+  q.max_fields = 12;
+  expect_fused_update_predicts_as_predict_after_update(q, 1500);
+  // A wrong-sized prediction vector is refused before the model changes.
+  Lwpr m(p);
+  Eigen::VectorXd y_after(2);
+  EXPECT_EQ(m.update(vec({0.1, 0.2}), vec({1.0}), y_after), LwprStatus::wrong_output_size);
+  EXPECT_EQ(m.n_data(), 0);
 }
 
 TEST(LwprPrediction, InvalidInputIsRejectedAndLeavesTheModelUntouched) {

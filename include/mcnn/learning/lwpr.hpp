@@ -87,6 +87,14 @@ class Lwpr {
   [[nodiscard]] LwprStatus update(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   const Eigen::Ref<const Eigen::VectorXd>& y) noexcept;
 
+  /// update(x, y), then ŷ(x) of the updated model into `y_after` (n_out entries): bit for bit what
+  /// predict(x, y_after) with the default cutoff returns after the update, at less cost (the update's
+  /// field scan is reused; a tick that creates, prunes or repairs a field runs the full predict()).
+  /// Real-time safe.
+  [[nodiscard]] LwprStatus update(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  const Eigen::Ref<const Eigen::VectorXd>& y,
+                                  Eigen::Ref<Eigen::VectorXd> y_after) noexcept;
+
   /// ŷ(x) into `y` (n_out entries). Fields with w ≤ cutoff are ignored; an output with no active
   /// trustworthy field predicts 0. Real-time safe.
   [[nodiscard]] LwprStatus predict(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y,
@@ -155,6 +163,9 @@ class Lwpr {
 
  private:
   explicit Lwpr(std::unique_ptr<LwprState> state);
+  /// The two update()s: y_after null, or the prediction after the update (see update(x, y, y_after)).
+  LwprStatus update_impl(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y,
+                         Eigen::Ref<Eigen::VectorXd>* y_after) noexcept;
   friend Lwpr lwpr_from_state(std::unique_ptr<LwprState> state);
   std::unique_ptr<LwprState> state_;
 };
