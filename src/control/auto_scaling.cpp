@@ -44,11 +44,14 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     circuit.lwpr.capacity = circuit.lwpr.max_fields;
   }
   if (granular_nearest_offset) circuit.lwpr.nearest_offset = true;  // docs/model.md §9.2
-  for (cerebellum::ChannelParameters& ch : circuit.channel) {
+  for (std::size_t i = 0; i < circuit.channel.size(); ++i) {
+    cerebellum::ChannelParameters& ch = circuit.channel[i];
     ch.range_io = {-1.0, 1.0};
     if (!keep_agreement) {
+      // Channels are joint-major: channel i is error channel i mod C of its joint (0: ε, 1: e_fb / e_tot).
+      const bool velocity = i % static_cast<std::size_t>(circuit.channels) != 0;
       ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
-      ch.rule<cerebellum::IoDcnRule>().crossing_penalty = io_crossing_penalty;
+      ch.rule<cerebellum::IoDcnRule>().crossing_penalty = velocity ? io_crossing_penalty_velocity : io_crossing_penalty;
       ch.rule<cerebellum::IoDcnRule>().agreement_lag = 2 * sensor_delay + 1;
     }
   }

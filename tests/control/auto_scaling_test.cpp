@@ -181,8 +181,8 @@ TEST(AutoScaling, TheTorqueCorrectionReachesTheRobotAsTheMeanOfTheCircuitsLastOu
 // (0.029 → 0.033 rad).
 TEST(AutoScaling, TheCorrectionAverageCalmsTheLateCorrectionWithoutLosingTheTracking) {
   const auto run = [](int M) {
-    const ControllerParameters p =
-        test_support::suite_controller("{correction_average: " + std::to_string(M) + "}", 2, 0.02, Eigen::Vector2d(8, 3));
+    const ControllerParameters p = test_support::suite_controller("{correction_average: " + std::to_string(M) + "}", 2,
+                                                                  0.02, Eigen::Vector2d(8, 3));
     CerebellarController c(p, arm2_spec_reference());
     plants::TwoLinkArm arm(arm2_spec_plant());
     Eigen::VectorXd tau(2), previous = Eigen::VectorXd::Zero(2);
@@ -271,9 +271,14 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   // of both circuits, unless the file sets it; the thesis's mode keeps the thesis's rule.
   for (const ControllerParameters* p : {&a, &m}) {
     for (const cerebellum::CircuitParameters* circuit : {&p->inverse_circuit, &p->forward_circuit}) {
-      for (const cerebellum::ChannelParameters& ch : circuit->channel) {
-        EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().agreement, 1.0);
-        EXPECT_EQ(ch.rule<cerebellum::IoDcnRule>().crossing_penalty, 1.0);
+      // The crossing penalty on the position-error channel (b = 1) only; the velocity-error channel
+      // keeps b_v = 0 (docs/model.md §9.3).
+      for (int n = 0; n < circuit->joints; ++n) {
+        for (int c = 0; c < circuit->channels; ++c) {
+          EXPECT_EQ(circuit->at(n, c).rule<cerebellum::IoDcnRule>().agreement, 1.0);
+          EXPECT_EQ(circuit->at(n, c).rule<cerebellum::IoDcnRule>().crossing_penalty, c == 0 ? 1.0 : 0.0)
+              << "joint " << n << ", channel " << c;
+        }
       }
       // The nuclear-weight bounds of §9.3 on every joint.
       for (const cerebellum::JointParameters& j : circuit->joint) {
@@ -294,11 +299,16 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   }
   const ControllerParameters b = controller_parameters_from_yaml(
       io::YamlReader("c.yaml"),
-      YAML::Load(base + ", auto: {io_crossing_penalty: 2, mf_dcn_loop_gain: 0.9, pc_dcn_gain: 0, "
-                        "io_dcn_nonnegative: false}}"),
+      YAML::Load(base + ", auto: {io_crossing_penalty: 2, io_crossing_penalty_velocity: 0.5, mf_dcn_loop_gain: 0.9, "
+                        "pc_dcn_gain: 0, io_dcn_nonnegative: false}}"),
       2, 0.02);
   EXPECT_FALSE(b.inverse_circuit.joint[0].io_dcn_nonnegative);
   EXPECT_EQ(b.inverse_circuit.at(1, 0).rule<cerebellum::IoDcnRule>().crossing_penalty, 2.0);
+  EXPECT_EQ(b.inverse_circuit.at(1, 1).rule<cerebellum::IoDcnRule>().crossing_penalty, 0.5);
+  EXPECT_EQ(b.forward_circuit.at(0, 1).rule<cerebellum::IoDcnRule>().crossing_penalty, 0.5);
+  EXPECT_NE(config_error(base + ", auto: {io_crossing_penalty_velocity: -1}}")
+                .find("controller.auto.io_crossing_penalty_velocity"),
+            std::string::npos);
   EXPECT_EQ(b.forward_circuit.joint[1].mf_dcn_loop_gain_max, 0.9);
   EXPECT_EQ(b.forward_circuit.joint[1].pc_dcn_gain_max, 0.0) << "0: no bound";
   EXPECT_NE(config_error(base + ", auto: {mf_dcn_loop_gain: 1}}").find("controller.auto.mf_dcn_loop_gain"),

@@ -50,8 +50,10 @@ struct AutoScalingParameters {
   double purkinje_range_min = 0.1;     ///< ρ_p,min ≤ ρ_p: the smallest range of p (where it starts)
   double purkinje_range_time = 200.0;  ///< τ_h [s]: time constant of the RMS of x_pc
   /// The bounds against the learned circuit's oscillation (docs/model.md §9.3): the IO–DCN rule's
-  /// crossing penalty b, and the nuclear-weight bounds β_mf and β_pc of every joint.
+  /// crossing penalty b on the position-error channel, b_v on the velocity-error channel (channel 2 of
+  /// every joint), and the nuclear-weight bounds β_mf and β_pc of every joint.
   double io_crossing_penalty = 1.0;
+  double io_crossing_penalty_velocity = 0.0;
   double mf_dcn_loop_gain = 0.5;   ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
   double pc_dcn_gain = 0.5;        ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
   bool io_dcn_nonnegative = true;  ///< w_iodcn ≥ 0 (the IO–DCN path stays negative feedback on the error)
@@ -98,8 +100,13 @@ struct AutoScalingParameters {
         field("purkinje_range_time", &P::purkinje_range_time, "time constant of the RMS of x_pc that sets p's range",
               "s", io::positive),
         field("io_crossing_penalty", &P::io_crossing_penalty,
-              "IO-DCN: a sign change of io depresses 1 + this times as much as agreement potentiates", "",
-              io::non_negative),
+              "IO-DCN, position-error channel: a sign change of io depresses 1 + this times as much as agreement "
+              "potentiates",
+              "", io::non_negative),
+        field("io_crossing_penalty_velocity", &P::io_crossing_penalty_velocity,
+              "IO-DCN, velocity-error channel: a sign change of io depresses 1 + this times as much as agreement "
+              "potentiates",
+              "", io::non_negative),
         field("mf_dcn_loop_gain", &P::mf_dcn_loop_gain,
               "bound on |sum over channels of w_mfdcn|, the efference-copy loop gain (0: none)", "",
               io::Bounds{0.0, 1.0, false, true}),
