@@ -168,6 +168,14 @@ void refresh_slope(const Field& f, int n_runtime) {
   }
 }
 
+/// ŷ_k(x) = β0 + slopeᵀ(x − x̄) of field f at the normalised input xn (the local model's prediction).
+template <int N>
+inline double local_prediction(const ConstField& f, const double* xn, int n_runtime) {
+  const double* slope = f.slope();
+  const double* mean_x = f.mean_x();
+  return sum_terms<N>(n_runtime, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
+}
+
 /// Calls f(std::integral_constant<int, N>) with N = n for the dimensions that get unrolled code, else N = 0.
 template <class F>
 decltype(auto) with_dimension(int n, F&& f) {

@@ -62,9 +62,7 @@ double predict_output(const LwprState& st, const OutputFields& of, const double*
       sum_wb_untrusted += w * f.beta0();
       continue;
     }
-    const double* slope = f.slope();
-    const double* mean_x = f.mean_x();
-    const double yk = sum_terms<N>(n, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
+    const double yk = local_prediction<N>(f, xn, n);
     sum_w += w;
     sum_wy += w * yk;
   }
@@ -195,9 +193,7 @@ LwprStatus Lwpr::predict_with_jacobian(const Eigen::Ref<const Eigen::VectorXd>& 
           ws.Dz[l] = dz;
         }
       }
-      const double* slope = f.slope();
-      const double* mean_x = f.mean_x();
-      const double yk = sum_terms<0>(n, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
+      const double yk = local_prediction<0>(f, xn, n);
       const double g = 2.0 * kv.dwdq;
       sum_w += kv.w;
       sum_wy += kv.w * yk;

@@ -193,24 +193,22 @@ void repair_fields(LwprState& st, OutputFields& of, const int* fields, int count
 /// bit for bit: a field the sample did not update has w ≤ kUpdateActivation before and after it.
 struct UpdatedPrediction {
   double sum_w = 0.0, sum_wy = 0.0;
-  bool valid = true;  ///< false: a field was created, pruned or repaired, or none is trustworthy
+  bool valid = true;  ///< false: a field was created, pruned or repaired (the caller then runs predict())
 };
 
-/// Adds updated field k's post-update term to `acc` (see UpdatedPrediction).
+/// Adds updated field k's post-update term to `acc` (see UpdatedPrediction); q_active = the q limit of
+/// kUpdateActivation, which is also predict()'s default cutoff.
 template <int N>
-void add_updated_field(const LwprState& st, const OutputFields& of, int k, const double* xn, UpdatedPrediction& acc) {
+void add_updated_field(const LwprState& st, const OutputFields& of, int k, const double* xn, double q_active,
+                       UpdatedPrediction& acc) {
   const double q = squared_distance<N>(st, of, k, xn);
-  if (!(q < q_limit(st.params.kernel, kUpdateActivation))) return;
+  if (!(q < q_active)) return;
   const ConstField f = st.field(of, k);
   const double w = kernel_value(st.params.kernel, q).w;
   if (!(w > kUpdateActivation)) return;
   if (!f.trustworthy()) return;  // only the untrusted fallbacks read them, and those fall back to predict()
-  const int n = dim<N>(st.params.n_in);
-  const double* slope = f.slope();
-  const double* mean_x = f.mean_x();
-  const double yk = sum_terms<N>(n, f.beta0(), [=](int j) { return slope[j] * (xn[j] - mean_x[j]); });
   acc.sum_w += w;
-  acc.sum_wy += w * yk;
+  acc.sum_wy += w * local_prediction<N>(f, xn, st.params.n_in);
 }
 
 /// One update of the fields of one output with the normalised sample (xn, yn). Returns true if the store
@@ -256,7 +254,7 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn,
       update_field<N>(st, of, k, xn, yn, kv);
       nonfinite += field_nonfinite_marker<N>(st.field(static_cast<const OutputFields&>(of), k),
                                              of.metric.data() + static_cast<std::size_t>(k) * st.n_metric, st.n_metric);
-      if (after) add_updated_field<N>(st, of, k, xn, *after);
+      if (after) add_updated_field<N>(st, of, k, xn, q_active, *after);
     }
   }
   if (!(nonfinite == 0.0)) {
