@@ -73,6 +73,9 @@ struct AutoScalingParameters {
   /// An LWPR granular layer predicts the offset of its nearest trustworthy field where none of its
   /// fields is active (lwpr nearest_offset; docs/model.md §9.2), instead of 0.
   bool granular_nearest_offset = true;
+  /// The PC–DCN and MF–DCN rules learn only where the granular layer predicts (x̂_pf ≠ 0; the joints'
+  /// nuclear_plasticity_needs_pf, docs/model.md §9.3). Off by default until measured over the whole suite.
+  bool nuclear_plasticity_gate = false;
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -129,7 +132,9 @@ struct AutoScalingParameters {
               "fields", io::at_least_one),
         field("granular_nearest_offset", &P::granular_nearest_offset,
               "an LWPR granular layer predicts the offset of its nearest trustworthy field where none of its fields "
-              "is active, instead of 0 (its lwpr nearest_offset)"));
+              "is active, instead of 0 (its lwpr nearest_offset)"),
+        field("nuclear_plasticity_gate", &P::nuclear_plasticity_gate,
+              "PC-DCN and MF-DCN learn only on ticks where the granular layer predicts (x_pf not exactly 0)"));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {
