@@ -1,8 +1,8 @@
 """Suite plants changed where no shipped setting was made for them (docs/benchmarks.md § Plant suite,
 "Plants outside the suite"): another reference, pose, sensor delay or noise, and a 4-joint chain, each
-run with I, with IV in automatic mode, and with IV and the nuclear plasticity gate
-(`controller.auto.nuclear_plasticity_gate`, docs/model.md §9.3). Prints the final-period MAE per joint,
-IV against I, and the MAE of the period at 100 s.
+run with I, with IV in automatic mode (its PC–DCN gate on, the default), and with IV without the gate
+(`controller.auto.pc_dcn_gate: false`, docs/model.md §9.3). Prints the final-period MAE per joint,
+each IV against I, and the MAE of the period at 100 s.
 
 Run: /usr/bin/python3 bench/unseen_plants.py --mcnn build/apps/mcnn --reps 2 --out /tmp/unseen_plants
 (about 8 minutes on 2 cores).
@@ -40,7 +40,7 @@ VARIANTS = {
 CONTROLLERS = {
     "I": "{architecture: I}",
     "IV": "{architecture: IV, mode: auto}",
-    "IV_gate": "{architecture: IV, mode: auto, auto: {nuclear_plasticity_gate: true}}",
+    "IV_no_gate": "{architecture: IV, mode: auto, auto: {pc_dcn_gate: false}}",
 }
 
 
@@ -54,7 +54,7 @@ def main():
     a = ap.parse_args()
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    print("| variant | joint | I | IV | IV / I | IV, gate | gate / I | IV at 100 s | gate at 100 s |")
+    print("| variant | joint | I | IV | IV / I | IV, no gate | no gate / I | IV at 100 s | no gate at 100 s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in a.variants:
         plant, keys = VARIANTS[name]
@@ -67,7 +67,7 @@ def main():
         for j in range(mae["I"].shape[0]):
             i, iv, g = (mae[k][j, -1] for k in CONTROLLERS)
             print(f"| {name} | {j + 1} | {i:.3f} | {iv:.3f} | {iv / i:.2f} | {g:.3f} | {g / i:.2f} | "
-                  f"{mae['IV'][j, start]:.3f} | {mae['IV_gate'][j, start]:.3f} |", flush=True)
+                  f"{mae['IV'][j, start]:.3f} | {mae['IV_no_gate'][j, start]:.3f} |", flush=True)
 
 
 if __name__ == "__main__":

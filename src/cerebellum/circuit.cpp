@@ -168,8 +168,8 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     S.p_scale[n] = lambda;
     const SignalRange range_p{lambda * jp.range_signal.lo, lambda * jp.range_signal.hi};
     double sum_pc = 0.0, sum_mf = 0.0, sum_io = 0.0;
-    // No granular prediction (exactly 0): p = 0 says nothing about the Purkinje cell (docs/model.md §9.3).
-    const bool learn_nuclear = !(jp.nuclear_plasticity_needs_pf && S.x_pf[n] == 0.0);
+    // No granular prediction (exactly 0): p = 0, and PC–DCN has nothing to act on (docs/model.md §9.3).
+    const bool learn_pc_dcn = !(jp.pc_dcn_needs_pf && S.x_pf[n] == 0.0);
     for (int c = 0; c < C; ++c) {
       // io(k − L) for the agreement drive: the last tick's, or the history's ring (block t mod H).
       const int lag = P.at(n, c).rule<IoDcnRule>().agreement_lag;
@@ -179,7 +179,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
       const MicrocircuitSignals m =
           microcircuit_step(P.at(n, c), range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
-                            S.x_pf[n], teach[n], x_dcn_previous, io_lagged, w, learn_nuclear);
+                            S.x_pf[n], teach[n], x_dcn_previous, io_lagged, w, learn_pc_dcn);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

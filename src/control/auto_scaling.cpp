@@ -38,7 +38,7 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     j.mf_dcn_loop_gain_max = mf_dcn_loop_gain;
     j.pc_dcn_gain_max = pc_dcn_gain;
     j.io_dcn_nonnegative = io_dcn_nonnegative;
-    j.nuclear_plasticity_needs_pf = nuclear_plasticity_gate;
+    j.pc_dcn_needs_pf = pc_dcn_gate;
   }
   if (circuit.lwpr.max_fields == 0) {  // bounded and preallocated (docs/model.md §9.2)
     circuit.lwpr.max_fields = std::max(granular_fields, circuit.lwpr.capacity);

@@ -61,8 +61,8 @@ TEST(CircuitConfigYaml, ErrorsNameTheKey) {
       error_of(kHead + "gain: 2\n"),
       "c.yaml:4: key 'gain': unknown key (expected one of: joints, channels, inputs, dcn, pc_on, mf_on, io_on, "
       "learn_granular, learn_synapses, granular_layout, granular_neighbours, leak, leak_rate, clip, dcn_range_factor, "
-      "granular, io_dcn_nonnegative, lwpr, mf_dcn_loop_gain_max, nuclear_plasticity_needs_pf, "
-      "output_gain, pc_dcn_gain_max, "
+      "granular, io_dcn_nonnegative, lwpr, mf_dcn_loop_gain_max, "
+      "output_gain, pc_dcn_gain_max, pc_dcn_needs_pf, "
       "plasticity, preset, purkinje_range_floor, purkinje_range_gain, purkinje_range_ticks, range_io, range_signal) "
       "(got gain)");
   EXPECT_EQ(error_of(kHead + "pc_on: maybe\n"), "c.yaml:4: key 'pc_on': expected true or false (got maybe)");

@@ -135,14 +135,13 @@ TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
   EXPECT_NEAR(c.state().x_dcn[0], std::tanh(std::tanh(2 * 100 * 1e-4 * 0.3)), 1e-15);
 }
 
-// The nuclear plasticity gate (docs/model.md §9.3): with nuclear_plasticity_needs_pf, a tick whose x̂_pf
-// is exactly 0 leaves PC–DCN and MF–DCN where they are, while PF–PC (+LTP = 1e−3 at io = 0) and IO–DCN
+// The PC–DCN gate (docs/model.md §9.3): with pc_dcn_needs_pf, a tick whose x̂_pf is exactly 0 leaves
+// PC–DCN where it is, while PF–PC (+LTP = 1e−3 at io = 0), MF–DCN (+LTP = 1e−4 at p = 0) and IO–DCN
 // (−MTD = 1e−5) learn as before. 50 ticks at x̂_pf = 0, then 50 at x̂_pf = 1e−6: x_pc = w_pfpc · 1e−6 is
-// at most 1e−7, so |p| ≤ 1e−7 and the nuclear rules move by −LTD (1 − |p|) and +LTP / (1 + |p|)² − LTD |p|
-// per tick, i.e. ∓1e−4 to within 3e−11: ∓50e−4 to within 1e−8 over the second half.
-TEST(Circuit, TheNuclearGateHoldsPcDcnAndMfDcnWhileTheGranularLayerPredictsNothing) {
+// at most 1e−7, so |p| ≤ 1e−7 and PC–DCN moves by −LTD (1 − |p|) per tick, −50e−4 to within 1e−8.
+TEST(Circuit, ThePcDcnGateHoldsPcDcnWhileTheGranularLayerPredictsNothing) {
   CircuitParameters p = one_joint_external();
-  p.joint[0].nuclear_plasticity_needs_pf = true;
+  p.joint[0].pc_dcn_needs_pf = true;
   Circuit c(p);
   Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Constant(1, 0.3),
                   pf = Eigen::VectorXd::Zero(1), y(1);
@@ -150,24 +149,19 @@ TEST(Circuit, TheNuclearGateHoldsPcDcnAndMfDcnWhileTheGranularLayerPredictsNothi
   for (int t = 0; t < 50; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
   for (int ch = 0; ch < 2; ++ch) {
     EXPECT_EQ(c.state().weight<PcDcnRule>()(0, ch), 0.0);
-    EXPECT_EQ(c.state().weight<MfDcnRule>()(0, ch), 0.0);
+    EXPECT_NEAR(c.state().weight<MfDcnRule>()(0, ch), 50 * 1e-4, 1e-15);
     EXPECT_NEAR(c.state().weight<PfPcRule>()(0, ch), 50 * 1e-3, 1e-15);
     EXPECT_NEAR(c.state().weight<IoDcnRule>()(0, ch), -50 * 1e-5, 1e-15);
   }
-  EXPECT_EQ(c.state().x_dcn[0], 0.0) << "no MF–DCN weight, so nothing reaches the nuclei";
   pf[0] = 1e-6;
   for (int t = 0; t < 50; ++t) ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
-  for (int ch = 0; ch < 2; ++ch) {
-    EXPECT_NEAR(c.state().weight<PcDcnRule>()(0, ch), -50 * 1e-4, 1e-8);
-    EXPECT_NEAR(c.state().weight<MfDcnRule>()(0, ch), 50 * 1e-4, 1e-8);
-  }
-  // Off (the thesis's), the same 50 ticks at x̂_pf = 0 move them: the rates of the test above.
-  p.joint[0].nuclear_plasticity_needs_pf = false;
+  for (int ch = 0; ch < 2; ++ch) EXPECT_NEAR(c.state().weight<PcDcnRule>()(0, ch), -50 * 1e-4, 1e-8);
+  // Off (the thesis's), the same 50 ticks at x̂_pf = 0 move it: the rate of the test above.
+  p.joint[0].pc_dcn_needs_pf = false;
   Circuit ungated(p);
   pf[0] = 0.0;
   for (int t = 0; t < 50; ++t) ASSERT_EQ(ungated.tick(mf, teach, e, pf, y), CircuitStatus::ok);
   EXPECT_NEAR(ungated.state().weight<PcDcnRule>()(0, 0), -50 * 1e-4, 1e-15);
-  EXPECT_NEAR(ungated.state().weight<MfDcnRule>()(0, 1), 50 * 1e-4, 1e-15);
 }
 
 // The homeostatic Purkinje range (docs/model.md §3.2): with io = 0 each channel's w_pfpc grows by

@@ -285,7 +285,7 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
         EXPECT_EQ(j.mf_dcn_loop_gain_max, 0.5);
         EXPECT_EQ(j.pc_dcn_gain_max, 0.5);
         EXPECT_TRUE(j.io_dcn_nonnegative);
-        EXPECT_FALSE(j.nuclear_plasticity_needs_pf) << "the nuclear plasticity gate is off by default";
+        EXPECT_TRUE(j.pc_dcn_needs_pf) << "the PC–DCN gate of §9.3";
       }
     }
   }
@@ -297,15 +297,16 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
     EXPECT_EQ(j.mf_dcn_loop_gain_max, 0.0) << "the thesis's mode: no bounds";
     EXPECT_EQ(j.pc_dcn_gain_max, 0.0);
     EXPECT_FALSE(j.io_dcn_nonnegative);
+    EXPECT_FALSE(j.pc_dcn_needs_pf);
   }
   const ControllerParameters b = controller_parameters_from_yaml(
       io::YamlReader("c.yaml"),
       YAML::Load(base + ", auto: {io_crossing_penalty: 2, io_crossing_penalty_velocity: 0.5, mf_dcn_loop_gain: 0.9, "
-                        "pc_dcn_gain: 0, io_dcn_nonnegative: false, nuclear_plasticity_gate: true}}"),
+                        "pc_dcn_gain: 0, io_dcn_nonnegative: false, pc_dcn_gate: false}}"),
       2, 0.02);
   EXPECT_FALSE(b.inverse_circuit.joint[0].io_dcn_nonnegative);
   for (const cerebellum::CircuitParameters* c : {&b.inverse_circuit, &b.forward_circuit}) {
-    for (const cerebellum::JointParameters& j : c->joint) EXPECT_TRUE(j.nuclear_plasticity_needs_pf);
+    for (const cerebellum::JointParameters& j : c->joint) EXPECT_FALSE(j.pc_dcn_needs_pf);
   }
   EXPECT_EQ(b.inverse_circuit.at(1, 0).rule<cerebellum::IoDcnRule>().crossing_penalty, 2.0);
   EXPECT_EQ(b.inverse_circuit.at(1, 1).rule<cerebellum::IoDcnRule>().crossing_penalty, 0.5);
@@ -443,7 +444,7 @@ TEST(AutoScaling, ConfigureCircuitWritesEveryDerivedKeyAndFilesMayNotSetThem) {
   EXPECT_EQ(keys.size(), io::field_names<cerebellum::JointParameters>().size() + 1);
   const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
   for (const std::string_view key : keys) {
-    const bool flag = key == "io_dcn_nonnegative" || key == "nuclear_plasticity_needs_pf";
+    const bool flag = key == "io_dcn_nonnegative" || key == "pc_dcn_needs_pf";
     const std::string value = flag ? "true" : (key == "range_io" || key == "range_signal") ? "[-1, 1]" : "1";
     const std::string e = config_error(base + ", mode: auto, inverse: {" + std::string(key) + ": " + value + "}}");
     EXPECT_NE(e.find("key 'controller.inverse." + std::string(key) + "': is derived in automatic mode"),

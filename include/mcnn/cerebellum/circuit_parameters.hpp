@@ -48,12 +48,12 @@ struct JointParameters {
   /// w_iodcn ≥ 0 on every channel (false: the thesis's unbounded weight): the IO–DCN path is feedback
   /// on the error, and a negative weight would turn it into positive feedback.
   bool io_dcn_nonnegative = false;
-  /// The PC–DCN and MF–DCN rules learn only on ticks whose parallel-fibre signal x̂_pf[n] is not exactly
-  /// 0 (false: every tick, the thesis's). A granular layer with no prediction (empty, or no field
-  /// covering the input) gives exactly 0, and p = 0 then reads as a silent Purkinje cell: LTD on PC–DCN
-  /// and LTP on MF–DCN, which drive both weights to their bounds until the layer starts to predict
-  /// (docs/model.md §9.3, "Nuclear plasticity gated by the granular signal").
-  bool nuclear_plasticity_needs_pf = false;
+  /// The PC–DCN rule learns only on ticks whose parallel-fibre signal x̂_pf[n] is not exactly 0 (false:
+  /// every tick, the thesis's). A granular layer with no prediction (empty, or no field covering the
+  /// input) gives exactly 0, so p = 0 and x_pcdcn = w_pcdcn · p = 0: the rule would move a weight whose
+  /// effect nobody sees (LTD at p = 0, to its bound) until the layer predicts and it acts at once
+  /// (docs/model.md §9.3, "The PC–DCN gate").
+  bool pc_dcn_needs_pf = false;
 
   static constexpr auto fields() {
     using J = JointParameters;
@@ -78,9 +78,9 @@ struct JointParameters {
                   "keep every w_iodcn at or above 0 (the IO-DCN path stays negative feedback)"),
         io::field("pc_dcn_gain_max", &J::pc_dcn_gain_max, "bound on the sum over channels of |w_pcdcn| (0: none)", "",
                   io::non_negative),
-        io::field("nuclear_plasticity_needs_pf", &J::nuclear_plasticity_needs_pf,
-                  "PC-DCN and MF-DCN learn only on ticks whose parallel-fibre signal is not exactly 0 (a granular "
-                  "layer with no prediction)"));
+        io::field("pc_dcn_needs_pf", &J::pc_dcn_needs_pf,
+                  "PC-DCN learns only on ticks whose parallel-fibre signal is not exactly 0 (a granular layer "
+                  "with no prediction)"));
   }
 };
 

@@ -73,9 +73,9 @@ struct AutoScalingParameters {
   /// An LWPR granular layer predicts the offset of its nearest trustworthy field where none of its
   /// fields is active (lwpr nearest_offset; docs/model.md §9.2), instead of 0.
   bool granular_nearest_offset = true;
-  /// The PC–DCN and MF–DCN rules learn only where the granular layer predicts (x̂_pf ≠ 0; the joints'
-  /// nuclear_plasticity_needs_pf, docs/model.md §9.3). Off by default until measured over the whole suite.
-  bool nuclear_plasticity_gate = false;
+  /// The PC–DCN rule learns only where the granular layer predicts (x̂_pf ≠ 0; the joints'
+  /// pc_dcn_needs_pf, docs/model.md §9.3).
+  bool pc_dcn_gate = true;
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -133,8 +133,8 @@ struct AutoScalingParameters {
         field("granular_nearest_offset", &P::granular_nearest_offset,
               "an LWPR granular layer predicts the offset of its nearest trustworthy field where none of its fields "
               "is active, instead of 0 (its lwpr nearest_offset)"),
-        field("nuclear_plasticity_gate", &P::nuclear_plasticity_gate,
-              "PC-DCN and MF-DCN learn only on ticks where the granular layer predicts (x_pf not exactly 0)"));
+        field("pc_dcn_gate", &P::pc_dcn_gate,
+              "PC-DCN learns only on ticks where the granular layer predicts (x_pf not exactly 0)"));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {
