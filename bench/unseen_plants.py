@@ -58,15 +58,16 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|")
     for name in a.variants:
         plant, keys = VARIANTS[name]
-        mae = {}
+        mae, period = {}, None
         for label, controller in CONTROLLERS.items():
             d = run_variant(a.mcnn, out, plant, f"{name}_{label}", f"duration: 1200\n{keys}controller: {controller}\n",
                             a.reps, a.jobs, csv=False)
             mae[label] = np.array(d["mae_mean"])  # joint x period
-            start = int(round(100.0 / d["config"]["period"]))
+            period = d["config"]["period"]
+        start = int(round(100.0 / period))  # the MAE period containing 100 s
         for j in range(mae["I"].shape[0]):
-            i, iv, g = (mae[k][j, -1] for k in CONTROLLERS)
-            print(f"| {name} | {j + 1} | {i:.3f} | {iv:.3f} | {iv / i:.2f} | {g:.3f} | {g / i:.2f} | "
+            pid, iv, no_gate = (mae[k][j, -1] for k in CONTROLLERS)
+            print(f"| {name} | {j + 1} | {pid:.3f} | {iv:.3f} | {iv / pid:.2f} | {no_gate:.3f} | {no_gate / pid:.2f} | "
                   f"{mae['IV'][j, start]:.3f} | {mae['IV_no_gate'][j, start]:.3f} |", flush=True)
 
 
