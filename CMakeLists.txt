@@ -84,6 +84,7 @@ add_library(mcnn
   src/control/architecture.cpp
   src/control/auto_scaling.cpp
   src/control/dead_time_predictor.cpp
+  src/control/pid_ring_guard.cpp
   src/control/inverse_model.cpp
   src/control/position_pid.cpp
   src/control/cerebellar_controller.cpp

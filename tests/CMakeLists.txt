@@ -30,6 +30,7 @@ add_executable(mcnn_unit_tests
   control/closed_loop_test.cpp
   control/auto_scaling_test.cpp
   control/dead_time_predictor_test.cpp
+  control/pid_ring_guard_test.cpp
   control/position_pid_test.cpp
   plants/plants_test.cpp
   plants/sensing_and_disturbance_test.cpp

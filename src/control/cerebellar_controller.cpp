@@ -111,10 +111,11 @@ void saturate(Vector&& x, const Eigen::VectorXd& limit) noexcept {
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 7;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+constexpr std::int32_t kVersion = 8;  // 2: the automatic settings' statistics; 3: the position PID's integral;
                                       // 4: the dead-time predictor and its signal dqdot_d; 5: the correction
                                       // filter (a first-order low-pass); 6: the correction average; 7: its
-                                      // ring holds the last M outputs (M − 1 before)
+                                      // ring holds the last M outputs (M − 1 before); 8: the PID ring guard
+                                      // and its signal pid_scale
 
 }  // namespace
 
@@ -153,6 +154,12 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
     const double forgetting = 1.0 - std::min(params_.pid.dt / params_.automatic->predictor_memory, 1.0);
     predictor_ = DeadTimePredictor(N, params_.automatic->sensor_delay, std::max(forgetting, 1e-6));
   }
+  if (params_.automatic && params_.automatic->pid_ring_guard && wiring_.circuits > 0) {
+    const AutoScalingParameters& a = *params_.automatic;
+    ring_guard_ = PidRingGuard(N, a.ring_amplitude, a.ring_band_ratio, a.ring_window,
+                               std::max(1.0, a.ring_recovery / params_.pid.dt));
+  }
+  signals_.pid_scale.setOnes();
   if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);
   position_integral_ = tau_position_ = Eigen::VectorXd::Zero(N);
   const int average = params_.automatic ? params_.automatic->correction_average : 1;
@@ -283,7 +290,11 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
     }
     s.tau_fb = tau_position_ + g.ki.cwiseProduct(position_integral_);
   } else {
+    ring_guard_.apply(e_pid_);  // σ ⊙ e (docs/model.md §9.8)
     pid_.step(e_pid_, period, s.tau_fb);
+    // σ adapts once the scales are fixed (T is known from learn_start on).
+    ring_guard_.observe(s.tau_fb, auto_.scale(LoopSignal::tau_prev), automatic && t >= params_.learn_start);
+    if (ring_guard_.active()) s.pid_scale = ring_guard_.scale();
   }
   if (params_.ilc && s.learning) {
     // Trial to trial: what the feedback did now, plus a position term, moves the feed-forward λ ticks earlier.
@@ -310,6 +321,8 @@ void CerebellarController::reset() {
   auto_ = AutoScaling(params_.joints(), params_.automatic.value_or(AutoScalingParameters{}));
   ilc_table_.setZero();
   if (predictor_.active()) predictor_.reset();
+  if (ring_guard_.active()) ring_guard_.reset();
+  signals_.pid_scale.setOnes();
   correction_history_.setZero();
   correction_slot_ = 0;
   position_integral_.setZero();
@@ -329,6 +342,7 @@ struct ControllerStateRecord {
   DeadTimePredictor predictor;
   Eigen::MatrixXd correction_history;
   int correction_slot = 0;
+  PidRingGuard ring_guard;
 
   template <class A>
   void describe(A& a, int N) {
@@ -345,6 +359,7 @@ struct ControllerStateRecord {
     predictor.describe(a);
     a.matrix("correction history", correction_history, N, static_cast<int>(correction_history.cols()));
     a.scalar("correction slot", correction_slot);
+    ring_guard.describe(a);
   }
 };
 }  // namespace
@@ -353,9 +368,18 @@ std::string CerebellarController::save_state() const {
   io::detail::BinaryWriter w;
   std::string config = controller_parameters_json(params_);
   w.scalar("config", config);
-  ControllerStateRecord record{ilc_table_,        position_integral_,     tau_prev_, qdot_,      signals_,
-                               pid_.save_state(), network_.state_bytes(), auto_,     predictor_, correction_history_,
-                               correction_slot_};
+  ControllerStateRecord record{ilc_table_,
+                               position_integral_,
+                               tau_prev_,
+                               qdot_,
+                               signals_,
+                               pid_.save_state(),
+                               network_.state_bytes(),
+                               auto_,
+                               predictor_,
+                               correction_history_,
+                               correction_slot_,
+                               ring_guard_};
   record.describe(w, params_.joints());
   return io::detail::seal(kMagic, kVersion, w.out);
 }
@@ -373,11 +397,12 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     if (config != mine) {
       fail("its configuration differs from this controller's: " + cerebellum::first_json_difference(config, mine));
     }
-    ControllerStateRecord record{ilc_table_, position_integral_, tau_prev_,           qdot_,           signals_, "", "",
-                                 auto_,      predictor_,         correction_history_, correction_slot_};
+    ControllerStateRecord record{ilc_table_, position_integral_,  tau_prev_,        qdot_,      signals_, "", "", auto_,
+                                 predictor_, correction_history_, correction_slot_, ring_guard_};
     record.describe(r, params_.joints());
     if (r.position() != payload.size()) fail("trailing bytes");
     if (!record.predictor.consistent()) fail("a delay of the dead-time predictor is out of its range");
+    if (!record.ring_guard.consistent()) fail("the PID ring guard's scale or energies are out of their range");
     if (record.correction_slot < 0 ||
         (record.correction_slot > 0 && record.correction_slot >= correction_history_.cols()))
       fail("the correction average's slot is out of its range");
@@ -393,6 +418,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
     ilc_table_ = record.ilc;
     position_integral_ = record.position_integral;
     predictor_ = record.predictor;
+    ring_guard_ = record.ring_guard;
     correction_history_ = record.correction_history;
     correction_slot_ = record.correction_slot;
     failure_ = {};

@@ -45,7 +45,7 @@ def test_signals_are_read_only_views():
     assert not c.epsilon.flags.writeable
     assert c.architecture == "IV" and c.inverse_circuit is not None and c.forward_circuit is not None
     assert c.parameters["architecture"] == "IV" and c.parameters["learn_start"] == 20
-    assert set(c._signals) == {"q_r", "qdot_r", "epsilon", "e_fb", "e_tot", "tau_fb", "dtau_c", "dqdot_c", "dqdot_d", "tau_tot"}
+    assert set(c._signals) == {"q_r", "qdot_r", "epsilon", "e_fb", "e_tot", "tau_fb", "dtau_c", "dqdot_c", "dqdot_d", "tau_tot", "pid_scale"}
     assert np.shares_memory(c.inverse_circuit.w_iodcn, c.inverse_circuit.w_iodcn)
 
 

@@ -76,6 +76,15 @@ struct AutoScalingParameters {
   /// The PC–DCN rule learns only where the granular layer predicts (x̂_pf ≠ 0; the joints'
   /// pc_dcn_needs_pf, docs/model.md §9.3).
   bool pc_dcn_gate = true;
+  /// The PID ring guard (pid_ring_guard.hpp, docs/model.md §9.8): from learn_start, the error each
+  /// joint's PID sees is scaled by σ_n, which falls while the PID's command alternates at the tick rate
+  /// with an amplitude above a·T (ρ: how much the tick-rate band must dominate; W: its window and σ's
+  /// fall time in ticks) and recovers towards 1 over `ring_recovery` seconds otherwise.
+  bool pid_ring_guard = true;
+  double ring_amplitude = 0.2;   ///< a: the alternation that counts, as a fraction of the torque scale T
+  double ring_band_ratio = 2.0;  ///< ρ: H > ρ L, the tick-to-tick change's energy over the two-tick sum's
+  double ring_window = 50.0;     ///< W [ticks]: the energies' window and σ's fall time
+  double ring_recovery = 50.0;   ///< [s]: σ's recovery time constant
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -134,7 +143,19 @@ struct AutoScalingParameters {
               "an LWPR granular layer predicts the offset of its nearest trustworthy field where none of its fields "
               "is active, instead of 0 (its lwpr nearest_offset)"),
         field("pc_dcn_gate", &P::pc_dcn_gate,
-              "PC-DCN learns only on ticks where the granular layer predicts (x_pf not exactly 0)"));
+              "PC-DCN learns only on ticks where the granular layer predicts (x_pf not exactly 0)"),
+        field("pid_ring_guard", &P::pid_ring_guard,
+              "scale down a joint's PID error while its command alternates at the tick rate with a large amplitude"),
+        field("ring_amplitude", &P::ring_amplitude,
+              "the ring guard acts on alternations larger than this fraction of the torque scale", "", io::positive),
+        field("ring_band_ratio", &P::ring_band_ratio,
+              "the ring guard acts when the command's tick-to-tick change has this many times the energy of its "
+              "two-tick sum",
+              "", io::positive),
+        field("ring_window", &P::ring_window, "the ring guard's energy window and the fall time of its scale", "ticks",
+              io::Bounds{2.0, 1e6}),
+        field("ring_recovery", &P::ring_recovery, "the time constant of the ring guard scale's recovery to 1", "s",
+              io::positive));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {

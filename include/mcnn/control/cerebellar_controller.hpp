@@ -14,7 +14,8 @@
 ///  - inverse circuit (II, IV): mossy fibres [q̇_r, q̇], teaching τ_tot(k−1), errors [ε, e] with
 ///    e = e_fb (II) or e_tot (IV); output Δτ_c.
 ///  - τ_fb = PID(e_fb) (I, II) or PID(e_tot) (III, IV); τ_tot = τ_fb + Δτ_c (II, IV) or τ_fb. In
-///    automatic mode Δτ_c is the mean of the circuit's last M outputs (docs/model.md §9.6).
+///    automatic mode Δτ_c is the mean of the circuit's last M outputs (docs/model.md §9.6), and the PID
+///    sees its error scaled by the ring guard's σ (pid_ring_guard.hpp, docs/model.md §9.8).
 /// The circuits learn only for learn_start ≤ t < learn_stop, and their outputs are applied only for
 /// t ≥ correct_start (before that Δq̇_c = Δτ_c = 0, while the circuits still tick).
 
@@ -24,6 +25,7 @@
 #include "mcnn/control/dead_time_predictor.hpp"
 #include "mcnn/control/inverse_model.hpp"
 #include "mcnn/control/pid.hpp"
+#include "mcnn/control/pid_ring_guard.hpp"
 #include "mcnn/control/planner.hpp"
 #include "mcnn/control/position_pid.hpp"
 
@@ -125,7 +127,7 @@ struct ControllerParameters {
 
 /// What the controller computed in its last update (N entries each).
 struct ControllerSignals {
-  Eigen::VectorXd q_r, qdot_r, epsilon, e_fb, e_tot, tau_fb, dtau_c, dqdot_c, dqdot_d, tau_tot;
+  Eigen::VectorXd q_r, qdot_r, epsilon, e_fb, e_tot, tau_fb, dtau_c, dqdot_c, dqdot_d, tau_tot, pid_scale;
   bool learning = false;    ///< circuits learned in this tick
   bool correcting = false;  ///< corrections were applied in this tick
 
@@ -137,7 +139,7 @@ struct ControllerSignals {
     bool logged;
   };
   /// Every per-joint signal, declared once (the order of the CSV columns and the state file).
-  static constexpr std::array<Signal, 10> fields() {
+  static constexpr std::array<Signal, 11> fields() {
     using S = ControllerSignals;
     return {{{"q_r", "q_r", "rad", "reference position", &S::q_r, true},
              {"qdot_r", "qdot_r", "rad/s", "reference velocity", &S::qdot_r, true},
@@ -149,7 +151,9 @@ struct ControllerSignals {
              {"dqdot_c", "dqdot_c", "rad/s", "forward-model correction (0 when not applied)", &S::dqdot_c, true},
              {"dqdot_d", "dqdot_d", "rad/s", "dead-time prediction (0 without one, or when not applied)", &S::dqdot_d,
               true},
-             {"tau_tot", "tau_tot", "N·m", "command τ_tot", &S::tau_tot, true}}};
+             {"tau_tot", "tau_tot", "N·m", "command τ_tot", &S::tau_tot, true},
+             {"pid_scale", "pid_scale", "", "the ring guard's scale σ of the PID's error (1 without one)",
+              &S::pid_scale, true}}};
   }
 };
 
@@ -236,6 +240,7 @@ class CerebellarController {
   Eigen::VectorXd position_integral_, tau_position_;  // ∫ε dt of the position PID, and its candidate τ
   Eigen::MatrixXd ilc_table_;                         // P × N feed-forward of the ILC baseline (empty without one)
   DeadTimePredictor predictor_;                       // inactive unless auto, d ≥ 1 and a forward circuit
+  PidRingGuard ring_guard_;                           // inactive unless auto with circuits and pid_ring_guard
   // The correction average's state: the inverse circuit's last M outputs while correcting (0 before), N × M
   // columns used as a ring whose next column to overwrite (the oldest) is correction_slot_.
   Eigen::MatrixXd correction_history_;
