@@ -292,8 +292,8 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   } else {
     ring_guard_.apply(e_pid_);  // σ ⊙ e (docs/model.md §9.8)
     pid_.step(e_pid_, period, s.tau_fb);
-    // σ adapts once the scales are fixed (T is known from learn_start on).
-    ring_guard_.observe(s.tau_fb, auto_.scale(LoopSignal::tau_prev), automatic && t >= params_.learn_start);
+    // σ adapts once the scales are fixed (T is known from learn_start on; the guard exists only in auto mode).
+    ring_guard_.observe(s.tau_fb, auto_.scale(LoopSignal::tau_prev), t >= params_.learn_start);
     if (ring_guard_.active()) s.pid_scale = ring_guard_.scale();
   }
   if (params_.ilc && s.learning) {
