@@ -22,8 +22,16 @@ std::string read_text(const std::string& path) { return io::read_config_text(pat
 
 YAML::Node parse_text(const std::string& text, const std::string& path) { return io::parse_config(text, path); }
 
-/// Merges `over` into `base` in place: maps merge key by key, anything else replaces. Nodes of `over`
-/// are linked, not copied, so they keep their line numbers for error messages.
+/// Whether both maps name a `type` and the names differ (a plant, reference or granular layer of another
+/// kind, whose keys are not the base's).
+bool types_differ(const YAML::Node& base, const YAML::Node& over) {
+  const YAML::Node a = base["type"], b = over["type"];
+  return a && b && a.IsScalar() && b.IsScalar() && a.Scalar() != b.Scalar();
+}
+
+/// Merges `over` into `base` in place: maps merge key by key, except that a map whose `type` differs
+/// from the base map's replaces it; anything else replaces. Nodes of `over` are linked, not copied, so
+/// they keep their line numbers for error messages.
 void merge_into(YAML::Node base, const YAML::Node& over, const char* skip = nullptr) {
   for (const auto& kv : over) {
     const std::string key = kv.first.as<std::string>();
@@ -31,7 +39,7 @@ void merge_into(YAML::Node base, const YAML::Node& over, const char* skip = null
     // A const lookup: yaml-cpp's non-const operator[] leaves an undefined entry for a missing key,
     // which hides a pair inserted later from every later lookup.
     const YAML::Node slot = static_cast<const YAML::Node&>(base)[key];
-    if (slot && slot.IsMap() && kv.second.IsMap()) {
+    if (slot && slot.IsMap() && kv.second.IsMap() && !types_differ(slot, kv.second)) {
       merge_into(base[key], kv.second);
     } else if (slot) {
       base[key] = kv.second;

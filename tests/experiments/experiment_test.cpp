@@ -158,6 +158,18 @@ TEST(ExperimentConfig, ExtendsMergesMapsInOrderAndReportsItsErrors) {
   EXPECT_EQ(x.controller.inverse_circuit.joint[0].output_gain, 7.0);  // gain.yaml over base.yaml
   EXPECT_EQ(x.controller.inverse_circuit.at(0, 1).range_io.hi, 0.8);  // untouched keys of base.yaml stay
   EXPECT_NE(x.resolved_yaml.find("child.yaml (extending"), std::string::npos);
+  // A reference of another type replaces the base's (its amplitude, frequency, ... are not carried
+  // over, which would be unknown keys of a minimum-jerk reference); one of the same type merges.
+  io::write_file_atomically(
+      temp("jerk.yaml"),
+      "extends: base.yaml\nreference: {type: minimum_jerk, start: [-1.0, 0.5], goal: [-0.6, 0.9], "
+      "t0: 2, duration: 4}\n");
+  const ExperimentConfig jerk = load_experiment(temp("jerk.yaml"));
+  EXPECT_EQ(jerk.resolved_yaml.find("frequency"), std::string::npos) << jerk.resolved_yaml;
+  EXPECT_NE(jerk.resolved_yaml.find("minimum_jerk"), std::string::npos);
+  io::write_file_atomically(temp("slower.yaml"), "extends: base.yaml\nreference: {type: sinusoid, frequency: 0.1}\n");
+  const ExperimentConfig slower = load_experiment(temp("slower.yaml"));
+  EXPECT_NE(slower.resolved_yaml.find("amplitude"), std::string::npos) << slower.resolved_yaml;
   // Errors: a missing base names the extending file and line; a cycle is reported; a bad key in the
   // merged document names the files.
   io::write_file_atomically(temp("orphan.yaml"), "name: x\nextends: nowhere.yaml\n");

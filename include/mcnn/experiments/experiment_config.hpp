@@ -10,11 +10,14 @@
 ///     repetitions: 10
 ///     seed: 1
 ///     plant: {type: two_link_arm, initial_spread: {q: 0.02}, changes: [{time: 60, parameter: payload, value: 1}]}
-///     # or: plant: {type: mujoco, model: arm.xml, joints: [wrist_yaw], effort_limit: [0.65], timestep: 0.001,
-///     #             integrator: rk4, torque_start: 3, held: [{joint: elbow, position: 1.14, kp: 100, kd: 10, start:
-///     2}], #             logged_bodies: [ball], initial_spread: 0.02, dropped_body: {body: ball, site: tray,
-///     first_drop: 5}} #   (model path relative to the experiment file; every key: README, examples/icub/task.yaml)
+///     # or: plant: {type: mujoco, model: arm.xml, joints: [wrist_yaw], effort_limit: [0.65],
+///     #             timestep: 0.001, integrator: rk4, torque_start: 3,
+///     #             held: [{joint: elbow, position: 1.14, kp: 100, kd: 10, start: 2}],
+///     #             logged_bodies: [ball], initial_spread: 0.02,
+///     #             dropped_body: {body: ball, site: tray, first_drop: 5}}
+///     #   (model path relative to the experiment file; every key: README, examples/icub/task.yaml)
 ///     extends: [base.yaml, preset.yaml]   # optional: merged in order, then this file's keys over them
+///                                         # (maps key by key; a map of another `type` replaces the base's)
 ///     reference: {type: sinusoid, amplitude: [0.4, 0.5], frequency: 0.25, offset: [-1.0, 0.5]}
 ///     controller:
 ///       architecture: IV
