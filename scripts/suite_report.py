@@ -7,9 +7,10 @@ Reads RESULT_DIR/<plant>_<I|II|III|IV|CT|ILC|PID>/summary.json and writes RESULT
 with one long-run figure per plant (MAE per period of I, IV, ILC and the tuned PID, every joint), where
 IV's run_0.csv exists a figure of its inverse circuit's internal signals over time per joint (the DCN
 inputs, the DCN output x_dcn against the tanh's saturation at ±1, the Purkinje range's scale p_scale
-and the four weights of each channel) and the chatter of its torque correction (mean |Δτ_c| change per
+and the four weights of each channel), the chatter of its torque correction (mean |Δτ_c| change per
 tick at 100 s and at the end, and at the end as a fraction of the effort limit T, flagged above
-CHATTER_LIMIT), and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
+CHATTER_LIMIT) and the same of the torque the robot receives (τ_tot, the weak PID's command plus the
+correction, clipped to the effort limit), and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
 IV against I, whether IV meets the suite's target (at least 70 % lower than I wherever I's error
 exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's MAE over the MAE of the
 period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
@@ -77,20 +78,24 @@ def verdicts(s_i, s_iv, n):
     return change, target, creep
 
 
-def chatter(run, joints, window=20.0, start=CREEP_TIME):
-    """IV's torque-correction chatter per joint: the mean |Δτ_c(k) − Δτ_c(k−1)| [N·m per tick] over
-    [start, start + window) and over the run's last `window` seconds, as two lists (None without the columns)."""
-    names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
+def chatter(run, joints, window=20.0, start=CREEP_TIME, signal="dtau_c", limit=None):
+    """IV's chatter per joint of a torque column (`signal`: dtau_c, the correction, or tau_tot, the command,
+    clipped to ±limit[n] when `limit` is given, what the robot applies): the mean |x(k) − x(k−1)| [N·m per
+    tick] over [start, start + window) and over the run's last `window` seconds, as two lists (None without
+    the columns)."""
+    names = ["time"] + [f"{signal}_{n}" for n in range(1, joints + 1)]
     if any(name not in run for name in names) or len(run["time"]) < 3:
         return None
+    columns = {n: run[f"{signal}_{n}"] if limit is None else np.clip(run[f"{signal}_{n}"], -limit[n - 1], limit[n - 1])
+               for n in range(1, joints + 1)}
     t = run["time"]
     end = t[-1] + (t[1] - t[0])
 
     def mean_change(lo, hi, column):
         x = column[(t >= lo) & (t < hi)]
         return float(np.mean(np.abs(np.diff(x)))) if len(x) > 1 else float("nan")
-    return ([mean_change(start, start + window, run[f"dtau_c_{n}"]) for n in range(1, joints + 1)],
-            [mean_change(end - window, end, run[f"dtau_c_{n}"]) for n in range(1, joints + 1)])
+    return ([mean_change(start, start + window, columns[n]) for n in range(1, joints + 1)],
+            [mean_change(end - window, end, columns[n]) for n in range(1, joints + 1)])
 
 
 def circuit_layout(result_dir, plant, circuit="inv"):
@@ -104,9 +109,10 @@ def circuit_layout(result_dir, plant, circuit="inv"):
 
 
 def signal_columns(joints, layout, circuit="inv"):
-    """The run-CSV columns the IV section reads: time, Δτ_c, and the circuit's per-joint and per-channel signals."""
+    """The run-CSV columns the IV section reads: time, Δτ_c, τ_tot, and the circuit's per-joint and per-channel
+    signals."""
     channels, per_channel = layout
-    names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
+    names = ["time"] + [f"{t}_{n}" for n in range(1, joints + 1) for t in ("dtau_c", "tau_tot")]
     names += [f"{circuit}_{k}_{n}" for n in range(1, joints + 1) for k in ("dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "p_scale")]
     names += [f"{circuit}_{w}_{n}_{c}" for n in range(1, joints + 1) for c in range(1, channels + 1) for w in per_channel]
     return set(names)
@@ -167,6 +173,7 @@ def main():
     table = {}
     met = missed = 0
     rough_total = []  # joints whose correction chatters above CHATTER_LIMIT at the end
+    applied_total = []  # joints whose applied torque (τ_tot) chatters above CHATTER_LIMIT at the end
     losses = {b: [] for b in ("ILC", "PID")}  # joints where IV's final MAE is above the baseline's
     for plant in plants:
         s = {a: load(result_dir, f"{plant}_{a}") for a in ARCHS}
@@ -238,6 +245,24 @@ def main():
                       (", ".join(f"joint {j}" for j in rough) if rough else "none") + ".", ""]
             for n, row in enumerate(table[plant]):
                 row["chatter"] = [early[n], late[n], relative[n]]
+            # What the robot receives: the weak PID's command plus the correction, clipped to the effort limit
+            # (in automatic mode with effort limits T is that limit; otherwise the column is taken as it is).
+            limit = gain if gain and settings.get("torque_source") == "effort limits" else None
+            applied = chatter(run, joints, signal="tau_tot", limit=limit)
+            if applied:
+                a_early, a_late = applied
+                a_rel = [b / g if g else float("nan") for b, g in zip(a_late, gain)] if gain else [float("nan")] * joints
+                a_rough = [f"{n + 1}" for n, r in enumerate(a_rel) if r > CHATTER_LIMIT]
+                applied_total += [f"{plant} {j}" for j in a_rough]
+                lines += [f"The applied torque's chatter (repetition 0), mean |Δτ(k) − Δτ(k−1)| of τ_tot, the weak PID's "
+                          f"command plus the correction{', clipped to the effort limit' if limit else ''}, per tick [N·m] "
+                          f"at {CREEP_TIME:.0f}–{CREEP_TIME + 20:.0f} s → the last 20 s, per joint: " +
+                          ", ".join((f"{a:.3g} → {b:.3g}" if a == a else f"— → {b:.3g}") +
+                                    (f" ({r:.1%} of T)" if r == r else "") for a, b, r in zip(a_early, a_late, a_rel)) +
+                          f". Above {CHATTER_LIMIT:.0%} of T per tick at the end: " +
+                          (", ".join(f"joint {j}" for j in a_rough) if a_rough else "none") + ".", ""]
+                for n, row in enumerate(table[plant]):
+                    row["applied_chatter"] = [a_early[n], a_late[n], a_rel[n]]
         if settings:
             lines += ["Derived settings (repetition 0): " + ", ".join(
                 f"{k} {[round(v, 4) for v in settings[k]]}" for k in
@@ -249,6 +274,9 @@ def main():
     where.append(f"IV's torque correction changes by more than {CHATTER_LIMIT:.0%} of the effort limit per tick "
                  f"at the end (chatter, repetition 0) on {len(rough_total)} joints: "
                  f"{', '.join(rough_total) if rough_total else 'none'}.")
+    where.append(f"IV's applied torque (the weak PID's command plus the correction) changes by more than "
+                 f"{CHATTER_LIMIT:.0%} of the effort limit per tick at the end (repetition 0) on {len(applied_total)} "
+                 f"joints: {', '.join(applied_total) if applied_total else 'none'}.")
     lines[5:5] = ["", *where]
     lines.insert(len(where) + 6, "")
     with open(os.path.join(out, "report.md"), "w") as f:
