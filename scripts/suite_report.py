@@ -9,8 +9,9 @@ IV's run_0.csv exists a figure of its inverse circuit's internal signals over ti
 inputs, the DCN output x_dcn against the tanh's saturation at ±1, the Purkinje range's scale p_scale
 and the four weights of each channel), the chatter of its torque correction (mean |Δτ_c| change per
 tick at 100 s and at the end, and at the end as a fraction of the effort limit T, flagged above
-CHATTER_LIMIT) and the same of the torque the robot receives (τ_tot, the weak PID's command plus the
-correction, clipped to the effort limit), and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
+CHATTER_LIMIT), the change per tick of the torque the motors apply (summary.json's torque_change, every
+repetition: the weak PID's command plus the correction within the effort limit) in the period at 100 s
+and in the final one, flagged the same way, and one JSON of the tabled numbers; it lists the joints where IV loses to ILC or to the tuned PID. Per joint: the final-period MAE of each architecture (mean and 95 % CI over the repetitions),
 IV against I, whether IV meets the suite's target (at least 70 % lower than I wherever I's error
 exceeds 0.05 rad, docs/model.md §9), and IV's creep ratio: the final period's MAE over the MAE of the
 period that contains 100 s (target: at most 1.2). Needs numpy and matplotlib.
@@ -78,16 +79,30 @@ def verdicts(s_i, s_iv, n):
     return change, target, creep
 
 
-def chatter(run, joints, window=20.0, start=CREEP_TIME, signal="dtau_c", limit=None):
-    """IV's chatter per joint of a torque column (`signal`: dtau_c, the correction, or tau_tot, the command,
-    clipped to ±limit[n] when `limit` is given, what the robot applies): the mean |x(k) − x(k−1)| [N·m per
-    tick] over [start, start + window) and over the run's last `window` seconds, as two lists (None without
-    the columns)."""
-    names = ["time"] + [f"{signal}_{n}" for n in range(1, joints + 1)]
+def applied_torque_change(summary, joints):
+    """Mean |u(k) − u(k−1)| [N·m per tick] of the torque the motors apply (summary.json's torque_change,
+    the mean over the completed repetitions) in the period containing CREEP_TIME and in the final period,
+    as two lists; None for a summary without it or with no completed repetition."""
+    if "torque_change_mean" not in summary or not completed(summary):
+        return None
+    at = period_at(summary, CREEP_TIME)
+    rows = summary["torque_change_mean"]
+    return [rows[n][at] for n in range(joints)], [rows[n][-1] for n in range(joints)]
+
+
+def effort_limits(summary, joints):
+    """The plant's effort limits per joint [N·m] (summary.json's config.effort_limit), NaN where it has none."""
+    limit = summary["config"].get("effort_limit") or []
+    return [float(v) for v in limit] if len(limit) == joints else [float("nan")] * joints
+
+
+def chatter(run, joints, window=20.0, start=CREEP_TIME):
+    """IV's torque-correction chatter per joint: the mean |Δτ_c(k) − Δτ_c(k−1)| [N·m per tick] over
+    [start, start + window) and over the run's last `window` seconds, as two lists (None without the columns)."""
+    names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
     if any(name not in run for name in names) or len(run["time"]) < 3:
         return None
-    columns = {n: run[f"{signal}_{n}"] if limit is None else np.clip(run[f"{signal}_{n}"], -limit[n - 1], limit[n - 1])
-               for n in range(1, joints + 1)}
+    columns = {n: run[f"dtau_c_{n}"] for n in range(1, joints + 1)}
     t = run["time"]
     end = t[-1] + (t[1] - t[0])
 
@@ -109,10 +124,9 @@ def circuit_layout(result_dir, plant, circuit="inv"):
 
 
 def signal_columns(joints, layout, circuit="inv"):
-    """The run-CSV columns the IV section reads: time, Δτ_c, τ_tot, and the circuit's per-joint and per-channel
-    signals."""
+    """The run-CSV columns the IV section reads: time, Δτ_c, and the circuit's per-joint and per-channel signals."""
     channels, per_channel = layout
-    names = ["time"] + [f"{t}_{n}" for n in range(1, joints + 1) for t in ("dtau_c", "tau_tot")]
+    names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
     names += [f"{circuit}_{k}_{n}" for n in range(1, joints + 1) for k in ("dcn_pc", "dcn_mf", "dcn_io", "x_dcn", "p_scale")]
     names += [f"{circuit}_{w}_{n}_{c}" for n in range(1, joints + 1) for c in range(1, channels + 1) for w in per_channel]
     return set(names)
@@ -245,24 +259,24 @@ def main():
                       (", ".join(f"joint {j}" for j in rough) if rough else "none") + ".", ""]
             for n, row in enumerate(table[plant]):
                 row["chatter"] = [early[n], late[n], relative[n]]
-            # What the robot receives: the weak PID's command plus the correction, clipped to the effort limit
-            # (in automatic mode with effort limits T is that limit; otherwise the column is taken as it is).
-            limit = gain if gain and settings.get("torque_source") == "effort limits" else None
-            applied = chatter(run, joints, signal="tau_tot", limit=limit)
-            if applied:
-                a_early, a_late = applied
-                a_rel = [b / g if g else float("nan") for b, g in zip(a_late, gain)] if gain else [float("nan")] * joints
-                a_rough = [f"{n + 1}" for n, r in enumerate(a_rel) if r > CHATTER_LIMIT]
-                applied_total += [f"{plant} {j}" for j in a_rough]
-                lines += [f"The applied torque's chatter (repetition 0), mean |Δτ(k) − Δτ(k−1)| of τ_tot, the weak PID's "
-                          f"command plus the correction{', clipped to the effort limit' if limit else ''}, per tick [N·m] "
-                          f"at {CREEP_TIME:.0f}–{CREEP_TIME + 20:.0f} s → the last 20 s, per joint: " +
-                          ", ".join((f"{a:.3g} → {b:.3g}" if a == a else f"— → {b:.3g}") +
-                                    (f" ({r:.1%} of T)" if r == r else "") for a, b, r in zip(a_early, a_late, a_rel)) +
-                          f". Above {CHATTER_LIMIT:.0%} of T per tick at the end: " +
-                          (", ".join(f"joint {j}" for j in a_rough) if a_rough else "none") + ".", ""]
-                for n, row in enumerate(table[plant]):
-                    row["applied_chatter"] = [a_early[n], a_late[n], a_rel[n]]
+        # What the motors apply (the weak PID's command plus the correction, after any actuator lag, within
+        # the effort limits): summary.json's torque_change, every repetition, no CSV needed.
+        applied = applied_torque_change(s["IV"], joints)
+        if applied:
+            a_early, a_late = applied
+            limit = effort_limits(s["IV"], joints)
+            a_rel = [b / t if t else float("nan") for b, t in zip(a_late, limit)]
+            a_rough = [f"{n + 1}" for n, r in enumerate(a_rel) if r > CHATTER_LIMIT]
+            applied_total += [f"{plant} {j}" for j in a_rough]
+            lines += ["The applied torque's change per tick (all repetitions, summary.json's torque_change: mean "
+                      "|u(k) − u(k−1)| of the torque the motors apply, the weak PID's command plus the correction "
+                      f"within the effort limit) [N·m], in the period at {CREEP_TIME:.0f} s → the final period, per "
+                      "joint: " + ", ".join(f"{a:.3g} → {b:.3g}" + (f" ({r:.1%} of the limit)" if r == r else "")
+                                           for a, b, r in zip(a_early, a_late, a_rel)) +
+                      f". Above {CHATTER_LIMIT:.0%} of the limit per tick at the end: " +
+                      (", ".join(f"joint {j}" for j in a_rough) if a_rough else "none") + ".", ""]
+            for n, row in enumerate(table[plant]):
+                row["applied_torque_change"] = [a_early[n], a_late[n], a_rel[n]]
         if settings:
             lines += ["Derived settings (repetition 0): " + ", ".join(
                 f"{k} {[round(v, 4) for v in settings[k]]}" for k in
@@ -275,8 +289,8 @@ def main():
                  f"at the end (chatter, repetition 0) on {len(rough_total)} joints: "
                  f"{', '.join(rough_total) if rough_total else 'none'}.")
     where.append(f"IV's applied torque (the weak PID's command plus the correction) changes by more than "
-                 f"{CHATTER_LIMIT:.0%} of the effort limit per tick at the end (repetition 0) on {len(applied_total)} "
-                 f"joints: {', '.join(applied_total) if applied_total else 'none'}.")
+                 f"{CHATTER_LIMIT:.0%} of the effort limit per tick in the final period (mean of the repetitions) on "
+                 f"{len(applied_total)} joints: {', '.join(applied_total) if applied_total else 'none'}.")
     lines[5:5] = ["", *where]
     lines.insert(len(where) + 6, "")
     with open(os.path.join(out, "report.md"), "w") as f:

@@ -150,7 +150,7 @@ if(TARGET mcnn_cli)
   add_test(NAME cli.reproduce_suite_report_shows_iv_signals
            COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/suite_out/report/report.md)
   set_tests_properties(cli.reproduce_suite_report_shows_iv_signals PROPERTIES FIXTURES_REQUIRED suite_small
-    PASS_REGULAR_EXPRESSION "more than 5% of the effort limit per tick.*mujoco_arm4_gripper_IV_signals.png.*torque-correction chatter.*% of T\\).*applied torque's chatter.*clipped to the effort limit.*% of T\\).*pendulum_delay IV signals\\]\\(pendulum_delay_IV_signals.png")
+    PASS_REGULAR_EXPRESSION "more than 5% of the effort limit per tick.*mujoco_arm4_gripper_IV_signals.png.*torque-correction chatter.*% of T\\).*applied torque's change per tick \\(all repetitions.*% of the limit\\).*pendulum_delay IV signals\\]\\(pendulum_delay_IV_signals.png")
   add_test(NAME cli.reproduce_suite_thesis_mode COMMAND mcnn_cli reproduce suite --mode thesis --plants chain5_coulomb
            --duration 30 --reps 1 --csv none --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/suite_thesis_out)
   set_tests_properties(cli.reproduce_suite_thesis_mode PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "7 experiments in")

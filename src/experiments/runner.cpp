@@ -141,7 +141,8 @@ void row(std::string& out, double t, const plants::Plant& plant, const control::
 }
 
 constexpr char kRepetitionMagic[8] = {'M', 'C', 'N', 'N', 'R', 'E', 'P', '1'};
-constexpr std::int32_t kRepetitionVersion = 3;  // 2: with the Δτ_c sums; 3: with the actuator lag
+constexpr std::int32_t kRepetitionVersion = 4;  // 2: with the Δτ_c sums; 3: with the actuator lag; 4: with the
+                                                // applied torque's change sums and its last value
 
 /// Identifies the experiment a checkpoint belongs to: its resolved file and the repetition's seed.
 std::uint64_t fingerprint(const ExperimentConfig& x, std::uint64_t seed) {
@@ -151,15 +152,20 @@ std::uint64_t fingerprint(const ExperimentConfig& x, std::uint64_t seed) {
 
 /// The per-period sums a repetition accumulates (divided by the counts when it ends).
 struct PeriodSums {
-  std::vector<std::vector<double>>& mae;     ///< joint → period → Σ |ε| [rad]
-  std::vector<std::vector<double>>& dtau_c;  ///< joint → period → Σ |Δτ_c| [N·m]
-  std::vector<int>& counts;                  ///< period → ticks
+  std::vector<std::vector<double>>& mae;            ///< joint → period → Σ |ε| [rad]
+  std::vector<std::vector<double>>& dtau_c;         ///< joint → period → Σ |Δτ_c| [N·m]
+  std::vector<std::vector<double>>& torque_change;  ///< joint → period → Σ |u(k) − u(k−1)| [N·m]
+  Eigen::VectorXd& applied;                         ///< u of the last tick (see RepetitionResult::torque_change)
+  std::vector<int>& counts;                         ///< period → ticks
 };
 
 template <class A>
 void describe_sums(A& a, const PeriodSums& sums) {
   for (auto& joint : sums.mae) a.array("mae sums", joint.data(), static_cast<int>(joint.size()));
   for (auto& joint : sums.dtau_c) a.array("correction sums", joint.data(), static_cast<int>(joint.size()));
+  for (auto& joint : sums.torque_change)
+    a.array("applied torque change sums", joint.data(), static_cast<int>(joint.size()));
+  a.vector("applied torque", sums.applied, static_cast<int>(sums.applied.size()));
   for (int& c : sums.counts) a.scalar("period count", c);
 }
 
@@ -254,9 +260,10 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
                 Eigen::Ref<Eigen::VectorXd> tau) { return model->inverse_dynamics(q, qdot, qddot, tau); });
   }
   r.mae.assign(static_cast<std::size_t>(N), std::vector<double>(static_cast<std::size_t>(periods), 0.0));
-  r.dtau_c = r.mae;
+  r.dtau_c = r.torque_change = r.mae;
+  Eigen::VectorXd applied = Eigen::VectorXd::Zero(N);  // u(k − 1)
   std::vector<int> counts(static_cast<std::size_t>(periods), 0);
-  const PeriodSums sums{r.mae, r.dtau_c, counts};
+  const PeriodSums sums{r.mae, r.dtau_c, r.torque_change, applied, counts};
   std::string csv;
   const std::vector<std::string> signal_names = plant->signal_names();
   Eigen::VectorXd plant_signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(signal_names.size()));
@@ -276,7 +283,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   if (write_csv) header(csv, N, columns, signal_names);
   if (write_csv && index == 0)
     io::write_file_atomically(out_dir + "/columns.json", columns_schema(N, signal_names, controller));
-  Eigen::VectorXd tau(N), command(N);
+  Eigen::VectorXd tau(N), command(N), motor(N);
   const long ticks = std::lround(x.duration / x.dt);
   const long k_stop = std::isfinite(o.until) ? std::min(ticks, std::max(k_start, std::lround(o.until / x.dt))) : ticks;
   bool stopped = false;
@@ -337,7 +344,16 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
         csv.clear();
       }
     }
-    command = actuators.apply(tau) + disturbance.at(t);
+    motor = actuators.apply(tau);
+    command = motor + disturbance.at(t);
+    // u(k): what the motors apply (the command after the actuator lag, within the effort limits; the
+    // external disturbance excluded). Its first tick adds no change.
+    if (x.effort_limit.size() == N) motor = motor.cwiseMax(-x.effort_limit).cwiseMin(x.effort_limit);
+    for (int n = 0; n < N; ++n) {
+      if (k > 0)
+        r.torque_change[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(motor[n] - applied[n]);
+      applied[n] = motor[n];
+    }
     plant->step(command, x.dt);
     if (o.observer) o.observer(index, plant->time(), *plant);
     const Eigen::VectorXd& q = plant->q();
@@ -359,7 +375,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   }
   for (int p = 0; p < periods; ++p) {
     for (int n = 0; n < N; ++n) {
-      for (auto* sum : {&r.mae, &r.dtau_c}) {
+      for (auto* sum : {&r.mae, &r.dtau_c, &r.torque_change}) {
         auto& m = (*sum)[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)];
         m = counts[static_cast<std::size_t>(p)] > 0 ? m / counts[static_cast<std::size_t>(p)] : std::nan("");
       }
@@ -520,6 +536,7 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   };
   per_period(&RepetitionResult::mae, "mae", true);
   per_period(&RepetitionResult::dtau_c, "dtau_c", false);
+  per_period(&RepetitionResult::torque_change, "torque_change", false);
   nlohmann::json fields = nlohmann::json::object();
   for (const auto& [name, member] : {std::pair{"inverse", &RepetitionResult::fields_inverse},
                                      std::pair{"forward", &RepetitionResult::fields_forward}}) {
@@ -562,6 +579,8 @@ std::string summary_json(const ExperimentConfig& x, const ExperimentResult& r) {
   cfg["dt"] = x.dt;
   cfg["period"] = x.period;
   cfg["joints"] = N;
+  // The plant's effort limits [N·m] (empty: none), the scale of torque_change.
+  cfg["effort_limit"] = std::vector<double>(x.effort_limit.data(), x.effort_limit.data() + x.effort_limit.size());
   if (x.controller.uses(control::CircuitRole::inverse))
     cfg["inverse_circuit"] = nlohmann::json::parse(cerebellum::circuit_parameters_json(x.controller.inverse_circuit));
   if (x.controller.uses(control::CircuitRole::forward))

@@ -486,7 +486,7 @@ TEST(Runner, StopAboveEndsARepetitionWhenAPeriodsSummedMaeExceedsItsLimit) {
   EXPECT_TRUE(j["repetitions"][0]["stopped_early"].get<bool>());
 }
 
-TEST(Runner, TheCorrectionEffortPerPeriodIsTheMeanOfTheLoggedDtauC) {
+TEST(Runner, TheCorrectionEffortAndTheAppliedTorqueChangePerPeriodAreTheMeansOfTheLoggedColumns) {
   // Architecture IV correcting from 4 s: mean |Δτ_c| per 4-s period equals the mean of the logged
   // dtau_c column over that period's rows; period 0 (before the corrections) is exactly 0.
   const ExperimentConfig x = load_experiment(
@@ -516,6 +516,21 @@ TEST(Runner, TheCorrectionEffortPerPeriodIsTheMeanOfTheLoggedDtauC) {
   }
   const nlohmann::json j = nlohmann::json::parse(io::read_file(temp("effort") + "/summary.json"));
   EXPECT_EQ(j["dtau_c_mean"][1][2].get<double>(), d[1][2]);
+  // The applied torque's change per tick: with no actuator lag and no effort limit (this file has none)
+  // the motors apply τ_tot, so it is the mean |τ_tot(k) − τ_tot(k−1)| of the logged rows, 0 on the first.
+  ASSERT_EQ(x.effort_limit.size(), 0);
+  const auto& u = r.repetitions[0].torque_change;
+  for (int n = 0; n < 2; ++n) {
+    const int col = csv.column(fmt::format("tau_tot_{}", n + 1));
+    for (int p = 0; p < 3; ++p) {
+      double sum = 0.0;
+      for (Eigen::Index i = 200 * p; i < 200 * (p + 1); ++i)
+        if (i > 0) sum += std::abs(csv.data(i, col) - csv.data(i - 1, col));
+      EXPECT_NEAR(u[n][p], sum / 200, 1e-7 * (1.0 + std::abs(csv.data(0, col)))) << "joint " << n << " period " << p;
+    }
+    EXPECT_GT(u[n][0], 0.0);  // the PID's own command moves from the start
+  }
+  EXPECT_EQ(j["torque_change_mean"][0][1].get<double>(), u[0][1]);
 }
 
 TEST(Runner, AStopWithManyPendingRepetitionsNeitherRunsNorReportsThem) {

@@ -64,6 +64,11 @@ struct RepetitionResult {
   /// joint → period → mean |Δτ_c| [N·m]: the inverse circuit's correction (0 without one), the effort
   /// the cerebellum adds to the PID's
   std::vector<std::vector<double>> dtau_c;
+  /// joint → period → mean |u(k) − u(k−1)| [N·m per tick], u the torque the motors apply: the controller's
+  /// command after the actuator lag, clamped to the plant's effort limits, without the external
+  /// disturbance (the first tick of a run adds 0). It shows a command that chatters from tick to tick
+  /// (the weak PID's and the correction's together), which the MAE does not.
+  std::vector<std::vector<double>> torque_change;
   std::vector<int> fields_inverse, fields_forward;  ///< final receptive fields per output (empty if unused)
   /// Ticks on which a circuit's granular layer grew its storage beyond its capacity (each a heap
   /// allocation in the control tick; ControllerStatus::granular_capacity_grown), and the time of the first.
