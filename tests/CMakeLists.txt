@@ -132,6 +132,14 @@ if(TARGET mcnn_cli)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/arm2_short.yaml "${ARM2}")
   add_test(NAME cli.run COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/arm2_short.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/run_out --jobs 2)
   set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "2 of 2 repetitions completed.*report: .*report.html")
+  # The weak PID alone on the gripper arm bangs between its effort limits every tick (docs/benchmarks.md
+  # § Plant suite): `mcnn run` says which joints' applied torque chatters, and by how much.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gripper_pid_short.yaml
+       "extends: ${PROJECT_SOURCE_DIR}/examples/suite/mujoco_arm4_gripper.yaml\nduration: 8\ncontroller: {architecture: I}\n")
+  add_test(NAME cli.run_notes_a_chattering_torque COMMAND mcnn_cli run ${CMAKE_CURRENT_BINARY_DIR}/gripper_pid_short.yaml
+           --reps 1 --csv none --no-report --out ${CMAKE_CURRENT_BINARY_DIR}/gripper_pid_out)
+  set_tests_properties(cli.run_notes_a_chattering_torque PROPERTIES PASS_REGULAR_EXPRESSION
+    "note: the torque the motors apply changes per tick, in the final period, by more than 5 % of the effort limit on joint\\(s\\) 1 \\([0-9]+ %\\), 2 \\([0-9]+ %\\)")
   add_test(NAME cli.compare COMMAND mcnn_cli compare ${CMAKE_CURRENT_BINARY_DIR}/run_out ${CMAKE_CURRENT_BINARY_DIR}/run_out
                                     --out ${CMAKE_CURRENT_BINARY_DIR}/compare_out)
   set_tests_properties(cli.compare PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*compare.html" DEPENDS cli.run)

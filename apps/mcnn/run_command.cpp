@@ -8,6 +8,7 @@
 #include "mcnn/io/seed.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cstdio>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace mcnn::apps {
 
@@ -30,6 +32,33 @@ struct RunCommandOptions {
   std::string save_state, resume;
   std::string csv = "all";  ///< none | N | all
 };
+
+/// A joint's applied torque counts as chattering when its mean change per tick in the final period
+/// exceeds this fraction of its effort limit (the suite report's flag, scripts/suite_report.py).
+constexpr double kChatterFraction = 0.05;
+
+/// With effort limits: a note naming the joints whose applied torque (summary.json's torque_change, mean
+/// of the completed repetitions, final period) changes by more than kChatterFraction of the limit per tick.
+void print_torque_chatter_note(const experiments::ExperimentConfig& x, const experiments::ExperimentResult& r) {
+  if (x.effort_limit.size() != x.joints) return;
+  std::vector<std::string> joints;
+  for (int n = 0; n < x.joints; ++n) {
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& rep : r.repetitions) {
+      if (!rep.completed || rep.torque_change.empty()) continue;
+      sum += rep.torque_change[static_cast<std::size_t>(n)].back();
+      ++count;
+    }
+    const double fraction = count > 0 ? sum / count / x.effort_limit[n] : 0.0;
+    if (fraction > kChatterFraction) joints.push_back(fmt::format("{} ({:.0f} %)", n + 1, 100.0 * fraction));
+  }
+  if (joints.empty()) return;
+  fmt::print(stderr,
+             "note: the torque the motors apply changes per tick, in the final period, by more than {:.0f} % of the "
+             "effort limit on joint(s) {} (summary.json: torque_change); a real actuator would have to follow that\n",
+             100.0 * kChatterFraction, fmt::join(joints, ", "));
+}
 
 int run(const RunCommandOptions& o) {
   const experiments::ExperimentConfig x = experiments::load_experiment(o.experiment);
@@ -60,6 +89,7 @@ int run(const RunCommandOptions& o) {
                  "lwpr capacity, with max_fields at most that)\n",
                  rep.index, rep.granular_growths, rep.first_growth_s);
   }
+  print_torque_chatter_note(x, r);
   fmt::print(
       "{}: {} of {} repetitions completed in {:.2f} s on {} thread(s) ({:.0f}x real time per thread); wrote "
       "{}/summary.json\n",
