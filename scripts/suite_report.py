@@ -102,15 +102,14 @@ def chatter(run, joints, window=20.0, start=CREEP_TIME):
     names = ["time"] + [f"dtau_c_{n}" for n in range(1, joints + 1)]
     if any(name not in run for name in names) or len(run["time"]) < 3:
         return None
-    columns = {n: run[f"dtau_c_{n}"] for n in range(1, joints + 1)}
     t = run["time"]
     end = t[-1] + (t[1] - t[0])
 
     def mean_change(lo, hi, column):
         x = column[(t >= lo) & (t < hi)]
         return float(np.mean(np.abs(np.diff(x)))) if len(x) > 1 else float("nan")
-    return ([mean_change(start, start + window, columns[n]) for n in range(1, joints + 1)],
-            [mean_change(end - window, end, columns[n]) for n in range(1, joints + 1)])
+    return ([mean_change(start, start + window, run[f"dtau_c_{n}"]) for n in range(1, joints + 1)],
+            [mean_change(end - window, end, run[f"dtau_c_{n}"]) for n in range(1, joints + 1)])
 
 
 def circuit_layout(result_dir, plant, circuit="inv"):
@@ -187,7 +186,7 @@ def main():
     table = {}
     met = missed = 0
     rough_total = []  # joints whose correction chatters above CHATTER_LIMIT at the end
-    applied_total = []  # joints whose applied torque (τ_tot) chatters above CHATTER_LIMIT at the end
+    applied_total = []  # joints whose applied torque (torque_change) chatters above CHATTER_LIMIT at the end
     losses = {b: [] for b in ("ILC", "PID")}  # joints where IV's final MAE is above the baseline's
     for plant in plants:
         s = {a: load(result_dir, f"{plant}_{a}") for a in ARCHS}
