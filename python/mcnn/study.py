@@ -30,8 +30,8 @@ import tempfile
 from . import experiments
 
 __all__ = ["StudyError", "StudyFile", "Parameter", "parse_path", "apply_setting", "run_key", "run_one",
-           "write_json_atomically", "write_text_atomically", "final_mae", "final_dtau_c", "METRICS", "run_command",
-           "dask_client", "progress_bar", "DeferredInterrupt", "add_cluster_arguments", "say"]
+           "write_json_atomically", "write_text_atomically", "final_mae", "final_dtau_c", "final_torque_change",
+           "METRICS", "run_command", "dask_client", "progress_bar", "DeferredInterrupt", "add_cluster_arguments", "say"]
 
 
 class StudyError(ValueError):
@@ -377,6 +377,8 @@ def run_one(doc, seed, stop_above=None):
         "final_mae": [None if math.isnan(v) else float(v) for v in mae[:, -1].tolist()] if mae.shape[1] else [],
         "final_dtau_c": [None if math.isnan(v) else float(v)
                          for v in s["dtau_c_per_repetition"][0][:, -1].tolist()] if mae.shape[1] else [],
+        "final_torque_change": [None if math.isnan(v) else float(v)
+                                for v in s["torque_change_per_repetition"][0][:, -1].tolist()] if mae.shape[1] else [],
         "wall_s": float(rep.get("wall_s", s.get("wall_s", 0.0))),
         "receptive_fields": s.get("receptive_fields"),
     }
@@ -399,8 +401,19 @@ def final_dtau_c(record):
     return float(sum(values))
 
 
+def final_torque_change(record):
+    """Σ_joints mean |u(k) − u(k−1)| of the final period of a run record [N·m per tick] (how much the torque
+    the motors apply chatters, summary.json's torque_change); inf if the run diverged, stopped early or has
+    no value."""
+    values = record.get("final_torque_change") or []
+    if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
+        return math.inf
+    return float(sum(values))
+
+
 METRICS = {"mae": (final_mae, "Σ final-period MAE [rad]"),
-           "dtau_c": (final_dtau_c, "Σ final-period mean |Δτ_c| [N·m]")}
+           "dtau_c": (final_dtau_c, "Σ final-period mean |Δτ_c| [N·m]"),
+           "torque_change": (final_torque_change, "Σ final-period mean |Δu| per tick [N·m]")}
 
 
 def write_json_atomically(path, value):

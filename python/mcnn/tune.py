@@ -20,7 +20,9 @@ A tuning file (every key; paths relative to it; see examples/studies/tune_icub.y
 
 The objective of a trial is the mean over experiments × seeds of a run's metric: `mae`, the final-
 period MAE summed over the joints [rad] (the default), `dtau_c`, the final-period mean |Δτ_c| summed
-over the joints [N·m] (the inverse circuit's correction effort), or a weighted sum of them; a list
+over the joints [N·m] (the inverse circuit's correction effort), `torque_change`, the final-period mean
+|u(k) − u(k−1)| of the applied torque summed over the joints [N·m per tick] (its chatter), or a weighted
+sum of them; a list
 of objectives makes a multi-objective study (Pareto front; best.yaml from the front's trial with the
 lowest first objective). Each (experiment, seed) evaluation is a Dask task (a LocalCluster of N
 processes, default the cores, or --scheduler ADDRESS); this process alone talks to the storage (ask

@@ -158,6 +158,7 @@ py::dict run(py::handle source, std::optional<int> reps, std::optional<std::uint
   }
   summary["mae_per_repetition"] = per_repetition(&experiments::RepetitionResult::mae);
   summary["dtau_c_per_repetition"] = per_repetition(&experiments::RepetitionResult::dtau_c);
+  summary["torque_change_per_repetition"] = per_repetition(&experiments::RepetitionResult::torque_change);
   summary["completed"] = completed;
   summary["wall_s_per_repetition"] = wall;
   if (!out.is_none()) summary["out"] = dir;
@@ -282,7 +283,8 @@ void bind_experiments(py::module_& root) {
         py::arg("progress") = py::none(), py::arg("stop_above") = py::none(), R"doc(
 Runs an experiment (a YAML file, or a dict with the keys of one) as `mcnn run` does and returns its
 summary.json as a dict, plus per-repetition numpy arrays: mae_per_repetition [repetition, joint,
-period] (rad), dtau_c_per_repetition (mean |Δτ_c| [N·m], the same shape), completed, wall_s_per_repetition. reps, seed and jobs override the file (jobs 0: all
+period] (rad), dtau_c_per_repetition (mean |Δτ_c| [N·m], the same shape), torque_change_per_repetition (mean
+|u(k) − u(k−1)| of the torque the motors apply [N·m per tick], the same shape), completed, wall_s_per_repetition. reps, seed and jobs override the file (jobs 0: all
 cores). With `out` the files of `mcnn run` (summary.json, columns.json, run_<i>.csv unless csv=False)
 are written there; without it nothing is kept. progress(done, total) is called after each
 repetition. C++ runs without the GIL; Ctrl-C (or an exception from progress) stops the run and is

@@ -28,6 +28,9 @@ def test_run_experiment_equals_the_cli(tmp_path, source_dir):
     assert from_dict["mae"] == cli_summary["mae"]
     assert from_dict["mae_per_repetition"].shape == (2, 2, 2) and from_dict["completed"].all()
     assert from_dict["mae_per_repetition"][1, 0, 1] == cli_summary["mae"][0][1][1]
+    # the applied torque's change per tick, per repetition, as summary.json has it
+    assert from_dict["torque_change_per_repetition"].shape == (2, 2, 2)
+    assert from_dict["torque_change_per_repetition"][1, 1, 1] == cli_summary["torque_change"][1][1][1] > 0
 
 
 def test_run_experiment_overrides_and_errors(source_dir):
