@@ -96,6 +96,12 @@ def effort_limits(summary, joints):
     return [float(v) for v in limit] if len(limit) == joints else [float("nan")] * joints
 
 
+def flagged(late, scale):
+    """(late / scale per joint, NaN without a scale; the 1-based joints above CHATTER_LIMIT)."""
+    relative = [b / g if g else float("nan") for b, g in zip(late, scale)] if scale else [float("nan")] * len(late)
+    return relative, [f"{n + 1}" for n, r in enumerate(relative) if r > CHATTER_LIMIT]
+
+
 def chatter(run, joints, window=20.0, start=CREEP_TIME):
     """IV's torque-correction chatter per joint: the mean |Δτ_c(k) − Δτ_c(k−1)| [N·m per tick] over
     [start, start + window) and over the run's last `window` seconds, as two lists (None without the columns)."""
@@ -246,8 +252,7 @@ def main():
         if jitter:
             early, late = jitter
             gain = settings.get("inverse_output_gain") if settings else None
-            relative = [b / g if g else float("nan") for b, g in zip(late, gain)] if gain else [float("nan")] * joints
-            rough = [f"{n + 1}" for n, r in enumerate(relative) if r > CHATTER_LIMIT]
+            relative, rough = flagged(late, gain)
             rough_total += [f"{plant} {j}" for j in rough]
             lines += [f"IV's torque-correction chatter (repetition 0), mean |Δτ_c(k) − Δτ_c(k−1)| per tick "
                       f"[N·m] at {CREEP_TIME:.0f}–{CREEP_TIME + 20:.0f} s → the last 20 s, per joint: " +
@@ -263,9 +268,7 @@ def main():
         applied = applied_torque_change(s["IV"], joints)
         if applied:
             a_early, a_late = applied
-            limit = effort_limits(s["IV"], joints)
-            a_rel = [b / t if t else float("nan") for b, t in zip(a_late, limit)]
-            a_rough = [f"{n + 1}" for n, r in enumerate(a_rel) if r > CHATTER_LIMIT]
+            a_rel, a_rough = flagged(a_late, effort_limits(s["IV"], joints))
             applied_total += [f"{plant} {j}" for j in a_rough]
             lines += ["The applied torque's change per tick (all repetitions, summary.json's torque_change: mean "
                       "|u(k) − u(k−1)| of the torque the motors apply, the weak PID's command plus the correction "

@@ -357,6 +357,11 @@ def run_key(doc, seed):
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
+def final_period(values):
+    """The last column of a [joint, period] array as a list (None for NaN); [] without periods."""
+    return [None if math.isnan(v) else float(v) for v in values[:, -1].tolist()] if values.shape[1] else []
+
+
 def run_one(doc, seed, stop_above=None):
     """Runs `doc` once with `seed` (one repetition, one thread; the GIL is released) and returns a
     JSON-ready record: per-joint MAE per period, the final-period MAE, divergence and timing.
@@ -374,41 +379,38 @@ def run_one(doc, seed, stop_above=None):
         "message": rep.get("message", ""),
         "periods": periods,
         "mae": [[None if math.isnan(v) else float(v) for v in row] for row in mae.tolist()],
-        "final_mae": [None if math.isnan(v) else float(v) for v in mae[:, -1].tolist()] if mae.shape[1] else [],
-        "final_dtau_c": [None if math.isnan(v) else float(v)
-                         for v in s["dtau_c_per_repetition"][0][:, -1].tolist()] if mae.shape[1] else [],
-        "final_torque_change": [None if math.isnan(v) else float(v)
-                                for v in s["torque_change_per_repetition"][0][:, -1].tolist()] if mae.shape[1] else [],
+        "final_mae": final_period(mae),
+        "final_dtau_c": final_period(s["dtau_c_per_repetition"][0]),
+        "final_torque_change": final_period(s["torque_change_per_repetition"][0]),
         "wall_s": float(rep.get("wall_s", s.get("wall_s", 0.0))),
         "receptive_fields": s.get("receptive_fields"),
     }
 
 
-def final_mae(record):
-    """Σ_joints final-period MAE of a run record [rad]; inf if it diverged or has no value."""
-    values = record.get("final_mae") or []
+def _final_sum(record, key):
+    """Σ_joints of the record's per-joint list `key`; inf if the run diverged, stopped early or has no value."""
+    values = record.get(key) or []
     if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
         return math.inf
     return float(sum(values))
+
+
+def final_mae(record):
+    """Σ_joints final-period MAE of a run record [rad]; inf if it diverged or has no value."""
+    return _final_sum(record, "final_mae")
 
 
 def final_dtau_c(record):
     """Σ_joints mean |Δτ_c| of the final period of a run record [N·m] (the inverse circuit's
     correction effort); inf if the run diverged, stopped early or has no value."""
-    values = record.get("final_dtau_c") or []
-    if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
-        return math.inf
-    return float(sum(values))
+    return _final_sum(record, "final_dtau_c")
 
 
 def final_torque_change(record):
     """Σ_joints mean |u(k) − u(k−1)| of the final period of a run record [N·m per tick] (how much the torque
     the motors apply chatters, summary.json's torque_change); inf if the run diverged, stopped early or has
     no value."""
-    values = record.get("final_torque_change") or []
-    if record.get("diverged") or record.get("stopped_early") or not values or any(v is None for v in values):
-        return math.inf
-    return float(sum(values))
+    return _final_sum(record, "final_torque_change")
 
 
 METRICS = {"mae": (final_mae, "Σ final-period MAE [rad]"),

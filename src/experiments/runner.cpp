@@ -283,7 +283,7 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
   if (write_csv) header(csv, N, columns, signal_names);
   if (write_csv && index == 0)
     io::write_file_atomically(out_dir + "/columns.json", columns_schema(N, signal_names, controller));
-  Eigen::VectorXd tau(N), command(N), motor(N);
+  Eigen::VectorXd tau(N), command(N);
   const long ticks = std::lround(x.duration / x.dt);
   const long k_stop = std::isfinite(o.until) ? std::min(ticks, std::max(k_start, std::lround(o.until / x.dt))) : ticks;
   bool stopped = false;
@@ -344,15 +344,15 @@ RepetitionResult run_repetition(const ExperimentConfig& x, int index, std::uint6
         csv.clear();
       }
     }
-    motor = actuators.apply(tau);
+    const Eigen::VectorXd& motor = actuators.apply(tau);
     command = motor + disturbance.at(t);
     // u(k): what the motors apply (the command after the actuator lag, within the effort limits; the
     // external disturbance excluded). Its first tick adds no change.
-    if (x.effort_limit.size() == N) motor = motor.cwiseMax(-x.effort_limit).cwiseMin(x.effort_limit);
+    const bool limited = x.effort_limit.size() == N;
     for (int n = 0; n < N; ++n) {
-      if (k > 0)
-        r.torque_change[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(motor[n] - applied[n]);
-      applied[n] = motor[n];
+      const double u = limited ? std::clamp(motor[n], -x.effort_limit[n], x.effort_limit[n]) : motor[n];
+      if (k > 0) r.torque_change[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)] += std::abs(u - applied[n]);
+      applied[n] = u;
     }
     plant->step(command, x.dt);
     if (o.observer) o.observer(index, plant->time(), *plant);
