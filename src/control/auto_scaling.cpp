@@ -16,6 +16,8 @@ namespace mcnn::control {
 void AutoScalingParameters::validate(int joints) const {
   io::check_bounds(*this, "controller.auto.");
   io::check_per_joint_limit(effort_limit, joints, "controller.auto: effort_limit");
+  if (ring_second_lag == 1)
+    throw std::invalid_argument("controller.auto.ring_second_lag: must be 0 (none) or at least 2 ticks (got 1)");
   const std::string conflict = purkinje_range_conflict();
   if (!conflict.empty()) throw std::invalid_argument("controller.auto.purkinje_range_min: " + conflict);
 }

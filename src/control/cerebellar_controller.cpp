@@ -111,11 +111,11 @@ void saturate(Vector&& x, const Eigen::VectorXd& limit) noexcept {
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 8;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+constexpr std::int32_t kVersion = 9;  // 2: the automatic settings' statistics; 3: the position PID's integral;
                                       // 4: the dead-time predictor and its signal dqdot_d; 5: the correction
                                       // filter (a first-order low-pass); 6: the correction average; 7: its
                                       // ring holds the last M outputs (M − 1 before); 8: the PID ring guard
-                                      // and its signal pid_scale
+                                      // and its signal pid_scale; 9: the guard's second pair of energies
 
 }  // namespace
 
@@ -157,7 +157,7 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   if (params_.automatic && params_.automatic->pid_ring_guard && wiring_.circuits > 0) {
     const AutoScalingParameters& a = *params_.automatic;
     ring_guard_ = PidRingGuard(N, a.ring_amplitude, a.ring_band_ratio, a.ring_window,
-                               std::max(1.0, a.ring_recovery / params_.pid.dt));
+                               std::max(1.0, a.ring_recovery / params_.pid.dt), a.ring_second_lag);
   }
   signals_.pid_scale.setOnes();
   if (params_.position_pid) position_gains_ = tune_position_pid(*params_.position_pid, params_.pid.dt);

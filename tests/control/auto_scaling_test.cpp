@@ -346,6 +346,10 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   EXPECT_NE(too_small.find("key 'controller.auto.purkinje_range_min': must be at most purkinje_range = 0.05 (got 0.1)"),
             std::string::npos)
       << too_small;
+  const std::string lag_one = config_error(base + ", auto: {ring_second_lag: 1}}");
+  EXPECT_NE(lag_one.find("key 'controller.auto.ring_second_lag': must be 0 (no second pair) or at least 2"),
+            std::string::npos)
+      << lag_one;
   too_small = config_error(base + ", mode: auto, inverse: {purkinje_range_gain: 1}}");
   EXPECT_NE(too_small.find("key 'controller.inverse.purkinje_range_gain': is derived in automatic mode"),
             std::string::npos)

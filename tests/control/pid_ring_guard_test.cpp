@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 namespace mcnn::control {
@@ -53,6 +54,55 @@ TEST(PidRingGuard, SmallOrSlowCommandsAndTicksWithoutAdaptationLeaveTheScaleAt1)
   EXPECT_EQ(frozen.scale()[0], 1.0);
 }
 
+// The second pair (lag m = 2) on the period-4 cycle +1, +1, −1, −1, … (W = 2, ρ = 2, a = 0.1, T = 1, R = 4).
+// The first pair never rings on it: its H and L move towards 8/3 each, H at most ρL − 1/8, 1/32, 1/128,
+// 1/512 on ticks 3, 5, 7, 9 (it cannot tell the cycle from white noise, H = L). The lag-2 pair:
+//   ticks 1, 2: τ(k − 2) = 0, change = sum = 1: H′ = 0.5, 0.75, L′ = 0.5, 0.75;
+//   tick 3 on: τ(k) − τ(k − 2) = ∓2, sum 0: H′ = 2.375, 3.1875, …, L′ = 0.375, 0.1875, …: H′ > ρL′.
+// Eight ticks without adaptation (the PID-only phase): ticks 3–8 vote, 6 of 6 for the band, so the pair is on.
+// Then four adapting ticks of the same cycle: ringing every tick, σ = 0.5, 0.25, 0.125, 0.0625. Without the
+// second lag, σ stays 1.
+TEST(PidRingGuard, TheSecondPairSeesThePeriodFourCycleThePidShowedAlone) {
+  const Eigen::VectorXd T = Eigen::VectorXd::Ones(1);
+  const auto cycle = [](int k) { return (k / 2) % 2 == 0 ? 1.0 : -1.0; };  // k = 0, 1, 2, …: +1 +1 −1 −1
+  PidRingGuard lagged(1, 0.1, 2.0, 2.0, 4.0, 2), plain(1, 0.1, 2.0, 2.0, 4.0);
+  for (int k = 0; k < 8; ++k) {
+    lagged.observe(Eigen::VectorXd::Constant(1, cycle(k)), T, false);
+    plain.observe(Eigen::VectorXd::Constant(1, cycle(k)), T, false);
+  }
+  EXPECT_TRUE(lagged.second_pair_on(0));
+  EXPECT_FALSE(plain.second_pair_on(0));
+  const double expected[] = {0.5, 0.25, 0.125, 0.0625};
+  for (int k = 8; k < 12; ++k) {
+    lagged.observe(Eigen::VectorXd::Constant(1, cycle(k)), T, true);
+    plain.observe(Eigen::VectorXd::Constant(1, cycle(k)), T, true);
+    EXPECT_DOUBLE_EQ(lagged.scale()[0], expected[k - 8]) << "tick " << k + 1;
+    EXPECT_EQ(plain.scale()[0], 1.0) << "tick " << k + 1;
+  }
+  EXPECT_TRUE(lagged.consistent());
+  lagged.reset();
+  EXPECT_FALSE(lagged.second_pair_on(0));
+}
+
+// Without the PID-only phase's evidence the second pair stays off: a constant or a white-noise command
+// before adaptation, then the period-4 cycle (which the first pair does not see), leaves σ at 1.
+TEST(PidRingGuard, TheSecondPairNeedsThePidsOwnCycleBeforeAdaptation) {
+  const Eigen::VectorXd T = Eigen::VectorXd::Ones(1);
+  const auto cycle = [](int k) { return (k / 2) % 2 == 0 ? 1.0 : -1.0; };
+  PidRingGuard steady(1, 0.1, 2.0, 2.0, 4.0, 2), noisy(1, 0.1, 2.0, 50.0, 4.0, 2);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int k = 0; k < 400; ++k) {
+    steady.observe(Eigen::VectorXd::Constant(1, 1.0), T, false);
+    noisy.observe(Eigen::VectorXd::Constant(1, noise(rng)), T, false);  // H′ ≈ L′: the band does not dominate
+  }
+  EXPECT_FALSE(steady.second_pair_on(0));
+  EXPECT_FALSE(noisy.second_pair_on(0));
+  for (int k = 0; k < 4; ++k) steady.observe(Eigen::VectorXd::Constant(1, cycle(k)), T, true);
+  EXPECT_EQ(steady.scale()[0], 1.0);
+  EXPECT_TRUE(steady.consistent() && noisy.consistent());
+}
+
 TEST(PidRingGuard, RejectsWhatItCannotBe) {
   EXPECT_THROW(PidRingGuard(0, 0.2, 2.0, 50.0, 2500.0), std::invalid_argument);
   EXPECT_THROW(PidRingGuard(1, 0.0, 2.0, 50.0, 2500.0), std::invalid_argument);
@@ -60,6 +110,8 @@ TEST(PidRingGuard, RejectsWhatItCannotBe) {
   EXPECT_THROW(PidRingGuard(1, 0.2, 2.0, 1.0, 2500.0), std::invalid_argument);
   EXPECT_THROW(PidRingGuard(1, 0.2, 2.0, 50.0, 0.5), std::invalid_argument);
   EXPECT_THROW(PidRingGuard(1, 0.2, 2.0, NAN, 2500.0), std::invalid_argument);
+  EXPECT_THROW(PidRingGuard(1, 0.2, 2.0, 50.0, 2500.0, 1), std::invalid_argument);
+  EXPECT_THROW(PidRingGuard(1, 0.2, 2.0, 50.0, 2500.0, -2), std::invalid_argument);
   PidRingGuard none;
   Eigen::VectorXd e = Eigen::VectorXd::Constant(2, 3.0);
   none.apply(e);

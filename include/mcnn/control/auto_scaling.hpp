@@ -85,6 +85,11 @@ struct AutoScalingParameters {
   double ring_band_ratio = 2.0;  ///< ρ: H > ρ L, the tick-to-tick change's energy over the two-tick sum's
   double ring_window = 50.0;     ///< W [ticks]: the energies' window and σ's fall time
   double ring_recovery = 50.0;   ///< [s]: σ's recovery time constant
+  /// m [ticks]: the lag of the guard's second pair of energies, over τ(k) ∓ τ(k − m), which sees the
+  /// cycles of period near 2m (m = 2: the period-4 cycle behind a 1-tick sensor delay) that the
+  /// two-tick pair cannot tell from white noise. It acts on a joint only if the PID alone rang in that
+  /// band during the PID-only phase before learn_start (pid_ring_guard.hpp); 0: no second pair.
+  int ring_second_lag = 2;
 
   static constexpr auto fields() {
     using P = AutoScalingParameters;
@@ -155,7 +160,11 @@ struct AutoScalingParameters {
         field("ring_window", &P::ring_window, "the ring guard's energy window and the fall time of its scale", "ticks",
               io::Bounds{2.0, 1e6}),
         field("ring_recovery", &P::ring_recovery, "the time constant of the ring guard scale's recovery to 1", "s",
-              io::positive));
+              io::positive),
+        field("ring_second_lag", &P::ring_second_lag,
+              "the lag m of the ring guard's second test, on the command's change and sum over m ticks, for the "
+              "joints whose PID alone rang in that band before learn_start (0: none; otherwise at least 2)",
+              "ticks", io::Bounds{0.0, 1000.0}));
   }
   /// The inputs the runner derives from the plant (not read from a file; recorded with the configuration).
   static constexpr auto derived_fields() {
