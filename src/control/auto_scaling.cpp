@@ -47,6 +47,7 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     circuit.lwpr.capacity = circuit.lwpr.max_fields;
   }
   if (granular_nearest_offset) circuit.lwpr.nearest_offset = true;  // docs/model.md §9.2
+  if (granular_recycle_fields) circuit.lwpr.recycle_fields = true;  // docs/model.md §9.2
   for (std::size_t i = 0; i < circuit.channel.size(); ++i) {
     cerebellum::ChannelParameters& ch = circuit.channel[i];
     ch.range_io = {-1.0, 1.0};

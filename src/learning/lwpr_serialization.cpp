@@ -33,7 +33,7 @@ using io::detail::FormatError;
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'L', 'W', 'P', 'R'};
 /// The format version of both the binary and the JSON files (2: max_fields; 3: nearest_offset).
-constexpr std::int32_t kVersion = 3;
+constexpr std::int32_t kVersion = 4;
 /// The oldest version read: version 1 is version 2 without `max_fields` (Field::since), i.e. 0, and
 /// versions 1 and 2 lack `nearest_offset` (false).
 constexpr std::int32_t kOldestVersion = 1;

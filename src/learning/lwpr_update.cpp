@@ -272,6 +272,23 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn,
     if (after) after->valid = false;
     return grew;
   }
+  if (w_max <= p.w_gen && p.recycle_fields) {
+    // A full store: re-initialise its least-updated untrustworthy field at the sample (docs/model.md §9.2).
+    int victim = -1;
+    for (int k = 0; k < of.count; ++k) {
+      const ConstField f = st.field(static_cast<const OutputFields&>(of), k);
+      if (!f.trustworthy() &&
+          (victim < 0 || f.n_data()[0] < st.field(static_cast<const OutputFields&>(of), victim).n_data()[0]))
+        victim = k;
+    }
+    if (victim >= 0) {
+      const int template_k =
+          (i_max >= 0 && i_max != victim && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
+      init_field(st, of, victim, xn, yn, template_k);
+      if (after) after->valid = false;
+      return false;
+    }
+  }
   if (w_sec > p.w_prune) {
     if (after) after->valid = false;
     // Prune the narrower field (larger trace of D), as the reference documentation specifies.

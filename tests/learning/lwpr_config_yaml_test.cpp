@@ -60,11 +60,11 @@ TEST(LwprConfigYaml, InitDAsScalarVectorOrMatrix) {
 }
 
 TEST(LwprConfigYaml, ErrorsNameTheFileLineAndKey) {
-  EXPECT_EQ(
-      error_of("w_gen: 0.2\nwgen: 0.3\n"),
-      "test.yaml:2: key 'wgen': unknown key (expected one of: kernel, diag_only, update_D, meta, meta_rate, "
-      "penalty, w_gen, w_prune, init_lambda, final_lambda, tau_lambda, init_S2, add_threshold, "
-      "untrusted_offsets, capacity, max_fields, nearest_offset, norm_in, norm_out, init_D, init_alpha) (got wgen)");
+  EXPECT_EQ(error_of("w_gen: 0.2\nwgen: 0.3\n"),
+            "test.yaml:2: key 'wgen': unknown key (expected one of: kernel, diag_only, update_D, meta, meta_rate, "
+            "penalty, w_gen, w_prune, init_lambda, final_lambda, tau_lambda, init_S2, add_threshold, "
+            "untrusted_offsets, capacity, max_fields, nearest_offset, recycle_fields, norm_in, norm_out, init_D, "
+            "init_alpha) (got wgen)");
   EXPECT_EQ(error_of("n_in: 3\n"), "test.yaml:1: key 'n_in': is implied here and cannot be set (got n_in)");
   EXPECT_EQ(error_of("w_gen: fast\n"), "test.yaml:1: key 'w_gen': expected a number (got fast)");
   EXPECT_EQ(error_of("meta: 3\n"), "test.yaml:1: key 'meta': expected true or false (got 3)");

@@ -201,9 +201,9 @@ TEST(LwprSerialization, VersionOneFilesLoadAndContinueAsTheyDidBefore) {
   }
   // A version this build does not read is named.
   EXPECT_EQ(fixtures::error_of_version<Lwpr>(
-                Lwpr::load(MCNN_TEST_DATA_DIR "/learning/lwpr_v1_after_60.bin").to_binary(), 4, "new.bin"),
-            "cannot load LWPR model 'new.bin': format version 4 is not supported (this build reads versions 1 "
-            "to 3)");
+                Lwpr::load(MCNN_TEST_DATA_DIR "/learning/lwpr_v1_after_60.bin").to_binary(), 5, "new.bin"),
+            "cannot load LWPR model 'new.bin': format version 5 is not supported (this build reads versions 1 "
+            "to 4)");
 }
 
 TEST(LwprSerialization, VersionTwoFilesLoadAndContinueAsTheyDidBefore) {

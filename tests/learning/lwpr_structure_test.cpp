@@ -137,6 +137,45 @@ TEST(LwprStructure, MaxFieldsStopsCreationAndTheRestStillLearns) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
+TEST(LwprStructure, RecycleFieldsMovesTheLeastUpdatedUntrustworthyFieldOfAFullStore) {
+  // Narrow fields (D = 100) and max_fields = 2. The field at 0 gets 10 samples (trustworthy: more than
+  // 2·n_in = 2), the one at 5 gets 2 (not), so a sample at 10 finds the store full. With recycle_fields
+  // the field at 5 is re-initialised at 10, as a new field is (offset = that sample's y); without it
+  // nothing changes. The trustworthy field is never moved: once both are trustworthy, x = 20 moves none.
+  LwprParameters p = one_d(100.0, 0.1);
+  p.capacity = 2;
+  p.max_fields = 2;
+  p.recycle_fields = true;
+  Lwpr recycling(p);
+  p.recycle_fields = false;
+  Lwpr capped(p);
+  Eigen::VectorXd y(1);
+  for (Lwpr* m : {&recycling, &capped}) {
+    y << 1.0;
+    for (int i = 0; i < 10; ++i) ASSERT_EQ(m->update(vec({0.0}), y), LwprStatus::ok);
+    y << 2.0;
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(m->update(vec({5.0}), y), LwprStatus::ok);
+    ASSERT_TRUE(m->receptive_field(0, 0).trustworthy);
+    ASSERT_FALSE(m->receptive_field(0, 1).trustworthy);
+    y << 7.0;
+    ASSERT_EQ(m->update(vec({10.0}), y), LwprStatus::ok);
+    EXPECT_EQ(m->num_receptive_fields(0), 2);
+    EXPECT_EQ(m->capacity_growths(), 0);
+    EXPECT_DOUBLE_EQ(m->receptive_field(0, 0).center[0], 0.0);
+  }
+  EXPECT_DOUBLE_EQ(recycling.receptive_field(0, 1).center[0], 10.0);
+  EXPECT_DOUBLE_EQ(recycling.receptive_field(0, 1).offset, 7.0);
+  EXPECT_LT(recycling.receptive_field(0, 1).n_data, 1.0);  // a fresh field: its 2 updates are gone
+  EXPECT_DOUBLE_EQ(capped.receptive_field(0, 1).center[0], 5.0);
+  EXPECT_DOUBLE_EQ(capped.receptive_field(0, 1).offset, 2.0);
+  // Both trustworthy: a far sample moves neither field.
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(recycling.update(vec({10.0}), y), LwprStatus::ok);
+  ASSERT_TRUE(recycling.receptive_field(0, 1).trustworthy);
+  ASSERT_EQ(recycling.update(vec({20.0}), y), LwprStatus::ok);
+  EXPECT_DOUBLE_EQ(recycling.receptive_field(0, 0).center[0], 0.0);
+  EXPECT_DOUBLE_EQ(recycling.receptive_field(0, 1).center[0], 10.0);
+}
+
 TEST(LwprStructure, OutputsHaveIndependentFieldSets) {
   LwprParameters p = LwprParameters::defaults(1, 2);
   p.set_init_D_spherical(1.0);

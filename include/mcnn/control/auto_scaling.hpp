@@ -73,6 +73,10 @@ struct AutoScalingParameters {
   /// An LWPR granular layer predicts the offset of its nearest trustworthy field where none of its
   /// fields is active (lwpr nearest_offset; docs/model.md §9.2), instead of 0.
   bool granular_nearest_offset = true;
+  /// A bounded LWPR granular layer whose store is full re-initialises its least-updated untrustworthy
+  /// field where a sample finds no field active (lwpr recycle_fields; docs/model.md §9.2). Off: measured
+  /// neutral on the suite and slower to lift a sagging shoulder (docs/benchmarks.md § Plant suite).
+  bool granular_recycle_fields = false;
   /// The PC–DCN rule learns only where the granular layer predicts (x̂_pf ≠ 0; the joints'
   /// pc_dcn_needs_pf, docs/model.md §9.3).
   bool pc_dcn_gate = true;
@@ -147,6 +151,9 @@ struct AutoScalingParameters {
         field("granular_nearest_offset", &P::granular_nearest_offset,
               "an LWPR granular layer predicts the offset of its nearest trustworthy field where none of its fields "
               "is active, instead of 0 (its lwpr nearest_offset)"),
+        field("granular_recycle_fields", &P::granular_recycle_fields,
+              "a full LWPR granular layer moves its least-updated untrustworthy field to a sample that activates no "
+              "field, instead of making none (its lwpr recycle_fields)"),
         field("pc_dcn_gate", &P::pc_dcn_gate,
               "PC-DCN learns only on ticks where the granular layer predicts (x_pf not exactly 0)"),
         field("pid_ring_guard", &P::pid_ring_guard,
@@ -184,7 +191,8 @@ struct AutoScalingParameters {
   /// β_pc and w_iodcn ≥ 0, and, unless `keep_agreement`, the IO–DCN sign-agreement drive `agreement` = 1 with the
   /// crossing penalty b and the lag `agreement_lag` = 2d + 1 on every microcircuit (§9.3), and, when the circuit's
   /// lwpr.max_fields is 0 (no limit), lwpr.max_fields = lwpr.capacity = max(granular_fields, lwpr.capacity), and
-  /// with granular_nearest_offset lwpr.nearest_offset = true. It writes
+  /// with granular_nearest_offset lwpr.nearest_offset = true, with granular_recycle_fields lwpr.recycle_fields = true.
+  /// It writes
   /// every field of JointParameters' table and each channel's range_io, whatever they held: those are the keys a file
   /// in automatic mode may not set (derived_circuit_keys()).
   void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;

@@ -53,6 +53,7 @@ struct LwprParameters {
   int capacity = 64;
   int max_fields = 0;
   bool nearest_offset = false;
+  bool recycle_fields = false;
 
   static int inputs(const LwprParameters& p) { return p.n_in; }
   static int outputs(const LwprParameters& p) { return p.n_out; }
@@ -110,6 +111,11 @@ struct LwprParameters {
               "the offset β0 of the nearest trustworthy field instead of 0, as a bounded store needs where it has no "
               "field (false: the reference library)")
             .since(3),  // versions 1 and 2 lack it: such files load with false, as that code behaved
+        field("recycle_fields", &P::recycle_fields,
+              "mcnn extension, with max_fields: a sample that would create a field in a full store re-initialises "
+              "there the untrustworthy field with the fewest updates (none untrustworthy: no field is made), so "
+              "that a store filled early can still follow the data (false: no field is made)")
+            .since(4),  // versions 1 to 3 lack it: such files load with false, as that code behaved
         sized_field("norm_in", &P::norm_in, &P::inputs,
                     "input scaling: the model works on x_j / norm_in[j]; set it to the input's spread", "",
                     io::positive),
