@@ -16,10 +16,15 @@ namespace mcnn::control {
 void AutoScalingParameters::validate(int joints) const {
   io::check_bounds(*this, "controller.auto.");
   io::check_per_joint_limit(effort_limit, joints, "controller.auto: effort_limit");
-  if (ring_second_lag == 1)
-    throw std::invalid_argument("controller.auto.ring_second_lag: must be 0 (none) or at least 2 ticks (got 1)");
+  if (const std::string problem = ring_second_lag_problem(); !problem.empty())
+    throw std::invalid_argument("controller.auto.ring_second_lag: " + problem);
   const std::string conflict = purkinje_range_conflict();
   if (!conflict.empty()) throw std::invalid_argument("controller.auto.purkinje_range_min: " + conflict);
+}
+
+std::string AutoScalingParameters::ring_second_lag_problem() const {
+  if (ring_second_lag != 1) return "";  // the field's bounds refuse negative lags
+  return "must be 0 (no second pair) or at least 2 ticks (got 1: the first pair's lag)";
 }
 
 std::string AutoScalingParameters::purkinje_range_conflict() const {

@@ -120,9 +120,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     }
     if (const std::string conflict = automatic.purkinje_range_conflict(); !conflict.empty())
       rd.fail(auto_node, "controller.auto.purkinje_range_min", conflict);
-    if (automatic.ring_second_lag == 1)
-      rd.fail(auto_node["ring_second_lag"], "controller.auto.ring_second_lag",
-              "must be 0 (no second pair) or at least 2 ticks (got 1: the first pair's lag)");
+    if (const std::string problem = automatic.ring_second_lag_problem(); !problem.empty())
+      rd.fail(auto_node["ring_second_lag"], "controller.auto.ring_second_lag", problem);
     automatic.effort_limit = effort_limit;
     if (!(auto_node && auto_node.IsMap() && auto_node["sensor_delay"])) automatic.sensor_delay = sensor_delay;
     c.automatic = automatic;

@@ -350,6 +350,17 @@ TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   EXPECT_NE(lag_one.find("key 'controller.auto.ring_second_lag': must be 0 (no second pair) or at least 2"),
             std::string::npos)
       << lag_one;
+  // The C++ API refuses it with the same words.
+  AutoScalingParameters lag_one_params;
+  lag_one_params.ring_second_lag = 1;
+  try {
+    lag_one_params.validate(2);
+    ADD_FAILURE() << "ring_second_lag = 1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "controller.auto.ring_second_lag: must be 0 (no second pair) or at least 2 ticks "
+              "(got 1: the first pair's lag)");
+  }
   too_small = config_error(base + ", mode: auto, inverse: {purkinje_range_gain: 1}}");
   EXPECT_NE(too_small.find("key 'controller.inverse.purkinje_range_gain': is derived in automatic mode"),
             std::string::npos)

@@ -178,9 +178,12 @@ struct AutoScalingParameters {
     using P = AutoScalingParameters;
     return std::make_tuple(io::field("effort_limit", &P::effort_limit, "the robot's reported effort limits", "N m"));
   }
-  /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0, and
-  /// purkinje_range_conflict()).
+  /// Throws std::invalid_argument naming the field (bounds, effort limits not N entries > 0,
+  /// purkinje_range_conflict() and ring_second_lag_problem()).
   void validate(int joints) const;
+  /// What is wrong with ring_second_lag ("must be 0 (no second pair) or ..."), or "" when it is 0 or ≥ 2;
+  /// for readers that report it at the file's key.
+  std::string ring_second_lag_problem() const;
   /// What is wrong with purkinje_range_min against purkinje_range ("must be at most ..."), or "" when
   /// ρ_p,min ≤ ρ_p; for readers that report it at the file's key.
   std::string purkinje_range_conflict() const;
