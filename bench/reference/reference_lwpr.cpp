@@ -4,7 +4,7 @@
 // standard deviations): online nMSE, test nMSE, receptive fields per output and µs per update, to set
 // beside `mcnn learn` with the same settings (docs/benchmarks.md § Granular layers). Build and run:
 //   git clone https://github.com/ipab-slmc/lwpr /tmp/lwpr && cmake -S /tmp/lwpr -B /tmp/lwpr/build \
-//     -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_FLAGS=-O3 && make -C /tmp/lwpr/build lwpr
+//     -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_FLAGS=-O3 && make -C /tmp/lwpr/build lwpr_static
 //   g++ -O3 -I/usr/include/eigen3 -I/tmp/lwpr/include -I/tmp/lwpr/build bench/reference/reference_lwpr.cpp \
 //     /tmp/lwpr/build/liblwpr.a -o /tmp/reference_lwpr
 //   /tmp/reference_lwpr TRAIN TEST N_IN N_OUT     (the first N_IN columns are inputs, the next N_OUT outputs)
