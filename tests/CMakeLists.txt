@@ -26,6 +26,7 @@ add_executable(mcnn_unit_tests
   control/pid_test.cpp
   control/planner_test.cpp
   control/cerebellar_controller_test.cpp
+  control/inverse_position_test.cpp
   control/controller_lifecycle_test.cpp
   control/closed_loop_test.cpp
   control/auto_scaling_test.cpp

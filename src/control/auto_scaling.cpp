@@ -77,7 +77,7 @@ AutoScaling::AutoScaling(int joints, AutoScalingParameters p) : p_(std::move(p))
   for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_})
     *v = Eigen::VectorXd::Zero(joints);
   ones_ = Eigen::VectorXd::Ones(joints);
-  for (Eigen::VectorXd* v : {&s_eps_, &s_efb_, &s_vel_, &s_tau_, &g_fwd_, &t_vel_, &t_tau_}) *v = ones_;
+  for (Eigen::VectorXd* v : {&s_pos_, &s_eps_, &s_efb_, &s_vel_, &s_tau_, &g_fwd_, &t_vel_, &t_tau_}) *v = ones_;
 }
 
 void AutoScaling::observe(const Eigen::Ref<const Eigen::VectorXd>& q_r, const Eigen::Ref<const Eigen::VectorXd>& qdot_r,
@@ -115,7 +115,13 @@ void AutoScaling::finalise() noexcept {
     t_vel_[j] = p_.teach_factor * s_vel_[j];
     t_tau_[j] = p_.teach_factor * s_tau_[j];
   }
+  set_position_scale();
   finalised_ = true;
+}
+
+void AutoScaling::set_position_scale() noexcept {
+  for (Eigen::Index j = 0; j < ones_.size(); ++j)
+    s_pos_[j] = std::max(p_.min_scale, count_ > 0 ? 0.5 * (qr_max_[j] - qr_min_[j]) : 0.0);
 }
 
 const Eigen::VectorXd& AutoScaling::scale(LoopSignal s) const noexcept {
@@ -130,6 +136,8 @@ const Eigen::VectorXd& AutoScaling::scale(LoopSignal s) const noexcept {
       return s_tau_;
     case LoopSignal::epsilon:
       return s_eps_;
+    case LoopSignal::q_r:
+      return s_pos_;
     case LoopSignal::e_fb:
     case LoopSignal::e_tot:
       return s_efb_;
@@ -155,6 +163,7 @@ std::string AutoScaling::report_json() const {
   j["finalised"] = finalised_;
   j["pid_only_ticks"] = count_;
   j["position_error_range"] = vec(s_eps_);
+  j["position_scale"] = vec(s_pos_);
   j["velocity_error_range"] = vec(s_efb_);
   j["velocity_scale"] = vec(s_vel_);
   j["torque_scale"] = vec(s_tau_);

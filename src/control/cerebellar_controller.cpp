@@ -46,21 +46,26 @@ const char* describe(ControllerStatus s) noexcept {
 void ControllerParameters::validate() const {
   pid.validate();
   const int N = joints();
-  const auto check_circuit = [&](const cerebellum::CircuitParameters& c, const char* name) {
-    if (c.joints != N || c.channels != 2 || c.inputs != 2 * N) {
+  const auto check_circuit = [&](const cerebellum::CircuitParameters& c, const char* name, int inputs) {
+    if (c.joints != N || c.channels != 2 || c.inputs != inputs) {
       throw std::invalid_argument(
           fmt::format("controller: the {} circuit must have {} joints, 2 channels and {} inputs (got {}, {}, {})", name,
-                      N, 2 * N, c.joints, c.channels, c.inputs));
+                      N, inputs, c.joints, c.channels, c.inputs));
     }
     c.validate();
   };
-  const ArchitectureWiring& w = effective_wiring();
+  const ArchitectureWiring w = effective_wiring();
   if (w.circuits < 0 || w.circuits > 2 || (w.circuits == 2 && w.circuit[0].role == w.circuit[1].role)) {
     throw std::invalid_argument("controller: a wiring has at most two circuits, one per role (forward, inverse)");
   }
   for (int i = 0; i < w.circuits; ++i) {
-    const CircuitRole role = w.circuit[static_cast<std::size_t>(i)].role;
-    check_circuit(role == CircuitRole::forward ? forward_circuit : inverse_circuit, to_string(role));
+    const CircuitWiring& c = w.circuit[static_cast<std::size_t>(i)];
+    check_circuit(c.role == CircuitRole::forward ? forward_circuit : inverse_circuit, to_string(c.role),
+                  c.mossy_fibres(N));
+  }
+  if (inverse_position && !uses(CircuitRole::inverse)) {
+    throw std::invalid_argument(
+        "controller: inverse_position needs an inverse circuit (architecture II or IV, or a wiring with one)");
   }
   if (std::isnan(learn_start) || std::isnan(learn_stop) || std::isnan(correct_start)) {
     throw std::invalid_argument("controller: learn_start, learn_stop and correct_start must not be NaN");
@@ -96,7 +101,7 @@ namespace {
 std::vector<cerebellum::CircuitParameters> circuits_of(const ControllerParameters& p) {
   p.validate();
   std::vector<cerebellum::CircuitParameters> out;
-  const ArchitectureWiring& w = p.effective_wiring();
+  const ArchitectureWiring w = p.effective_wiring();
   for (int i = 0; i < w.circuits; ++i) {
     out.push_back(w.circuit[static_cast<std::size_t>(i)].role == CircuitRole::forward ? p.forward_circuit
                                                                                       : p.inverse_circuit);
@@ -131,7 +136,7 @@ CerebellarController::CerebellarController(ControllerParameters params, std::sha
   }
   for (const ControllerSignals::Signal& f : ControllerSignals::fields()) signals_.*f.member = Eigen::VectorXd::Zero(N);
   qdot_ = Eigen::VectorXd::Zero(N);
-  mf_ = Eigen::VectorXd::Zero(2 * N);
+  mf_ = Eigen::VectorXd::Zero(3 * N);  // the most a wiring row asks for (CircuitWiring::mossy_fibres)
   teach_ = Eigen::VectorXd::Zero(N);
   out_ = Eigen::VectorXd::Zero(N);
   tau_prev_ = tau_applied_ = Eigen::VectorXd::Zero(N);
@@ -190,6 +195,8 @@ const Eigen::VectorXd& CerebellarController::value(LoopSignal s) const noexcept 
       return signals_.e_tot;
     case LoopSignal::dtau_c:
       return signals_.dtau_c;
+    case LoopSignal::q_r:
+      return signals_.q_r;
     case LoopSignal::dqdot_c:
       break;
   }
@@ -228,20 +235,22 @@ ControllerStatus CerebellarController::update(double t, double period, const Eig
   for (int i = 0; i < wiring_.circuits; ++i) {
     const CircuitWiring& w = wiring_.circuit[static_cast<std::size_t>(i)];
     mf_.head(N) = value(w.mossy[0]);
-    mf_.tail(N) = value(w.mossy[1]);
+    mf_.segment(N, N) = value(w.mossy[1]);
+    if (w.position) mf_.tail(N) = value(LoopSignal::q_r);
     teach_ = value(w.teach);
     errors_.col(0) = value(w.errors[0]);
     errors_.col(1) = value(w.errors[1]);
     if (automatic) {  // unit-scale circuit signals (auto_scaling.hpp)
       mf_.head(N).array() /= auto_.scale(w.mossy[0]).array();
-      mf_.tail(N).array() /= auto_.scale(w.mossy[1]).array();
+      mf_.segment(N, N).array() /= auto_.scale(w.mossy[1]).array();
+      if (w.position) mf_.tail(N).array() /= auto_.scale(LoopSignal::q_r).array();
       teach_.array() /= auto_.teach_scale(w.teach).array();
       errors_.col(0).array() /= auto_.scale(w.errors[0]).array();
       errors_.col(1).array() /= auto_.scale(w.errors[1]).array();
     }
     cerebellum::Circuit& c = network_.circuit(i);
     c.set_learning(s.learning);
-    const cerebellum::CircuitStatus cs = c.tick(mf_, teach_, errors_, out_);
+    const cerebellum::CircuitStatus cs = c.tick(mf_.head(w.mossy_fibres(N)), teach_, errors_, out_);
     if (automatic) out_.array() *= auto_.output_gain(w.output).array();
     if (!cerebellum::succeeded(cs)) {
       failure_ = {to_string(w.role), cs};
@@ -428,7 +437,7 @@ void CerebellarController::restore_state(const std::string& bytes, const std::st
 }
 
 bool ControllerParameters::uses(CircuitRole role) const noexcept {
-  const ArchitectureWiring& w = effective_wiring();
+  const ArchitectureWiring w = effective_wiring();
   for (int i = 0; i < w.circuits; ++i) {
     if (w.circuit[static_cast<std::size_t>(i)].role == role) return true;
   }
@@ -461,14 +470,14 @@ std::string controller_parameters_json(const ControllerParameters& p) {
     j["automatic"] = io::fields_json(*p.automatic);
     j["automatic"].update(io::fields_json(*p.automatic, AutoScalingParameters::derived_fields()));
   }
-  const ArchitectureWiring& w = p.effective_wiring();
+  const ArchitectureWiring w = p.effective_wiring();
   if (p.custom_wiring) {
     nlohmann::json rows = nlohmann::json::array();
     for (int i = 0; i < w.circuits; ++i) {
       const CircuitWiring& c = w.circuit[static_cast<std::size_t>(i)];
       rows.push_back({to_string(c.role), static_cast<int>(c.mossy[0]), static_cast<int>(c.mossy[1]),
                       static_cast<int>(c.teach), static_cast<int>(c.errors[0]), static_cast<int>(c.errors[1]),
-                      static_cast<int>(c.output)});
+                      static_cast<int>(c.output), c.position});
     }
     j["custom_wiring"] = {{"circuits", rows}, {"pid_error", static_cast<int>(w.pid_error)}};
   }

@@ -16,7 +16,8 @@ namespace mcnn::control {
 namespace {
 
 /// A circuit section of the controller: circuit keys, with joints, channels and inputs implied.
-cerebellum::CircuitParameters parse_circuit(const io::YamlReader& rd, const YAML::Node& node, int N,
+/// `inputs` the circuit's mossy fibres (CircuitWiring::mossy_fibres).
+cerebellum::CircuitParameters parse_circuit(const io::YamlReader& rd, const YAML::Node& node, int N, int inputs,
                                             const std::string& key) {
   if (!node.IsNull() && !node.IsMap()) rd.fail(node, key, "expected a map of circuit keys");
   // A shallow copy that links the file's key and value nodes, so messages keep their line numbers.
@@ -24,7 +25,7 @@ cerebellum::CircuitParameters parse_circuit(const io::YamlReader& rd, const YAML
   if (node.IsMap()) {
     for (const auto& kv : node) copy.force_insert(kv.first, kv.second);
   }
-  for (const auto& [k, value] : {std::pair{"joints", N}, std::pair{"channels", 2}, std::pair{"inputs", 2 * N}}) {
+  for (const auto& [k, value] : {std::pair{"joints", N}, std::pair{"channels", 2}, std::pair{"inputs", inputs}}) {
     if (copy[k] && rd.integer(copy[k], key + "." + k) != value) {
       rd.fail(copy[k], key + "." + k, fmt::format("must be {} here (implied by the plant)", value));
     }
@@ -40,8 +41,12 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   ControllerParameters c;
   c.pid.dt = dt;
   c.pid.kp = c.pid.ki = c.pid.kd = Eigen::VectorXd::Zero(N);
-  c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, "controller.inverse");
-  c.forward_circuit = c.inverse_circuit;
+  // Read first: it sets the inverse circuit's number of mossy fibres (docs/model.md §5).
+  if (node.IsMap() && node["inverse_position"])
+    c.inverse_position = rd.boolean(node["inverse_position"], "controller.inverse_position");
+  const int inverse_inputs = (c.inverse_position ? 3 : 2) * N;
+  c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, inverse_inputs, "controller.inverse");
+  c.forward_circuit = parse_circuit(rd, YAML::Node(), N, 2 * N, "controller.forward");
   bool have_pid = false;
   std::string mode;
   YAML::Node auto_node;
@@ -50,7 +55,7 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   std::vector<std::pair<std::string, YAML::Node>> circuit_nodes;
   rd.for_each_key(node, "controller",
                   {"architecture", "mode", "auto", "computed_torque", "ilc", "position_pid", "pid", "learn_start",
-                   "correct_start", "learn_stop", "torque_limit", "inverse", "forward"},
+                   "correct_start", "learn_stop", "torque_limit", "inverse", "forward", "inverse_position"},
                   [&](const std::string& k, const YAML::Node& v) {
                     const std::string key = "controller." + k;
                     if (k == "mode") {
@@ -102,8 +107,11 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                       c.learn_stop = rd.number(v, key);
                     } else if (k == "torque_limit") {
                       c.torque_limit = rd.vector(v, key, N);
+                    } else if (k == "inverse_position") {
+                      // read above
                     } else {
-                      (k == "inverse" ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, key);
+                      (k == "inverse" ? c.inverse_circuit : c.forward_circuit) =
+                          parse_circuit(rd, v, N, k == "inverse" ? inverse_inputs : 2 * N, key);
                       circuit_nodes.emplace_back(key, v);
                     }
                   });

@@ -35,6 +35,7 @@ enum class LoopSignal : std::uint8_t {
              ///< (the dead-time prediction, dead_time_predictor.hpp; 0 without one)
   dtau_c,    ///< the inverse model's torque correction Δτ_c
   dqdot_c,   ///< the forward model's velocity correction Δq̇_c
+  q_r,       ///< reference position q_r(t)
 };
 
 /// The internal model a circuit learns; it selects the circuit's configuration
@@ -43,13 +44,18 @@ enum class CircuitRole : std::uint8_t { forward, inverse };
 /// "forward" or "inverse" (the name in files, CSV columns and messages).
 const char* to_string(CircuitRole r) noexcept;
 
-/// How one circuit sits in the loop. Its circuit has N joints, 2 channels and 2N mossy fibres.
+/// How one circuit sits in the loop. Its circuit has N joints, 2 channels and 2N mossy fibres, or 3N
+/// with `position`.
 struct CircuitWiring {
   CircuitRole role;
-  std::array<LoopSignal, 2> mossy;   ///< mf = [mossy[0]; mossy[1]]
+  std::array<LoopSignal, 2> mossy;   ///< mf = [mossy[0]; mossy[1]], then q_r with `position`
   LoopSignal teach;                  ///< x_teach
   std::array<LoopSignal, 2> errors;  ///< error of channel 1 and 2
   LoopSignal output;                 ///< its output becomes this correction
+  bool position = false;             ///< mf also carries the reference position q_r (N more fibres)
+
+  /// The number of mossy fibres of its circuit for N joints: (2 + position) N.
+  int mossy_fibres(int joints) const noexcept { return (position ? 3 : 2) * joints; }
 };
 
 /// A scheme: up to two circuits in tick order, and the error the PID acts on.

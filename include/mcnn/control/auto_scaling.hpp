@@ -9,6 +9,7 @@
 /// max q_r − min q_r) and peak speed V_n = max |q̇_r|, the RMS of ε and e_fb, and max |τ_fb|.
 /// At the first tick at or after learn_start it fixes the scales (each floored at a small positive
 /// value so that a flat reference cannot make one zero):
+///   a_n   = A_n                                        position scale of the mossy fibre q_r (inverse_position)
 ///   s_ε,n = f · A_n      (or RMS ε_n when A_n = 0)     position-error range
 ///   s_e,n = f · V_n      (or RMS e_fb,n when V_n = 0)  velocity-error range
 ///   v_n   = V_n          (or max |q̇_n| when V_n = 0)   velocity scale of mossy fibres and teaching signal
@@ -235,6 +236,7 @@ class AutoScaling {
     for (Eigen::VectorXd* v : {&qr_min_, &qr_max_, &qdotr_max_, &eps_sq_, &efb_sq_, &qdot_max_, &tau_max_, &s_eps_,
                                &s_efb_, &s_vel_, &s_tau_, &g_fwd_, &t_vel_, &t_tau_})
       a.vector("auto scaling", *v, static_cast<int>(ones_.size()));
+    if (finalised_) set_position_scale();  // not stored: it follows from the range read above
   }
 
  private:
@@ -242,7 +244,9 @@ class AutoScaling {
   std::int64_t count_ = 0;
   bool finalised_ = false;
   Eigen::VectorXd qr_min_, qr_max_, qdotr_max_, eps_sq_, efb_sq_, qdot_max_, tau_max_;
-  Eigen::VectorXd s_eps_, s_efb_, s_vel_, s_tau_, g_fwd_, t_vel_, t_tau_, ones_;
+  /// s_pos,n = max(min_scale, A_n), the scale of q_r as a mossy fibre, from the observed range.
+  void set_position_scale() noexcept;
+  Eigen::VectorXd s_pos_, s_eps_, s_efb_, s_vel_, s_tau_, g_fwd_, t_vel_, t_tau_, ones_;
 };
 
 }  // namespace mcnn::control

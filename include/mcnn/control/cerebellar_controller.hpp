@@ -87,7 +87,8 @@ struct IlcParameters {
 struct ControllerParameters {
   Architecture architecture = Architecture::tandem;
   PidParameters pid;
-  /// The inverse and forward circuits (N joints, 2 channels, 2N inputs); only those the architecture uses matter.
+  /// The inverse and forward circuits (N joints, 2 channels, 2N inputs, 3N for the inverse circuit with
+  /// inverse_position); only those the architecture uses matter.
   cerebellum::CircuitParameters inverse_circuit;
   cerebellum::CircuitParameters forward_circuit;
   double learn_start = 0.0;                                     ///< [s]
@@ -98,6 +99,9 @@ struct ControllerParameters {
   /// A scheme of the user's own instead of the architecture's row of the wiring table
   /// (docs/extending.md, "A new architecture"); `architecture` then only names it in results.
   std::optional<ArchitectureWiring> custom_wiring;
+  /// The inverse circuit's mossy fibres also carry the reference position q_r: [q̇_r, q̇, q_r]
+  /// (docs/model.md §5), so that its granular layer can represent a torque that depends on the pose.
+  bool inverse_position = false;
   /// Automatic settings (docs/model.md §9.2, auto_scaling.hpp): the circuits work on signals scaled
   /// by what the PID-only phase before learn_start showed, so their error ranges stay [−1, 1] and their
   /// gains 1 (AutoScalingParameters::configure_circuit puts a circuit in that form; the YAML reader
@@ -110,15 +114,22 @@ struct ControllerParameters {
   /// The tuned position-PID baseline (position_pid.hpp): it replaces the weak PID's law and gains.
   std::optional<PositionPidParameters> position_pid;
 
-  /// The wiring in use: custom_wiring, or wiring(architecture).
-  const ArchitectureWiring& effective_wiring() const noexcept {
-    return custom_wiring ? *custom_wiring : wiring(architecture);
+  /// The wiring in use: custom_wiring, or wiring(architecture); with inverse_position its inverse
+  /// circuit's `position` is set.
+  ArchitectureWiring effective_wiring() const noexcept {
+    ArchitectureWiring w = custom_wiring ? *custom_wiring : wiring(architecture);
+    for (int i = 0; i < w.circuits; ++i) {
+      CircuitWiring& c = w.circuit[static_cast<std::size_t>(i)];
+      if (c.role == CircuitRole::inverse && inverse_position) c.position = true;
+    }
+    return w;
   }
   /// Whether the wiring in use has a circuit in that role.
   bool uses(CircuitRole role) const noexcept;
 
   /// Throws std::invalid_argument naming the problem: joint counts that differ between PID and circuits,
-  /// circuits without 2 channels or 2N inputs, NaN times, a bad torque limit, a custom wiring with more
+  /// circuits without 2 channels or with other than CircuitWiring::mossy_fibres() inputs, inverse_position
+  /// without an inverse circuit, NaN times, a bad torque limit, a custom wiring with more
   /// than two circuits or two in the same role, automatic settings without a PID-only phase
   /// (learn_start ≤ 0) or with bad effort limits, a position PID with bad inputs or beside computed torque.
   void validate() const;
