@@ -116,11 +116,12 @@ void saturate(Vector&& x, const Eigen::VectorXd& limit) noexcept {
 }
 
 constexpr char kMagic[8] = {'M', 'C', 'N', 'N', 'C', 'T', 'R', 'L'};
-constexpr std::int32_t kVersion = 9;  // 2: the automatic settings' statistics; 3: the position PID's integral;
-                                      // 4: the dead-time predictor and its signal dqdot_d; 5: the correction
-                                      // filter (a first-order low-pass); 6: the correction average; 7: its
-                                      // ring holds the last M outputs (M − 1 before); 8: the PID ring guard
-                                      // and its signal pid_scale; 9: the guard's second pair of energies
+constexpr std::int32_t kVersion = 10;  // 2: the automatic settings' statistics; 3: the position PID's integral;
+                                       // 4: the dead-time predictor and its signal dqdot_d; 5: the correction
+                                       // filter (a first-order low-pass); 6: the correction average; 7: its
+                                       // ring holds the last M outputs (M − 1 before); 8: the PID ring guard
+                                       // and its signal pid_scale; 9: the guard's second pair of energies;
+                                       // 10: the configuration names inverse_position and LWPR's recycle_fields
 
 }  // namespace
 
@@ -448,6 +449,7 @@ std::string controller_parameters_json(const ControllerParameters& p) {
   const auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   nlohmann::json j;
   j["architecture"] = to_string(p.architecture);
+  j["inverse_position"] = p.inverse_position;
   j["pid"] = {{"kp", vec(p.pid.kp)},    {"ki", vec(p.pid.ki)}, {"kd", vec(p.pid.kd)},
               {"window", p.pid.window}, {"dt", p.pid.dt},      {"limit", vec(p.pid.limit)}};
   const auto time = [](double t) {
