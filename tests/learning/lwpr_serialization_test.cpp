@@ -206,16 +206,21 @@ TEST(LwprSerialization, VersionOneFilesLoadAndContinueAsTheyDidBefore) {
             "to 4)");
 }
 
-TEST(LwprSerialization, VersionTwoFilesLoadAndContinueAsTheyDidBefore) {
-  // tests/data/learning/README.md: a model in format version 2 (before nearest_offset; commit 9d07503,
-  // max_fields 5), binary and JSON, and the predictions that code made after 20 more samples.
+TEST(LwprSerialization, VersionTwoAndThreeFilesLoadAndContinueAsTheyDidBefore) {
+  // tests/data/learning/README.md: models in format version 2 (before nearest_offset; commit 9d07503,
+  // max_fields 5) and 3 (before recycle_fields; commit f313893, max_fields 5, nearest_offset), binary and
+  // JSON, and the predictions that code made after 20 more samples (the same for both: every probe lies
+  // where fields are active).
   const std::vector<double> expected{
       -0x1.79e6d070c297bp-1, 0x1.016abe7c64172p+2, -0x1.98e5c503ca039p-3, 0x1.fd0708a7ab426p+1, 0x1.7c06b7939d5eap-2,
       0x1.f95ceb32dabbcp+1,  0x1.c616a1d04d3e5p-1, 0x1.f6e4c4f281bc1p+1,  0x1.48b69f623fd91p+0, 0x1.f490b2c432dfep+1};
-  for (const char* file : {"lwpr_v2_after_60.bin", "lwpr_v2_after_60.json"}) {
+  for (const char* file :
+       {"lwpr_v2_after_60.bin", "lwpr_v2_after_60.json", "lwpr_v3_after_60.bin", "lwpr_v3_after_60.json"}) {
     Lwpr m = Lwpr::load(std::string(MCNN_TEST_DATA_DIR "/learning/") + file);
+    const bool version_three = std::string(file).find("_v3_") != std::string::npos;
     EXPECT_EQ(m.parameters().max_fields, 5) << file;
-    EXPECT_FALSE(m.parameters().nearest_offset) << file;
+    EXPECT_EQ(m.parameters().nearest_offset, version_three) << file;  // absent from version 2: false
+    EXPECT_FALSE(m.parameters().recycle_fields) << file;              // absent from both: as that code behaved
     EXPECT_EQ(m.num_receptive_fields(0), 5) << file;
     EXPECT_EQ(fixtures::continue_and_predict(m, 60), expected) << file;
   }
