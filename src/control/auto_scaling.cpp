@@ -105,7 +105,7 @@ void AutoScaling::finalise() noexcept {
   const double n = count_ > 0 ? static_cast<double>(count_) : 1.0;
   const double floor = p_.min_scale;
   for (Eigen::Index j = 0; j < ones_.size(); ++j) {
-    const double amplitude = count_ > 0 ? 0.5 * (qr_max_[j] - qr_min_[j]) : 0.0;
+    const double amplitude = reference_amplitude(j);
     const double speed = qdotr_max_[j];
     s_eps_[j] = std::max(floor, amplitude > 0.0 ? p_.error_fraction * amplitude : std::sqrt(eps_sq_[j] / n));
     s_efb_[j] = std::max(floor, speed > 0.0 ? p_.error_fraction * speed : std::sqrt(efb_sq_[j] / n));
@@ -119,9 +119,12 @@ void AutoScaling::finalise() noexcept {
   finalised_ = true;
 }
 
+double AutoScaling::reference_amplitude(Eigen::Index n) const noexcept {
+  return count_ > 0 ? 0.5 * (qr_max_[n] - qr_min_[n]) : 0.0;
+}
+
 void AutoScaling::set_position_scale() noexcept {
-  for (Eigen::Index j = 0; j < ones_.size(); ++j)
-    s_pos_[j] = std::max(p_.min_scale, count_ > 0 ? 0.5 * (qr_max_[j] - qr_min_[j]) : 0.0);
+  for (Eigen::Index j = 0; j < ones_.size(); ++j) s_pos_[j] = std::max(p_.min_scale, reference_amplitude(j));
 }
 
 const Eigen::VectorXd& AutoScaling::scale(LoopSignal s) const noexcept {

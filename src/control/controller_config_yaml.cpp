@@ -41,12 +41,6 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
   ControllerParameters c;
   c.pid.dt = dt;
   c.pid.kp = c.pid.ki = c.pid.kd = Eigen::VectorXd::Zero(N);
-  // Read first: it sets the inverse circuit's number of mossy fibres (docs/model.md §5).
-  if (node.IsMap() && node["inverse_position"])
-    c.inverse_position = rd.boolean(node["inverse_position"], "controller.inverse_position");
-  const int inverse_inputs = (c.inverse_position ? 3 : 2) * N;
-  c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, inverse_inputs, "controller.inverse");
-  c.forward_circuit = parse_circuit(rd, YAML::Node(), N, 2 * N, "controller.forward");
   bool have_pid = false;
   std::string mode;
   YAML::Node auto_node;
@@ -108,13 +102,19 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                     } else if (k == "torque_limit") {
                       c.torque_limit = rd.vector(v, key, N);
                     } else if (k == "inverse_position") {
-                      // read above
+                      c.inverse_position = rd.boolean(v, key);
                     } else {
-                      (k == "inverse" ? c.inverse_circuit : c.forward_circuit) =
-                          parse_circuit(rd, v, N, k == "inverse" ? inverse_inputs : 2 * N, key);
-                      circuit_nodes.emplace_back(key, v);
+                      circuit_nodes.emplace_back(key, v);  // parsed below, once inverse_position is known
                     }
                   });
+  // inverse_position sets the inverse circuit's number of mossy fibres (docs/model.md §5).
+  const int inverse_inputs = (c.inverse_position ? 3 : 2) * N;
+  c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, inverse_inputs, "controller.inverse");
+  c.forward_circuit = parse_circuit(rd, YAML::Node(), N, 2 * N, "controller.forward");
+  for (const auto& [key, v] : circuit_nodes) {
+    const bool inverse = key == "controller.inverse";
+    (inverse ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, inverse ? inverse_inputs : 2 * N, key);
+  }
   // docs/model.md §9.2: without circuit keys (or with mode: auto) the settings are derived.
   if (mode.empty()) mode = circuit_nodes.empty() ? "auto" : "thesis";
   if (mode == "auto") {

@@ -264,27 +264,32 @@ bool update_output(LwprState& st, OutputFields& of, const double* xn, double yn,
   if (w_max < 0.0) w_max = kernel_value(p.kernel, q_max).w;
   if (w_sec < 0.0) w_sec = kernel_value(p.kernel, q_sec).w;
 
+  // A new field copies the nearest field's metric when that field is trustworthy and near enough
+  // (docs/model.md §1); else it starts from init_D.
+  const auto creation_template = [&] {
+    return (i_max >= 0 && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
+  };
   if (w_max <= p.w_gen && (p.max_fields == 0 || of.count < p.max_fields)) {
     const bool grew = ensure_room(st, of);
-    const int template_k = (i_max >= 0 && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
-    init_field(st, of, of.count, xn, yn, template_k);
+    init_field(st, of, of.count, xn, yn, creation_template());
     ++of.count;
     if (after) after->valid = false;
     return grew;
   }
   if (w_max <= p.w_gen && p.recycle_fields) {
     // A full store: re-initialise its least-updated untrustworthy field at the sample (docs/model.md §9.2).
+    // The template is trustworthy, so it is never the victim.
     int victim = -1;
+    double victim_n_data = std::numeric_limits<double>::infinity();
     for (int k = 0; k < of.count; ++k) {
       const ConstField f = st.field(static_cast<const OutputFields&>(of), k);
-      if (!f.trustworthy() &&
-          (victim < 0 || f.n_data()[0] < st.field(static_cast<const OutputFields&>(of), victim).n_data()[0]))
+      if (!f.trustworthy() && f.n_data()[0] < victim_n_data) {
         victim = k;
+        victim_n_data = f.n_data()[0];
+      }
     }
     if (victim >= 0) {
-      const int template_k =
-          (i_max >= 0 && i_max != victim && w_max > 0.1 * p.w_gen && st.field(of, i_max).trustworthy()) ? i_max : -1;
-      init_field(st, of, victim, xn, yn, template_k);
+      init_field(st, of, victim, xn, yn, creation_template());
       if (after) after->valid = false;
       return false;
     }

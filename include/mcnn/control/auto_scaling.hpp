@@ -244,6 +244,8 @@ class AutoScaling {
   std::int64_t count_ = 0;
   bool finalised_ = false;
   Eigen::VectorXd qr_min_, qr_max_, qdotr_max_, eps_sq_, efb_sq_, qdot_max_, tau_max_;
+  /// A_n = (max q_r,n − min q_r,n) / 2 over the observed ticks; 0 before the first observation.
+  double reference_amplitude(Eigen::Index n) const noexcept;
   /// s_pos,n = max(min_scale, A_n), the scale of q_r as a mossy fibre, from the observed range.
   void set_position_scale() noexcept;
   Eigen::VectorXd s_pos_, s_eps_, s_efb_, s_vel_, s_tau_, g_fwd_, t_vel_, t_tau_, ones_;
