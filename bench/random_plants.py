@@ -9,8 +9,9 @@ one row per joint (final-period MAE of I and IV, IV / I, IV's MAE of the period 
 against the suite's targets: >= 70 % lower than I where I's error exceeds 0.05 rad, and creep (final /
 100 s) <= 1.2.
 
-Run: /usr/bin/python3 bench/random_plants.py --mcnn build/apps/mcnn --plants 40 --reps 2 --seed 1
-(about 10 minutes on 2 cores). --keep writes the drawn experiment files and outputs under --out.
+Run: /usr/bin/python3 bench/random_plants.py --mcnn build/apps/mcnn --plants 60 --reps 4 --seed 1
+(about 3.5 minutes on 2 cores; docs/benchmarks.md has its figures). The drawn experiment files and
+the runs stay under --out. --noise-scale 0 runs the same plants without sensor noise.
 """
 import argparse
 import json
@@ -72,9 +73,10 @@ def draw_plant(rng):
     return kind, n, text, list(inertia)
 
 
-def draw_experiment(rng, name):
+def draw_experiment(rng, name, noise_scale=1.0):
     """One random plant: a dict with its kind, joints n, experiment YAML text, sensor delay d and the
-    joints' inertias. The MAE period is the reference's period."""
+    joints' inertias. The MAE period is the reference's period; the drawn noise amplitudes are
+    multiplied by noise_scale (the draws themselves do not depend on it)."""
     kind, n, plant, inertia = draw_plant(rng)
     offset = {"pendulum": rng.uniform(-0.5, 0.5, 1), "two_link_arm": [rng.uniform(-1.2, 0.2), rng.uniform(0.2, 1.2)],
               "joint_chain": rng.uniform(-0.3, 0.3, n)}[kind]
@@ -83,9 +85,11 @@ def draw_experiment(rng, name):
                  f"phase: {fmt(rng.uniform(0, 2 * np.pi, n))}, offset: {fmt(offset)}}}")
     delay = int(rng.integers(0, 4))
     if rng.random() < 0.5:
-        noise = f"noise: uniform, position: {rng.uniform(0, 0.003):.3g}, velocity: {rng.uniform(0, 0.02):.3g}"
+        kind_of_noise, position, velocity = "uniform", rng.uniform(0, 0.003), rng.uniform(0, 0.02)
     else:
-        noise = f"noise: gaussian, position: {rng.uniform(0, 0.002):.3g}, velocity: {rng.uniform(0, 0.01):.3g}"
+        kind_of_noise, position, velocity = "gaussian", rng.uniform(0, 0.002), rng.uniform(0, 0.01)
+    noise = (f"noise: {kind_of_noise}, position: {noise_scale * position:.3g}, "
+             f"velocity: {noise_scale * velocity:.3g}")
     text = (f"extends: ['{ROOT / 'examples' / 'suite' / 'shared' / 'common.yaml'}']\nname: {name}\n"
             f"plant: {{{plant}, initial_spread: {{q: 0.02}}}}\nreference: {reference}\nperiod: {1.0 / frequency:.6g}\n"
             f"sensors: {{{noise}, delay: {delay}}}\n")
@@ -124,13 +128,14 @@ def main():
     ap.add_argument("--duration", type=float, default=1200.0)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default="/tmp/random_plants")
+    ap.add_argument("--noise-scale", type=float, default=1.0, help="multiplies every drawn sensor noise (0: none)")
     ap.add_argument("--iv", default="{architecture: IV, mode: auto}",
                     help="the controller section (YAML flow) compared with I; the report calls it IV")
     a = ap.parse_args()
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(a.seed)
-    plants = [draw_experiment(rng, f"p{i:02d}") for i in range(a.plants)]
+    plants = [draw_experiment(rng, f"p{i:02d}", a.noise_scale) for i in range(a.plants)]
     jobs = [(p["name"], label, p["text"], controller) for p in plants
             for label, controller in (("I", "{architecture: I}"), ("IV", a.iv))]
     with ThreadPoolExecutor(a.jobs) as pool:
