@@ -179,7 +179,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
       const MicrocircuitSignals m =
           microcircuit_step(P.at(n, c), range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
-                            S.x_pf[n], teach[n], x_dcn_previous, io_lagged, w, learn_pc_dcn);
+                            S.x_pf[n], teach[n], x_dcn_previous, io_lagged, S.io(n, c), w, learn_pc_dcn);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

@@ -62,6 +62,7 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
       ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
       ch.rule<cerebellum::IoDcnRule>().crossing_penalty = velocity ? io_crossing_penalty_velocity : io_crossing_penalty;
       ch.rule<cerebellum::IoDcnRule>().agreement_lag = 2 * sensor_delay + 1;
+      ch.rule<cerebellum::IoDcnRule>().fast_penalty = io_fast_penalty;
     }
   }
 }

@@ -134,8 +134,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     if (!(auto_node && auto_node.IsMap() && auto_node["sensor_delay"])) automatic.sensor_delay = sensor_delay;
     c.automatic = automatic;
     // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty
-    // (docs/model.md §9.3) on every microcircuit whose file sets neither plasticity.io_dcn.agreement
-    // nor crossing_penalty nor agreement_lag itself.
+    // (docs/model.md §9.3) on every microcircuit whose file sets none of plasticity.io_dcn.agreement,
+    // crossing_penalty, agreement_lag and fast_penalty itself.
     for (const char* role : {"inverse", "forward"}) {
       const std::string key = std::string("controller.") + role;
       bool given = false;
@@ -143,7 +143,7 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
         if (k == key && v.IsMap() && v["plasticity"] && v["plasticity"].IsMap() && v["plasticity"]["io_dcn"] &&
             v["plasticity"]["io_dcn"].IsMap() &&
             (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"] ||
-             v["plasticity"]["io_dcn"]["agreement_lag"]))
+             v["plasticity"]["io_dcn"]["agreement_lag"] || v["plasticity"]["io_dcn"]["fast_penalty"]))
           given = true;
       }
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 
 namespace mcnn::cerebellum {
 namespace {
@@ -43,7 +44,7 @@ TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
     const WeightBounds bound{false, 0.0, 0.0, leak, leak == WeightLeak::sigma ? 2e-3 : 4e-3};
     MicrocircuitWeights w{};
     for (int k = 0; k < 40000; ++k)
-      (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, io, w);
+      (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, bound, true, io, 0.0, 1.0, 0.0, io, io, w);
     EXPECT_NEAR(w[0], d_pfpc / lambda, 1e-9);
     EXPECT_NEAR(w[1], d_pcdcn / lambda, 1e-9);
     EXPECT_NEAR(w[2], d_mfdcn / lambda, 1e-9);
@@ -51,7 +52,7 @@ TEST(WeightLeak, AConstantErrorDrivesEveryWeightToItsChangeOverTheLeak) {
   }
   MicrocircuitWeights w{};
   for (int k = 0; k < 40000; ++k)
-    (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, io, w);
+    (void)microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, io, 0.0, 1.0, 0.0, io, io, w);
   EXPECT_NEAR(w[3], 40000 * d_iodcn, 1e-9) << "no leak: the thesis's rule integrates the error without bound";
 }
 
@@ -135,31 +136,31 @@ TEST(MfDcnRule, HandValuesAndZeroCrossing) {
 }
 
 TEST(IoDcnRule, HandValuesAndZeroCrossing) {
-  const IoDcnRule r{1e-4, 1e-5, 100};          // a = 0: only |io(k)| drives it, the last tick is ignored
-  EXPECT_DOUBLE_EQ(r.delta(0.0, 0.0), -1e-5);  // no error: −MTD
-  EXPECT_NEAR(r.delta(1.0, 0.3), 1e-4 - 1e-5 / std::pow(2.0, 100), 1e-20);
-  EXPECT_NEAR(r.delta(-0.3, 0.9), 3e-5 - 1e-5 / std::pow(1.3, 100), 1e-20);
-  const double crossing = root([&](double a) { return r.delta(a, -a); }, 0.0, 1.0);
+  const IoDcnRule r{1e-4, 1e-5, 100};               // a = 0: only |io(k)| drives it, the last tick is ignored
+  EXPECT_DOUBLE_EQ(r.delta(0.0, 0.0, 0.0), -1e-5);  // no error: −MTD
+  EXPECT_NEAR(r.delta(1.0, 0.3, 0.3), 1e-4 - 1e-5 / std::pow(2.0, 100), 1e-20);
+  EXPECT_NEAR(r.delta(-0.3, 0.9, 0.9), 3e-5 - 1e-5 / std::pow(1.3, 100), 1e-20);
+  const double crossing = root([&](double a) { return r.delta(a, -a, -a); }, 0.0, 1.0);
   EXPECT_NEAR(crossing, 0.0176, 5e-5);
-  EXPECT_LT(r.delta(0.015, 0.015), 0.0);
-  EXPECT_GT(r.delta(0.02, -0.02), 0.0);
+  EXPECT_LT(r.delta(0.015, 0.015, 0.015), 0.0);
+  EXPECT_GT(r.delta(0.02, -0.02, -0.02), 0.0);
 }
 
 TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatingOne) {
   IoDcnRule r{1e-4, 1e-5, 100};
   r.agreement = 1.0;
-  EXPECT_NEAR(r.delta(0.5, 0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);    // same sign: +MTP |io|
-  EXPECT_NEAR(r.delta(0.5, -0.4), -1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);  // alternating: −MTP |io|
-  EXPECT_NEAR(r.delta(-0.5, -0.01), r.delta(0.5, 0.4), 1e-20) << "only the signs of the last tick count";
-  EXPECT_NEAR(r.delta(0.5, 0.0), -1e-5 / std::pow(1.5, 100), 1e-20) << "no last error: no drive";
+  EXPECT_NEAR(r.delta(0.5, 0.4, 0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);     // same sign: +MTP |io|
+  EXPECT_NEAR(r.delta(0.5, -0.4, -0.4), -1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);  // alternating: −MTP |io|
+  EXPECT_NEAR(r.delta(-0.5, -0.01, -0.01), r.delta(0.5, 0.4, 0.4), 1e-20) << "only the signs of the last tick count";
+  EXPECT_NEAR(r.delta(0.5, 0.0, 0.0), -1e-5 / std::pow(1.5, 100), 1e-20) << "no last error: no drive";
   r.agreement = 0.25;  // a blend: 0.75 |io| + 0.25 io sgn(io')
-  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
+  EXPECT_NEAR(r.delta(0.5, -0.4, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
   // The crossing penalty b = 4: a sign change depresses 1 + b = 5 times as much; agreement is unchanged.
   r.crossing_penalty = 4.0;
-  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 5 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
-  EXPECT_NEAR(r.delta(0.5, 0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);
+  EXPECT_NEAR(r.delta(0.5, -0.4, -0.4), 1e-4 * (0.75 * 0.5 - 0.25 * 5 * 0.5) - 1e-5 / std::pow(1.5, 100), 1e-20);
+  EXPECT_NEAR(r.delta(0.5, 0.4, 0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20);
   r.agreement = 0.0;
-  EXPECT_NEAR(r.delta(0.5, -0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20) << "a = 0: the thesis's rule";
+  EXPECT_NEAR(r.delta(0.5, -0.4, -0.4), 1e-4 * 0.5 - 1e-5 / std::pow(1.5, 100), 1e-20) << "a = 0: the thesis's rule";
   r.agreement = 0.25;
   r.crossing_penalty = 0.0;
   // An error alternating at the tick rate, ±0.3, on a microcircuit: the weight falls every tick.
@@ -170,10 +171,36 @@ TEST(IoDcnRule, SignAgreementPotentiatesAPersistentErrorAndDepressesAnAlternatin
   double io_previous = 0.0;
   for (int k = 0; k < 100; ++k) {
     const double e = k % 2 == 0 ? 0.3 : -0.3;
-    io_previous =
-        microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, e, 0.0, 0.0, 0.0, io_previous, w).io;
+    io_previous = microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, true, e, 0.0, 0.0, 0.0, io_previous,
+                                    io_previous, w)
+                      .io;
   }
   EXPECT_NEAR(w[PlasticityRules::index<IoDcnRule>()], -1e-4 * (99 * 0.3) - 100 * 1e-5 / std::pow(1.3, 100), 1e-15);
+}
+
+TEST(IoDcnRule, TheFastPenaltyDepressesByTheErrorsTickToTickChange) {
+  IoDcnRule r{1e-4, 1e-5, 100};
+  r.agreement = 1.0;
+  const double mtd = 1e-5 / std::pow(1.5, 100);
+  // κ = 0 (the default): the last tick's io does not count.
+  EXPECT_DOUBLE_EQ(r.delta(0.5, 0.4, -0.9), r.delta(0.5, 0.4, 0.4));
+  r.fast_penalty = 2.0;
+  EXPECT_NEAR(r.delta(0.5, 0.4, 0.5), 1e-4 * 0.5 - mtd, 1e-20);                   // no change: no penalty
+  EXPECT_NEAR(r.delta(0.5, 0.4, 0.3), 1e-4 * (0.5 - 2.0 * 0.2) - mtd, 1e-20);     // |Δio| = 0.2
+  EXPECT_NEAR(r.delta(0.5, 0.4, 0.9), 1e-4 * (0.5 - 2.0 * 0.4) - mtd, 1e-20);     // either direction
+  EXPECT_NEAR(r.delta(0.5, -0.4, -0.4), 1e-4 * (-0.5 - 2.0 * 0.9) - mtd, 1e-20);  // with the sign drive
+  // A slow sinusoidal error (period 200 ticks) still potentiates; one of period 6 ticks depresses.
+  const auto mean_drive = [&](double period) {
+    double sum = 0.0;
+    for (int k = 1000; k < 1600; ++k) {
+      const double io = 0.3 * std::sin(2.0 * std::numbers::pi * k / period),
+                   previous = 0.3 * std::sin(2.0 * std::numbers::pi * (k - 1) / period);
+      sum += r.delta(io, previous, previous);
+    }
+    return sum;
+  };
+  EXPECT_GT(mean_drive(200.0), 0.0);
+  EXPECT_LT(mean_drive(6.0), 0.0);
 }
 
 }  // namespace
@@ -189,15 +216,15 @@ TEST(Microcircuit, TheNuclearActivityUsesItsOwnRange) {
   MicrocircuitWeights w{};
   w[PlasticityRules::index<PfPcRule>()] = 0.5;  // x_pc = 0.5 · x_pf
   const MicrocircuitSignals same =
-      microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, false, 0.0, 0.1, 0.0, 0.05, 0.0, w);
+      microcircuit_step(ch, {-1.0, 1.0}, {-1.0, 1.0}, WeightBounds{}, false, 0.0, 0.1, 0.0, 0.05, 0.0, 0.0, w);
   EXPECT_DOUBLE_EQ(same.p, 0.05);
   EXPECT_DOUBLE_EQ(same.d, 0.05);
   const MicrocircuitSignals own =
-      microcircuit_step(ch, {-1.0, 1.0}, {-0.1, 0.1}, WeightBounds{}, false, 0.0, 0.1, 0.0, 0.05, 0.0, w);
+      microcircuit_step(ch, {-1.0, 1.0}, {-0.1, 0.1}, WeightBounds{}, false, 0.0, 0.1, 0.0, 0.05, 0.0, 0.0, w);
   EXPECT_DOUBLE_EQ(own.p, 0.05);
   EXPECT_DOUBLE_EQ(own.d, 0.5);
   const MicrocircuitSignals saturated =
-      microcircuit_step(ch, {-1.0, 1.0}, {-0.1, 0.1}, WeightBounds{}, false, 0.0, 0.1, 0.0, -0.3, 0.0, w);
+      microcircuit_step(ch, {-1.0, 1.0}, {-0.1, 0.1}, WeightBounds{}, false, 0.0, 0.1, 0.0, -0.3, 0.0, 0.0, w);
   EXPECT_DOUBLE_EQ(saturated.d, -1.0);
 }
 

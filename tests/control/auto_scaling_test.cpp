@@ -253,6 +253,27 @@ TEST(AutoScaling, TheAgreementLagFollowsTheSensorDelay) {
             std::string::npos);
 }
 
+// controller.auto.io_fast_penalty reaches the IO–DCN rule of every channel (0 by default); a circuit whose
+// file sets plasticity.io_dcn.fast_penalty keeps its own; a negative κ is refused, naming the key.
+TEST(AutoScaling, TheFastPenaltyReachesEveryChannel) {
+  const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
+  const auto penalties = [&](const std::string& rest) {
+    const ControllerParameters c = controller_parameters_from_yaml(io::YamlReader("c.yaml"), YAML::Load(base + rest), 2,
+                                                                   0.02, Eigen::Vector2d(8, 3), 0);
+    std::vector<double> out;
+    for (const cerebellum::CircuitParameters* circuit : {&c.inverse_circuit, &c.forward_circuit})
+      for (const cerebellum::ChannelParameters& ch : circuit->channel)
+        out.push_back(ch.rule<cerebellum::IoDcnRule>().fast_penalty);
+    return out;
+  };
+  EXPECT_EQ(penalties("}"), std::vector<double>(8, 0.0));
+  EXPECT_EQ(penalties(", auto: {io_fast_penalty: 1.5}}"), std::vector<double>(8, 1.5));
+  EXPECT_EQ(
+      penalties(", mode: auto, auto: {io_fast_penalty: 1.5}, forward: {plasticity: {io_dcn: {fast_penalty: 0.25}}}}"),
+      (std::vector<double>{1.5, 1.5, 1.5, 1.5, 0.25, 0.25, 0.25, 0.25}));
+  EXPECT_NE(config_error(base + ", auto: {io_fast_penalty: -1}}").find("io_fast_penalty"), std::string::npos);
+}
+
 TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
   const ControllerParameters a =

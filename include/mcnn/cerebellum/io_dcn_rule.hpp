@@ -11,7 +11,7 @@
 
 namespace mcnn::cerebellum {
 
-/// Δw_iodcn = MTP · [(1 − a) |io(k)| + a · io(k) sgn io(k−L)] − MTD / (1 + |io(k)|)^α.
+/// Δw_iodcn = MTP · [(1 − a) |io(k)| + a · io(k) sgn io(k−L) − κ |io(k) − io(k−1)|] − MTD / (1 + |io(k)|)^α.
 /// With a = 0 (the thesis) and MTP = 1e−4, MTD = 1e−5, α = 100 the change is positive for
 /// |io| > ≈ 0.0176: any persistent error grows the error-driven DCN input, no error shrinks it — also
 /// the oscillation a too-large weight causes, so under an error the loop cannot remove the weight
@@ -20,7 +20,10 @@ namespace mcnn::cerebellum {
 /// sign (more feedback would help) potentiates as in the thesis, by MTP |io|, an error that has turned
 /// over within L ticks (the loop is past its stability margin) depresses by as much. L = 1 catches the
 /// tick-rate oscillation of a loop without delay; a loop with a sensor delay of d ticks oscillates with
-/// a period of about 4(d + ½) ticks, whose half is L = 2d + 1 (docs/model.md §9.3). (The thesis prints MTP and MTD with
+/// a period of about 4(d + ½) ticks, whose half is L = 2d + 1 (docs/model.md §9.3). κ ≥ 0 (an mcnn option, 0 as
+/// in the thesis) depresses by the error's tick-to-tick change: a slow error barely changes in a tick, an
+/// oscillation of any period under about 8 ticks changes by about |io| or more, so the gain stops growing
+/// once the chatter it causes is as large as the error it removes. (The thesis prints MTP and MTD with
 /// a minus sign in one footnote; Table C.1 and the authors' code use positive values, as here.)
 struct IoDcnRule {
   static constexpr std::string_view name = "io_dcn";     ///< key in files: plasticity.io_dcn
@@ -33,7 +36,8 @@ struct IoDcnRule {
   /// (0: symmetric); an error that oscillates with a period under 2(2 + b) ticks turns the gain down
   /// (docs/model.md §9.3).
   double crossing_penalty = 0.0;
-  int agreement_lag = 1;  ///< L ≥ 1 [ticks]: the drive signs io(k) by io(k − L)
+  int agreement_lag = 1;      ///< L ≥ 1 [ticks]: the drive signs io(k) by io(k − L)
+  double fast_penalty = 0.0;  ///< κ ≥ 0: depression by |io(k) − io(k−1)| (0: none, the thesis)
 
   /// Parameters, per joint and channel (docs/model.md §3).
   static constexpr auto fields() {
@@ -49,18 +53,23 @@ struct IoDcnRule {
                   "b: a sign change of io depresses 1 + b times as much as agreement potentiates (0: symmetric)", "",
                   io::non_negative),
         io::field("agreement_lag", &R::agreement_lag, "L: the agreement drive signs io(k) by io(k − L)", "ticks",
-                  io::Bounds{1.0, 1000.0}));
+                  io::Bounds{1.0, 1000.0}),
+        io::field("fast_penalty", &R::fast_penalty,
+                  "κ: the error's tick-to-tick change |io(k) − io(k−1)| depresses by MTP·κ per unit (0: none)", "",
+                  io::non_negative));
   }
 
-  /// The change for this tick's io and that of L ticks earlier (io_lagged = 0 before tick L):
-  /// MTP · [(1 − a) |io| + a · g] − MTD / (1 + |io|)^α with g = io · sgn io_lagged, times 1 + b
-  /// where it is negative.
-  double delta(double io, double io_lagged) const {
+  /// The change for this tick's io, that of L ticks earlier (io_lagged = 0 before tick L) and that of
+  /// the last tick (io_previous, 0 before the first): MTP · [(1 − a) |io| + a · g − κ |io − io_previous|]
+  /// − MTD / (1 + |io|)^α with g = io · sgn io_lagged, times 1 + b where it is negative.
+  double delta(double io, double io_lagged, double io_previous) const {
     const double a = std::abs(io);
     const double sign_previous = io_lagged > 0.0 ? 1.0 : io_lagged < 0.0 ? -1.0 : 0.0;
     double agree = io * sign_previous;
     if (agree < 0.0) agree *= 1.0 + crossing_penalty;
-    return mtp * ((1.0 - agreement) * a + agreement * agree) - mtd / rule_power(1.0 + a, alpha);
+    double drive = (1.0 - agreement) * a + agreement * agree;
+    if (fast_penalty > 0.0) drive -= fast_penalty * std::abs(io - io_previous);
+    return mtp * drive - mtd / rule_power(1.0 + a, alpha);
   }
 };
 

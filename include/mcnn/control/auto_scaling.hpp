@@ -55,6 +55,9 @@ struct AutoScalingParameters {
   /// every joint), and the nuclear-weight bounds β_mf and β_pc of every joint.
   double io_crossing_penalty = 1.0;
   double io_crossing_penalty_velocity = 0.0;
+  /// κ: the IO–DCN rule's fast penalty on every channel, depression by MTP·κ·|io(k) − io(k−1)| (0: none;
+  /// docs/model.md §9.3 "The fast penalty").
+  double io_fast_penalty = 0.0;
   double mf_dcn_loop_gain = 0.5;   ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
   double pc_dcn_gain = 0.5;        ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
   bool io_dcn_nonnegative = true;  ///< w_iodcn ≥ 0 (the IO–DCN path stays negative feedback on the error)
@@ -128,6 +131,9 @@ struct AutoScalingParameters {
         field("io_crossing_penalty_velocity", &P::io_crossing_penalty_velocity,
               "IO-DCN, velocity-error channel: a sign change of io depresses 1 + this times as much as agreement "
               "potentiates",
+              "", io::non_negative),
+        field("io_fast_penalty", &P::io_fast_penalty,
+              "IO-DCN, every channel: the error's tick-to-tick change depresses by MTP times this per unit (0: none)",
               "", io::non_negative),
         field("mf_dcn_loop_gain", &P::mf_dcn_loop_gain,
               "bound on |sum over channels of w_mfdcn|, the efference-copy loop gain (0: none)", "",
