@@ -107,14 +107,16 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
                       circuit_nodes.emplace_back(key, v);  // parsed below, once inverse_position is known
                     }
                   });
+  // The file's node of a circuit key, or an empty node (the defaults) where the file has none.
+  const auto circuit_node = [&](const std::string& key) {
+    for (const auto& [k, v] : circuit_nodes)
+      if (k == key) return v;
+    return YAML::Node();
+  };
   // inverse_position sets the inverse circuit's number of mossy fibres (docs/model.md §5).
-  const int inverse_inputs = (c.inverse_position ? 3 : 2) * N;
-  c.inverse_circuit = parse_circuit(rd, YAML::Node(), N, inverse_inputs, "controller.inverse");
-  c.forward_circuit = parse_circuit(rd, YAML::Node(), N, 2 * N, "controller.forward");
-  for (const auto& [key, v] : circuit_nodes) {
-    const bool inverse = key == "controller.inverse";
-    (inverse ? c.inverse_circuit : c.forward_circuit) = parse_circuit(rd, v, N, inverse ? inverse_inputs : 2 * N, key);
-  }
+  c.inverse_circuit =
+      parse_circuit(rd, circuit_node("controller.inverse"), N, (c.inverse_position ? 3 : 2) * N, "controller.inverse");
+  c.forward_circuit = parse_circuit(rd, circuit_node("controller.forward"), N, 2 * N, "controller.forward");
   // docs/model.md §9.2: without circuit keys (or with mode: auto) the settings are derived.
   if (mode.empty()) mode = circuit_nodes.empty() ? "auto" : "thesis";
   if (mode == "auto") {
@@ -137,15 +139,11 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     // (docs/model.md §9.3) on every microcircuit whose file sets none of plasticity.io_dcn.agreement,
     // crossing_penalty, agreement_lag and fast_penalty itself.
     for (const char* role : {"inverse", "forward"}) {
-      const std::string key = std::string("controller.") + role;
-      bool given = false;
-      for (const auto& [k, v] : circuit_nodes) {
-        if (k == key && v.IsMap() && v["plasticity"] && v["plasticity"].IsMap() && v["plasticity"]["io_dcn"] &&
-            v["plasticity"]["io_dcn"].IsMap() &&
-            (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"] ||
-             v["plasticity"]["io_dcn"]["agreement_lag"] || v["plasticity"]["io_dcn"]["fast_penalty"]))
-          given = true;
-      }
+      const YAML::Node v = circuit_node(std::string("controller.") + role);
+      const bool given = v.IsMap() && v["plasticity"] && v["plasticity"].IsMap() && v["plasticity"]["io_dcn"] &&
+                         v["plasticity"]["io_dcn"].IsMap() &&
+                         (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"] ||
+                          v["plasticity"]["io_dcn"]["agreement_lag"] || v["plasticity"]["io_dcn"]["fast_penalty"]);
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);
     }
   } else if (have_auto) {
