@@ -38,7 +38,7 @@ const char* describe(CircuitStatus s) noexcept {
 
 Circuit::Circuit(CircuitParameters params) : params_(std::move(params)) {
   params_.validate();
-  state_.resize(params_.joints, params_.channels, params_.io_history_ticks());
+  state_.resize(params_.joints, params_.channels, params_.io_history_ticks(), params_.io_turnover_used());
   layer_ = make_granular_layer(params_);
   x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
 }
@@ -52,13 +52,13 @@ Circuit::Circuit(CircuitParameters params, std::unique_ptr<GranularLayer> layer)
     params_.lwpr = lwpr->model().parameters();
   }
   params_.validate();
-  state_.resize(params_.joints, params_.channels, params_.io_history_ticks());
+  state_.resize(params_.joints, params_.channels, params_.io_history_ticks(), params_.io_turnover_used());
   layer_ = std::move(layer);
   x_pf_external_ = Eigen::VectorXd::Zero(params_.joints);
 }
 
 void Circuit::reset() {
-  state_.resize(params_.joints, params_.channels, params_.io_history_ticks());
+  state_.resize(params_.joints, params_.channels, params_.io_history_ticks(), params_.io_turnover_used());
   if (layer_) layer_->reset();
   x_pf_external_.setZero();
   learning_enabled_ = true;
@@ -171,15 +171,27 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     // No granular prediction (exactly 0): p = 0, and PC–DCN has nothing to act on (docs/model.md §9.3).
     const bool learn_pc_dcn = !(jp.pc_dcn_needs_pf && S.x_pf[n] == 0.0);
     for (int c = 0; c < C; ++c) {
-      // io(k − L) for the agreement drive: the last tick's, or the history's ring (block t mod H).
-      const int lag = P.at(n, c).rule<IoDcnRule>().agreement_lag;
-      const double io_lagged = lag == 1 ? S.io(n, c) : S.io_history(n, history_slot(S.ticks - lag) * C + c);
+      // io(k − m), m ≥ 2, from the history's ring (block t mod H, valid for m ≤ H + 1); io(k − 1) is S.io.
+      const auto io_back = [&](int m) {
+        return m == 1 ? S.io(n, c) : S.io_history(n, history_slot(S.ticks - m) * C + c);
+      };
+      const ChannelParameters& ch = P.at(n, c);
+      const IoDcnRule& rule = ch.rule<IoDcnRule>();
+      IoPast past{io_back(rule.agreement_lag), S.io(n, c)};
+      if (rule.oscillation_penalty > 0.0) {  // docs/model.md §9.3: r(k) from Δ(k) and Δ(k−2)
+        IoTurnover t{S.io_turnover(n, 2 * c), S.io_turnover(n, 2 * c + 1)};
+        past.turnover = rule.turnover(t, nsym(errors(n, c), ch.range_io) - S.io(n, c), io_back(2) - io_back(3));
+        if (P.learn_synapses && learning_enabled_) {
+          S.io_turnover(n, 2 * c) = t.product;
+          S.io_turnover(n, 2 * c + 1) = t.power;
+        }
+      }
       if (H > 0) S.io_history(n, history_slot(S.ticks - 1) * C + c) = S.io(n, c);  // io(k−1) joins the history
       MicrocircuitWeights w;
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
       const MicrocircuitSignals m =
-          microcircuit_step(P.at(n, c), range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
-                            S.x_pf[n], teach[n], x_dcn_previous, io_lagged, S.io(n, c), w, learn_pc_dcn);
+          microcircuit_step(ch, range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
+                            S.x_pf[n], teach[n], x_dcn_previous, past, w, learn_pc_dcn);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;

@@ -92,9 +92,17 @@ void check_range(const SignalRange& r, const std::string& name) {
 }  // namespace
 
 int CircuitParameters::io_history_ticks() const {
-  int lag = 1;
-  for (const ChannelParameters& ch : channel) lag = std::max(lag, ch.rule<IoDcnRule>().agreement_lag);
-  return lag - 1;
+  int back = 1;  // the earliest tick k − m any channel's IO–DCN rule reads (docs/model.md §9.3)
+  for (const ChannelParameters& ch : channel) {
+    const IoDcnRule& r = ch.rule<IoDcnRule>();
+    back = std::max({back, r.agreement_lag, r.oscillation_penalty > 0.0 ? 3 : 1});
+  }
+  return back - 1;
+}
+
+bool CircuitParameters::io_turnover_used() const {
+  return std::any_of(channel.begin(), channel.end(),
+                     [](const ChannelParameters& ch) { return ch.rule<IoDcnRule>().oscillation_penalty > 0.0; });
 }
 
 void CircuitParameters::validate() const {

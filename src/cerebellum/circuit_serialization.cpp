@@ -87,9 +87,10 @@ constexpr std::int32_t kVersion = 1;
 
 /// The state in the order of the file: the weights (PlasticityRules' order), the signals of
 /// CircuitState::signal_fields() in their order (the units as one int32 per joint), then the io
-/// history of H ticks (N × C·H; nothing when H = 0).
+/// history of H ticks (N × C·H; nothing when H = 0), then the oscillation penalty's running means
+/// (N × 2C; nothing without the penalty).
 template <class A>
-void describe_state(A& a, CircuitState& s, int N, int C, int H) {
+void describe_state(A& a, CircuitState& s, int N, int C, int H, bool turnover) {
   for (Eigen::MatrixXd& w : s.weights) a.matrix("state matrix", w, N, C);
   io::for_each_field(CircuitState::signal_fields(), [&](const auto& f) {
     auto& v = s.*f.member;
@@ -103,6 +104,7 @@ void describe_state(A& a, CircuitState& s, int N, int C, int H) {
     }
   });
   a.matrix("io history", s.io_history, N, C * H);
+  a.matrix("io turnover", s.io_turnover, N, turnover ? 2 * C : 0);
 }
 }  // namespace
 
@@ -118,7 +120,7 @@ std::string Circuit::state_bytes() const {
   body.scalar("ticks", ticks);
   const int N = params_.joints, C = params_.channels;
   CircuitState s = state_;
-  describe_state(body, s, N, C, params_.io_history_ticks());
+  describe_state(body, s, N, C, params_.io_history_ticks(), params_.io_turnover_used());
   std::string granular = layer_ ? layer_->save_bytes() : std::string();
   body.scalar("granular", granular);
   return io::detail::seal(kMagic, kVersion, body.out);
@@ -139,7 +141,7 @@ void Circuit::load_state_bytes(const std::string& bytes, const std::string& path
     CircuitState s = state_;
     body.scalar("ticks", s.ticks);
     const int N = params_.joints, C = params_.channels;
-    describe_state(body, s, N, C, params_.io_history_ticks());
+    describe_state(body, s, N, C, params_.io_history_ticks(), params_.io_turnover_used());
     std::string granular;
     body.scalar("granular", granular);
     if (body.position() != payload.size()) fail("trailing bytes");

@@ -4,7 +4,7 @@
 
 namespace mcnn::cerebellum {
 
-void CircuitState::resize(int joints, int channels, int history_ticks) {
+void CircuitState::resize(int joints, int channels, int history_ticks, bool turnover) {
   for (Eigen::MatrixXd& w : weights) w = Eigen::MatrixXd::Zero(joints, channels);
   io::for_each_field(signal_fields(), [&](const auto& f) {
     auto& v = this->*f.member;
@@ -16,6 +16,7 @@ void CircuitState::resize(int joints, int channels, int history_ticks) {
     }
   });
   io_history = Eigen::MatrixXd::Zero(joints, static_cast<Eigen::Index>(channels) * history_ticks);
+  io_turnover = Eigen::MatrixXd::Zero(joints, turnover ? 2 * static_cast<Eigen::Index>(channels) : 0);
   ticks = 0;
 }
 

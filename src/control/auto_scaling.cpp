@@ -63,6 +63,9 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
       ch.rule<cerebellum::IoDcnRule>().crossing_penalty = velocity ? io_crossing_penalty_velocity : io_crossing_penalty;
       ch.rule<cerebellum::IoDcnRule>().agreement_lag = 2 * sensor_delay + 1;
       ch.rule<cerebellum::IoDcnRule>().fast_penalty = io_fast_penalty;
+      ch.rule<cerebellum::IoDcnRule>().oscillation_penalty = io_oscillation_penalty;
+      ch.rule<cerebellum::IoDcnRule>().oscillation_ticks =
+          static_cast<int>(std::clamp(std::round(io_oscillation_time / dt), 1.0, 1e7));
     }
   }
 }

@@ -137,13 +137,18 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     c.automatic = automatic;
     // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty
     // (docs/model.md §9.3) on every microcircuit whose file sets none of plasticity.io_dcn.agreement,
-    // crossing_penalty, agreement_lag and fast_penalty itself.
+    // crossing_penalty, agreement_lag, fast_penalty and oscillation_penalty itself.
     for (const char* role : {"inverse", "forward"}) {
       const YAML::Node v = circuit_node(std::string("controller.") + role);
-      const bool given = v.IsMap() && v["plasticity"] && v["plasticity"].IsMap() && v["plasticity"]["io_dcn"] &&
-                         v["plasticity"]["io_dcn"].IsMap() &&
-                         (v["plasticity"]["io_dcn"]["agreement"] || v["plasticity"]["io_dcn"]["crossing_penalty"] ||
-                          v["plasticity"]["io_dcn"]["agreement_lag"] || v["plasticity"]["io_dcn"]["fast_penalty"]);
+      const auto map_child = [](const YAML::Node& n, const char* key) {
+        return n.IsMap() && n[key] && n[key].IsMap() ? n[key] : YAML::Node();
+      };
+      const YAML::Node io_dcn = map_child(map_child(v, "plasticity"), "io_dcn");
+      bool given = false;
+      if (io_dcn.IsMap())
+        for (const char* key :
+             {"agreement", "crossing_penalty", "agreement_lag", "fast_penalty", "oscillation_penalty"})
+          given = given || static_cast<bool>(io_dcn[key]);
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);
     }
   } else if (have_auto) {

@@ -118,6 +118,58 @@ TEST(Circuit, TheAgreementLagSignsTheErrorByTheOneLTicksEarlier) {
   EXPECT_EQ(second.state().io_history, whole.state().io_history);
 }
 
+// The oscillation penalty (docs/model.md §9.3) in a circuit: a position error of ±0.2 that turns over
+// every 2 ticks (+ + − −, io = ±0.5) changes by ±1 on every other tick, opposite to its change two
+// ticks earlier. With κ_o = 1 the weight falls by MTP · r(k) a tick more than without, r(k) from the
+// running means computed here by hand from the same io. The means are state: a circuit saved at tick 21 and reloaded
+// continues bit for bit.
+TEST(Circuit, TheOscillationPenaltyFollowsTheTurnoverOfTheErrorsChange) {
+  const auto circuit = [](double penalty) {
+    CircuitParameters p = one_joint_external();
+    for (ChannelParameters& ch : p.channel) {
+      ch.rule<IoDcnRule>().agreement = 1.0;
+      ch.rule<IoDcnRule>().oscillation_penalty = penalty;
+      ch.rule<IoDcnRule>().oscillation_ticks = 10;
+    }
+    return Circuit(p);
+  };
+  Eigen::VectorXd mf = Eigen::VectorXd::Zero(1), teach = Eigen::VectorXd::Zero(1), pf = Eigen::VectorXd::Zero(1), y(1);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, 2);
+  const auto io_at = [](int k) { return k < 0 ? 0.0 : (k / 2) % 2 == 0 ? 0.5 : -0.5; };
+  const auto run = [&](Circuit& c, int from, int to) {
+    for (int k = from; k < to; ++k) {
+      e(0, 0) = io_at(k) * 0.4;  // range_io is [−0.4, 0.4]
+      ASSERT_EQ(c.tick(mf, teach, e, pf, y), CircuitStatus::ok);
+    }
+  };
+  Circuit plain = circuit(0.0), penalised = circuit(1.0);
+  EXPECT_EQ(plain.state().io_turnover.cols(), 0);
+  EXPECT_EQ(penalised.state().io_turnover.cols(), 2 * 2) << "m and s per channel";
+  EXPECT_EQ(penalised.state().io_history.cols(), 2 * 2) << "io(k − 2) and io(k − 3) per channel";
+  run(plain, 0, 60);
+  run(penalised, 0, 60);
+  double m = 0.0, v = 0.0, sum_ratio = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    const double change = io_at(k) - io_at(k - 1), earlier = io_at(k - 2) - io_at(k - 3);
+    m += (-change * earlier - m) / 10.0;
+    v += (change * change - v) / 10.0;
+    if (v > 0.0) sum_ratio += std::max(0.0, m - std::sqrt(1.0 / 19.0) * v) / std::sqrt(v);
+  }
+  EXPECT_GT(sum_ratio, 20.0);  // r → (1 − √(1/19)) / √2 ≈ 0.54 once the means have filled
+  EXPECT_NEAR(penalised.state().weight<IoDcnRule>()(0, 0), plain.state().weight<IoDcnRule>()(0, 0) - 1e-4 * sum_ratio,
+              1e-12);
+  EXPECT_NEAR(penalised.state().io_turnover(0, 0), m, 1e-12);
+  EXPECT_NEAR(penalised.state().io_turnover(0, 1), v, 1e-12);
+
+  Circuit whole = circuit(1.0), first = circuit(1.0), second = circuit(1.0);
+  run(whole, 0, 40);
+  run(first, 0, 21);
+  second.load_state_bytes(first.state_bytes(), "memory");
+  run(second, 21, 40);
+  EXPECT_EQ(second.state().weight<IoDcnRule>(), whole.state().weight<IoDcnRule>());
+  EXPECT_EQ(second.state().io_turnover, whole.state().io_turnover);
+}
+
 TEST(Circuit, WithZeroErrorTheWeightsMoveAtTheRatesTheRulesPredict) {
   // io = 0, x_pf = 0 → x_pc = 0 → p = 0: ΔPF–PC = +LTP, ΔPC–DCN = −LTD, ΔMF–DCN = +LTP, ΔIO–DCN = −MTD.
   Circuit c(one_joint_external());

@@ -274,6 +274,33 @@ TEST(AutoScaling, TheFastPenaltyReachesEveryChannel) {
   EXPECT_NE(config_error(base + ", auto: {io_fast_penalty: -1}}").find("io_fast_penalty"), std::string::npos);
 }
 
+// The oscillation penalty (docs/model.md §9.3) is on in automatic mode, κ_o = 4 over T = 1 s / dt =
+// 50 ticks, on every channel of both circuits; a file's own key wins for its circuit, and the
+// thesis's mode keeps the thesis's rule (none).
+TEST(AutoScaling, TheOscillationPenaltyIsOnInAutomaticModeOnEveryChannel) {
+  const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
+  const auto settings = [&](const std::string& rest) {
+    const ControllerParameters c = controller_parameters_from_yaml(io::YamlReader("c.yaml"), YAML::Load(base + rest), 2,
+                                                                   0.02, Eigen::Vector2d(8, 3), 0);
+    std::vector<std::pair<double, int>> out;
+    for (const cerebellum::CircuitParameters* circuit : {&c.inverse_circuit, &c.forward_circuit})
+      for (const cerebellum::ChannelParameters& ch : circuit->channel)
+        out.emplace_back(ch.rule<cerebellum::IoDcnRule>().oscillation_penalty,
+                         ch.rule<cerebellum::IoDcnRule>().oscillation_ticks);
+    return out;
+  };
+  using P = std::vector<std::pair<double, int>>;
+  EXPECT_EQ(settings("}"), P(8, {4.0, 50}));
+  EXPECT_EQ(settings(", auto: {io_oscillation_penalty: 0, io_oscillation_time: 0.2}}"), P(8, {0.0, 10}));
+  P mixed(4, {4.0, 50});
+  mixed.insert(mixed.end(), 4, {1.0, 50});
+  EXPECT_EQ(settings(", mode: auto, forward: {plasticity: {io_dcn: {oscillation_penalty: 1}}}}"), mixed);
+  EXPECT_EQ(settings(", inverse: {output_gain: 5}, forward: {output_gain: 5}}"), P(8, {0.0, 50}));
+  EXPECT_NE(config_error(base + ", auto: {io_oscillation_penalty: -1}}").find("io_oscillation_penalty"),
+            std::string::npos);
+  EXPECT_NE(config_error(base + ", auto: {io_oscillation_time: 0}}").find("io_oscillation_time"), std::string::npos);
+}
+
 TEST(AutoScaling, FilesWithoutCircuitKeysAreAutomaticAndDerivedKeysAreRefused) {
   const std::string base = "{architecture: IV, pid: {kp: 2.9, ki: 1.94, kd: 0.005}, learn_start: 20, correct_start: 28";
   const ControllerParameters a =

@@ -160,9 +160,11 @@ struct CircuitParameters {
 
   ChannelParameters& at(int n, int c) { return channel[static_cast<std::size_t>(n * channels + c)]; }
   const ChannelParameters& at(int n, int c) const { return channel[static_cast<std::size_t>(n * channels + c)]; }
-  /// The ticks of io before the last one that the IO–DCN agreement drive reads: max over the
-  /// microcircuits of plasticity.io_dcn.agreement_lag, minus 1 (0: only the last tick's).
+  /// The ticks of io before the last one that the IO–DCN rule reads: max over the microcircuits of
+  /// plasticity.io_dcn.agreement_lag and (with an oscillation penalty) 3, minus 1 (0: only the last tick's).
   int io_history_ticks() const;
+  /// Whether a microcircuit's IO–DCN rule has an oscillation penalty (then the state keeps its running means).
+  bool io_turnover_used() const;
 
   /// N joints, C channels, D inputs; Appendix-B plasticity, ranges [−1, 1], gain 1, and the
   /// granular LWPR of the authors: init_D = 0.5·I, init_alpha = 100, w_gen = 0.4, w_prune = 0.95,

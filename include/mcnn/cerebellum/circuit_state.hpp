@@ -39,6 +39,9 @@ struct CircuitState {
   /// io of the H ticks before the last (H = CircuitParameters::io_history_ticks()), for the IO–DCN
   /// agreement drive's lag: N × (C·H), io of tick t in column block t mod H (state; empty when H = 0).
   Eigen::MatrixXd io_history;
+  /// The IO–DCN oscillation penalty's running means (IoTurnover m, v) per microcircuit: N × 2C, columns
+  /// 2c and 2c + 1 (state; empty when no channel has the penalty).
+  Eigen::MatrixXd io_turnover;
   Eigen::VectorXi units;   ///< units of the granular layer per joint after the tick (LWPR: receptive fields)
   std::int64_t ticks = 0;  ///< accepted ticks
 
@@ -90,8 +93,9 @@ struct CircuitState {
                                 &S::units});
   }
 
-  /// All matrices N × C and vectors N, and io_history N × (C·history_ticks), zero.
-  void resize(int joints, int channels, int history_ticks);
+  /// All matrices N × C and vectors N, io_history N × (C·history_ticks) and io_turnover N × 2C (with
+  /// `turnover`, else N × 0), zero.
+  void resize(int joints, int channels, int history_ticks, bool turnover);
 };
 
 /// A column of a CSV of circuit signals: its name and where its values are (per joint: `real` or

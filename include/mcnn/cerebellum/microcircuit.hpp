@@ -105,16 +105,14 @@ struct WeightBounds {
 /// One tick of a microcircuit, in the order of docs/model.md §3: io; PF–PC change, x_pc; p and d;
 /// PC–DCN change, x_pcdcn; MF–DCN change, x_mfdcn; IO–DCN change, x_iodcn. Each weight changes before
 /// it is used; with `learn` false the weights are only read, and with `learn_pc_dcn` false the PC–DCN
-/// weight is (JointParameters::pc_dcn_needs_pf). `io_lagged` is the io of the tick the IO–DCN
-/// rule's sign-agreement drive compares with, L ticks earlier (0 before tick L), and `io_previous` the
-/// last tick's (its fast penalty; 0 before the first tick). p = Nsym(x_pc; range_p) and
+/// weight is (JointParameters::pc_dcn_needs_pf). `io_past` holds the io of the earlier ticks the IO–DCN
+/// rule reads (its sign-agreement drive and penalties; 0 before each tick). p = Nsym(x_pc; range_p) and
 /// d = Nsym(x_dcn(k−1); range_dcn) (the joint's range_signal times its homeostatic scale λ, and
 /// times its dcn_range_factor).
 inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const SignalRange& range_p,
                                              const SignalRange& range_dcn, const WeightBounds& bound, bool learn,
                                              double error, double x_pf, double x_teach, double x_dcn_previous,
-                                             double io_lagged, double io_previous, MicrocircuitWeights& w,
-                                             bool learn_pc_dcn = true) {
+                                             const IoPast& io_past, MicrocircuitWeights& w, bool learn_pc_dcn = true) {
   double& w_pfpc = w[PlasticityRules::index<PfPcRule>()];
   double& w_pcdcn = w[PlasticityRules::index<PcDcnRule>()];
   double& w_mfdcn = w[PlasticityRules::index<MfDcnRule>()];
@@ -129,7 +127,7 @@ inline MicrocircuitSignals microcircuit_step(const ChannelParameters& ch, const 
   s.x_pcdcn = w_pcdcn * s.p;
   if (learn) w_mfdcn = bound.update(w_mfdcn, ch.rule<MfDcnRule>().delta(s.p), s.io);
   s.x_mfdcn = w_mfdcn * x_teach;
-  if (learn) w_iodcn = bound.update(w_iodcn, ch.rule<IoDcnRule>().delta(s.io, io_lagged, io_previous), s.io);
+  if (learn) w_iodcn = bound.update(w_iodcn, ch.rule<IoDcnRule>().delta(s.io, io_past), s.io);
   s.x_iodcn = w_iodcn * s.io;
   return s;
 }

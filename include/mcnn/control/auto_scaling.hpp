@@ -58,9 +58,14 @@ struct AutoScalingParameters {
   /// κ: the IO–DCN rule's fast penalty on every channel, depression by MTP·κ·|io(k) − io(k−1)| (0: none;
   /// docs/model.md §9.3 "The fast penalty").
   double io_fast_penalty = 0.0;
-  double mf_dcn_loop_gain = 0.5;   ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
-  double pc_dcn_gain = 0.5;        ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
-  bool io_dcn_nonnegative = true;  ///< w_iodcn ≥ 0 (the IO–DCN path stays negative feedback on the error)
+  /// κ_o: the IO–DCN rule's oscillation penalty on every channel, depression by MTP·κ_o·r(k), the
+  /// turnover ratio of the error's change over two ticks (0: none; docs/model.md §9.3 "The oscillation
+  /// penalty").
+  double io_oscillation_penalty = 4.0;
+  double io_oscillation_time = 1.0;  ///< [s] the oscillation penalty's averaging time T·dt
+  double mf_dcn_loop_gain = 0.5;     ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
+  double pc_dcn_gain = 0.5;          ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
+  bool io_dcn_nonnegative = true;    ///< w_iodcn ≥ 0 (the IO–DCN path stays negative feedback on the error)
   /// d [ticks]: the robot's sensor delay, what its user knows of it (an experiment takes its
   /// `sensors.delay` unless the file sets this); the IO–DCN agreement drive's lag is L = 2d + 1.
   int sensor_delay = 0;
@@ -135,6 +140,12 @@ struct AutoScalingParameters {
         field("io_fast_penalty", &P::io_fast_penalty,
               "IO-DCN, every channel: the error's tick-to-tick change depresses by MTP times this per unit (0: none)",
               "", io::non_negative),
+        field("io_oscillation_penalty", &P::io_oscillation_penalty,
+              "IO-DCN, every channel: the error's change turning over within two ticks (the turnover ratio) "
+              "depresses by MTP times this per unit (0: none)",
+              "", io::non_negative),
+        field("io_oscillation_time", &P::io_oscillation_time, "the oscillation penalty's averaging time", "s",
+              io::positive),
         field("mf_dcn_loop_gain", &P::mf_dcn_loop_gain,
               "bound on |sum over channels of w_mfdcn|, the efference-copy loop gain (0: none)", "",
               io::Bounds{0.0, 1.0, false, true}),
