@@ -137,7 +137,7 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     c.automatic = automatic;
     // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty
     // (docs/model.md §9.3) on every microcircuit whose file sets none of plasticity.io_dcn.agreement,
-    // crossing_penalty, agreement_lag, fast_penalty and oscillation_penalty itself.
+    // crossing_penalty, agreement_lag, fast_penalty, oscillation_penalty and oscillation_ticks itself.
     for (const char* role : {"inverse", "forward"}) {
       const YAML::Node v = circuit_node(std::string("controller.") + role);
       const auto map_child = [](const YAML::Node& n, const char* key) {
@@ -146,8 +146,8 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
       const YAML::Node io_dcn = map_child(map_child(v, "plasticity"), "io_dcn");
       bool given = false;
       if (io_dcn.IsMap())
-        for (const char* key :
-             {"agreement", "crossing_penalty", "agreement_lag", "fast_penalty", "oscillation_penalty"})
+        for (const char* key : {"agreement", "crossing_penalty", "agreement_lag", "fast_penalty", "oscillation_penalty",
+                                "oscillation_ticks"})
           given = given || static_cast<bool>(io_dcn[key]);
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);
     }

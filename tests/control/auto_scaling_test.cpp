@@ -274,7 +274,7 @@ TEST(AutoScaling, TheFastPenaltyReachesEveryChannel) {
   EXPECT_NE(config_error(base + ", auto: {io_fast_penalty: -1}}").find("io_fast_penalty"), std::string::npos);
 }
 
-// The oscillation penalty (docs/model.md §9.3) is on in automatic mode, κ_o = 4 over T = 1 s / dt =
+// The oscillation penalty (docs/model.md §9.3) is on in automatic mode, κ_o = 2 over T = 1 s / dt =
 // 50 ticks, on every channel of both circuits; a file's own key wins for its circuit, and the
 // thesis's mode keeps the thesis's rule (none).
 TEST(AutoScaling, TheOscillationPenaltyIsOnInAutomaticModeOnEveryChannel) {
@@ -290,11 +290,14 @@ TEST(AutoScaling, TheOscillationPenaltyIsOnInAutomaticModeOnEveryChannel) {
     return out;
   };
   using P = std::vector<std::pair<double, int>>;
-  EXPECT_EQ(settings("}"), P(8, {4.0, 50}));
+  EXPECT_EQ(settings("}"), P(8, {2.0, 50}));
   EXPECT_EQ(settings(", auto: {io_oscillation_penalty: 0, io_oscillation_time: 0.2}}"), P(8, {0.0, 10}));
-  P mixed(4, {4.0, 50});
+  P mixed(4, {2.0, 50});
   mixed.insert(mixed.end(), 4, {1.0, 50});
   EXPECT_EQ(settings(", mode: auto, forward: {plasticity: {io_dcn: {oscillation_penalty: 1}}}}"), mixed);
+  P ticks(4, {0.0, 7});  // a file's own averaging time counts as its own IO–DCN rule, with no penalty
+  ticks.insert(ticks.begin(), 4, {2.0, 50});
+  EXPECT_EQ(settings(", mode: auto, forward: {plasticity: {io_dcn: {oscillation_ticks: 7}}}}"), ticks);
   EXPECT_EQ(settings(", inverse: {output_gain: 5}, forward: {output_gain: 5}}"), P(8, {0.0, 50}));
   EXPECT_NE(config_error(base + ", auto: {io_oscillation_penalty: -1}}").find("io_oscillation_penalty"),
             std::string::npos);

@@ -61,7 +61,7 @@ struct AutoScalingParameters {
   /// κ_o: the IO–DCN rule's oscillation penalty on every channel, depression by MTP·κ_o·r(k), the
   /// turnover ratio of the error's change over two ticks (0: none; docs/model.md §9.3 "The oscillation
   /// penalty").
-  double io_oscillation_penalty = 4.0;
+  double io_oscillation_penalty = 2.0;
   double io_oscillation_time = 1.0;  ///< [s] the oscillation penalty's averaging time T·dt
   double mf_dcn_loop_gain = 0.5;     ///< β_mf: |Σ_c w_mfdcn| ≤ β_mf (< 1: the efference-copy loop a contraction)
   double pc_dcn_gain = 0.5;          ///< β_pc: Σ_c |w_pcdcn| ≤ β_pc
