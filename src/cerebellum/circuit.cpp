@@ -145,6 +145,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     if (g == GranularStatus::grew) status = CircuitStatus::granular_capacity_grown;
   }
 
+  const bool learn = P.learn_synapses && learning_enabled_;
   const WeightBounds bound{P.clip_weights, P.weight_min, P.weight_max, P.leak, P.leak_rate};
   const auto H = static_cast<std::int64_t>(S.io_history.cols() / std::max(C, 1));
   const auto history_slot = [H](std::int64_t t) { return static_cast<int>(((t % H) + H) % H); };
@@ -157,7 +158,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
     // The homeostatic Purkinje range (docs/model.md §3.2), from the last tick's x_pc.
     double lambda = 1.0;
     if (jp.purkinje_range_gain > 0.0) {
-      if (P.learn_synapses && learning_enabled_) {
+      if (learn) {
         const double power = S.x_pc.row(n).squaredNorm() / C;
         S.x_pc_power[n] += (power - S.x_pc_power[n]) / jp.purkinje_range_ticks;
       }
@@ -178,20 +179,18 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
       const ChannelParameters& ch = P.at(n, c);
       const IoDcnRule& rule = ch.rule<IoDcnRule>();
       IoPast past{io_back(rule.agreement_lag), S.io(n, c)};
-      if (rule.oscillation_penalty > 0.0) {  // docs/model.md §9.3: r(k) from Δ(k) and Δ(k−2)
+      // docs/model.md §9.3: r(k) from Δ(k) and Δ(k−2); only a learning tick reads it or moves its means.
+      if (learn && rule.oscillation_penalty > 0.0) {
         IoTurnover t{S.io_turnover(n, 2 * c), S.io_turnover(n, 2 * c + 1)};
         past.turnover = rule.turnover(t, nsym(errors(n, c), ch.range_io) - S.io(n, c), io_back(2) - io_back(3));
-        if (P.learn_synapses && learning_enabled_) {
-          S.io_turnover(n, 2 * c) = t.product;
-          S.io_turnover(n, 2 * c + 1) = t.power;
-        }
+        S.io_turnover(n, 2 * c) = t.product;
+        S.io_turnover(n, 2 * c + 1) = t.power;
       }
       if (H > 0) S.io_history(n, history_slot(S.ticks - 1) * C + c) = S.io(n, c);  // io(k−1) joins the history
       MicrocircuitWeights w;
       for (std::size_t r = 0; r < w.size(); ++r) w[r] = S.weights[r](n, c);
-      const MicrocircuitSignals m =
-          microcircuit_step(ch, range_p, range_dcn, bound, P.learn_synapses && learning_enabled_, errors(n, c),
-                            S.x_pf[n], teach[n], x_dcn_previous, past, w, learn_pc_dcn);
+      const MicrocircuitSignals m = microcircuit_step(ch, range_p, range_dcn, bound, learn, errors(n, c), S.x_pf[n],
+                                                      teach[n], x_dcn_previous, past, w, learn_pc_dcn);
       for (std::size_t r = 0; r < w.size(); ++r) S.weights[r](n, c) = w[r];
       S.io(n, c) = m.io;
       S.x_pc(n, c) = m.x_pc;
@@ -204,7 +203,7 @@ CircuitStatus Circuit::run(const Eigen::Ref<const Eigen::VectorXd>& mf, const Ei
       sum_mf += m.x_mfdcn;
       sum_io += m.x_iodcn;
     }
-    if (P.learn_synapses && learning_enabled_) bound_nuclear_weights(jp, n);
+    if (learn) bound_nuclear_weights(jp, n);
     // (3) Deep cerebellar nuclei.
     S.dcn_pc[n] = P.pc_on ? sum_pc : 0.0;
     S.dcn_mf[n] = P.mf_on ? sum_mf : 0.0;

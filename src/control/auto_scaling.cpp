@@ -59,15 +59,19 @@ void AutoScalingParameters::configure_circuit(cerebellum::CircuitParameters& cir
     if (!keep_agreement) {
       // Channels are joint-major: channel i is error channel i mod C of its joint (0: ε, 1: e_fb / e_tot).
       const bool velocity = i % static_cast<std::size_t>(circuit.channels) != 0;
-      ch.rule<cerebellum::IoDcnRule>().agreement = 1.0;
-      ch.rule<cerebellum::IoDcnRule>().crossing_penalty = velocity ? io_crossing_penalty_velocity : io_crossing_penalty;
-      ch.rule<cerebellum::IoDcnRule>().agreement_lag = 2 * sensor_delay + 1;
-      ch.rule<cerebellum::IoDcnRule>().fast_penalty = io_fast_penalty;
-      ch.rule<cerebellum::IoDcnRule>().oscillation_penalty = io_oscillation_penalty;
-      ch.rule<cerebellum::IoDcnRule>().oscillation_ticks =
-          static_cast<int>(std::clamp(std::round(io_oscillation_time / dt), 1.0, 1e7));
+      cerebellum::IoDcnRule& rule = ch.rule<cerebellum::IoDcnRule>();
+      rule.agreement = 1.0;
+      rule.crossing_penalty = velocity ? io_crossing_penalty_velocity : io_crossing_penalty;
+      rule.agreement_lag = 2 * sensor_delay + 1;
+      rule.fast_penalty = io_fast_penalty;
+      rule.oscillation_penalty = io_oscillation_penalty;
+      rule.oscillation_ticks = static_cast<int>(std::clamp(std::round(io_oscillation_time / dt), 1.0, 1e7));
     }
   }
+}
+
+std::vector<std::string_view> AutoScalingParameters::io_dcn_keys() {
+  return {"agreement", "crossing_penalty", "agreement_lag", "fast_penalty", "oscillation_penalty", "oscillation_ticks"};
 }
 
 std::vector<std::string_view> AutoScalingParameters::derived_circuit_keys() {

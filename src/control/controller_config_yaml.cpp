@@ -135,20 +135,18 @@ ControllerParameters controller_parameters_from_yaml(const io::YamlReader& rd, c
     automatic.effort_limit = effort_limit;
     if (!(auto_node && auto_node.IsMap() && auto_node["sensor_delay"])) automatic.sensor_delay = sensor_delay;
     c.automatic = automatic;
-    // The circuits' automatic form; the sign-agreement IO–DCN drive and its crossing penalty
-    // (docs/model.md §9.3) on every microcircuit whose file sets none of plasticity.io_dcn.agreement,
-    // crossing_penalty, agreement_lag, fast_penalty, oscillation_penalty and oscillation_ticks itself.
+    // The circuits' automatic form; the sign-agreement IO–DCN drive and its penalties (docs/model.md §9.3)
+    // on every microcircuit whose file sets none of AutoScalingParameters::io_dcn_keys() itself.
+    const auto map_child = [](const YAML::Node& n, const char* key) {
+      return n.IsMap() && n[key] && n[key].IsMap() ? n[key] : YAML::Node();
+    };
     for (const char* role : {"inverse", "forward"}) {
-      const YAML::Node v = circuit_node(std::string("controller.") + role);
-      const auto map_child = [](const YAML::Node& n, const char* key) {
-        return n.IsMap() && n[key] && n[key].IsMap() ? n[key] : YAML::Node();
-      };
-      const YAML::Node io_dcn = map_child(map_child(v, "plasticity"), "io_dcn");
+      const YAML::Node io_dcn =
+          map_child(map_child(circuit_node(std::string("controller.") + role), "plasticity"), "io_dcn");
       bool given = false;
       if (io_dcn.IsMap())
-        for (const char* key : {"agreement", "crossing_penalty", "agreement_lag", "fast_penalty", "oscillation_penalty",
-                                "oscillation_ticks"})
-          given = given || static_cast<bool>(io_dcn[key]);
+        for (const std::string_view key : AutoScalingParameters::io_dcn_keys())
+          given = given || static_cast<bool>(io_dcn[std::string(key)]);
       automatic.configure_circuit(role[0] == 'i' ? c.inverse_circuit : c.forward_circuit, dt, given);
     }
   } else if (have_auto) {

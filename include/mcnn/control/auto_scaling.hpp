@@ -219,6 +219,9 @@ struct AutoScalingParameters {
   void configure_circuit(cerebellum::CircuitParameters& circuit, double dt, bool keep_agreement = false) const;
   /// The circuit keys configure_circuit() derives: the names of JointParameters' fields, then "range_io".
   static std::vector<std::string_view> derived_circuit_keys();
+  /// The plasticity.io_dcn keys configure_circuit() writes unless `keep_agreement`: a file that sets any of
+  /// them keeps its own IO–DCN rule.
+  static std::vector<std::string_view> io_dcn_keys();
 };
 
 /// The observed statistics and the scales derived from them (one instance per controller).
