@@ -19,6 +19,65 @@
 
 namespace mcnn::plants {
 
+namespace {
+
+/// Whether actuator a of model m drives joint `jnt` (MuJoCo's joint and joint-in-parent transmissions).
+bool drives_joint(const mjModel* m, int a, int jnt) {
+  const int type = m->actuator_trntype[a];
+  return (type == mjTRN_JOINT || type == mjTRN_JOINTINPARENT) && m->actuator_trnid[2 * a] == jnt;
+}
+
+/// The bound on |force| of actuator a that holds in both directions, or 0 when the model bounds it
+/// nowhere: the smaller magnitude of its forcerange when force-limited, else, for a ctrl-limited
+/// direct motor (fixed gain, no bias, no activation dynamics: force = gain·ctrl), |gain| times the
+/// smaller magnitude of its ctrlrange.
+double actuator_force_bound(const mjModel* m, int a) {
+  const auto two_sided = [](const mjtNum* range) { return std::min(std::abs(range[0]), std::abs(range[1])); };
+  if (m->actuator_forcelimited[a]) return two_sided(m->actuator_forcerange + 2 * a);
+  const bool motor = m->actuator_gaintype[a] == mjGAIN_FIXED && m->actuator_biastype[a] == mjBIAS_NONE &&
+                     m->actuator_dyntype[a] == mjDYN_NONE;
+  if (motor && m->actuator_ctrllimited[a])
+    return std::abs(m->actuator_gainprm[mjNGAIN * a]) * two_sided(m->actuator_ctrlrange + 2 * a);
+  return 0.0;
+}
+
+/// The effort limits of the controlled joints `ids` (names `names`) from the model's actuators:
+/// limit_n = Σ |gear_a| · F_a over the actuators a on joint n (actuator_force_bound). Empty when no
+/// controlled joint has an actuator; a reason naming the joint when some have and one cannot be bounded.
+Eigen::VectorXd model_effort_limits(const mjModel* m, const std::vector<int>& ids,
+                                    const std::vector<std::string>& names, std::string& problem) {
+  Eigen::VectorXd limit = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ids.size()));
+  std::vector<int> count(ids.size(), 0);
+  for (std::size_t n = 0; n < ids.size(); ++n) {
+    for (int a = 0; a < m->nu; ++a) {
+      if (!drives_joint(m, a, ids[n])) continue;
+      ++count[n];
+      const double bound = actuator_force_bound(m, a);
+      if (!(bound > 0.0) || !std::isfinite(bound)) {
+        const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a);
+        problem = fmt::format(
+            "joint '{}': its actuator {} bounds no force in both directions (no two-sided forcerange, and not a "
+            "ctrl-limited motor); set plant.effort_limit",
+            names[n], name ? fmt::format("'{}'", name) : fmt::format("#{}", a));
+        return {};
+      }
+      limit[static_cast<Eigen::Index>(n)] += std::abs(m->actuator_gear[6 * a]) * bound;
+    }
+  }
+  if (std::all_of(count.begin(), count.end(), [](int c) { return c == 0; })) return {};
+  for (std::size_t n = 0; n < ids.size(); ++n) {
+    if (count[n] == 0) {
+      problem = fmt::format(
+          "joint '{}' has no actuator in the model while other controlled joints have: set plant.effort_limit",
+          names[n]);
+      return {};
+    }
+  }
+  return limit;
+}
+
+}  // namespace
+
 MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
   if (!std::filesystem::exists(p.model_path))
     throw std::runtime_error(fmt::format("MuJoCo model '{}': file not found", p.model_path));
@@ -58,21 +117,35 @@ MujocoPlant::MujocoPlant(const MujocoPlantParameters& p) : p_(p) {
   };
   if (p.joints.empty()) fail("no controlled joints given");
   std::set<std::string> controlled, held;
+  std::vector<int> driven;  // the controlled joints, then the held ones: mcnn applies their forces
   for (const std::string& name : p.joints) {
     if (!controlled.insert(name).second) fail(fmt::format("joint '{}' is listed twice in joints", name));
     const int id = joint(name);
     qpos_adr_.push_back(model_->jnt_qposadr[id]);
     dof_adr_.push_back(model_->jnt_dofadr[id]);
+    driven.push_back(id);
   }
   const auto n_joints = static_cast<Eigen::Index>(p.joints.size());
-  if (!io::is_per_joint_limit(p.effort_limit, n_joints))
+  if (p.effort_limit.size() == 0) {
+    std::string problem;
+    p_.effort_limit = model_effort_limits(model_, driven, p.joints, problem);
+    if (!problem.empty()) fail(problem);
+  } else if (!io::is_per_joint_limit(p.effort_limit, n_joints)) {
     fail(io::per_joint_limit_problem(p.effort_limit, n_joints, "effort_limit"));
+  }
   for (const auto& h : p.held) {
     if (!held.insert(h.joint).second) fail(fmt::format("joint '{}' is listed twice in held", h.joint));
     const int id = joint(h.joint);
     if (!(h.effort > 0.0)) fail(fmt::format("held joint '{}': effort must be > 0 (got {})", h.joint, h.effort));
     held_.push_back({model_->jnt_qposadr[id], model_->jnt_dofadr[id], h.position, h.kp, h.kd, h.start, h.initial,
                      h.effort, h.release});
+    driven.push_back(id);
+  }
+  // The model's actuators on the joints mcnn drives are switched off (zero gear: no joint force), so that
+  // a position servo left at ctrl = 0 does not pull against the command; the other actuators see ctrl = 0.
+  for (int a = 0; a < model_->nu; ++a) {
+    for (const int id : driven)
+      if (drives_joint(model_, a, id)) std::fill_n(model_->actuator_gear + 6 * a, 6, 0.0);
   }
   if (!(p.initial_spread >= 0.0)) fail(fmt::format("initial_spread must be >= 0 (got {})", p.initial_spread));
   if (!(p.held_spread >= 0.0)) fail(fmt::format("held_spread must be >= 0 (got {})", p.held_spread));
@@ -362,7 +435,8 @@ PlantFactory MujocoPlant::from_yaml(const io::YamlReader& rd, const YAML::Node& 
   if (!std::filesystem::path(m.model_path).is_absolute())
     m.model_path = (std::filesystem::path(dir) / m.model_path).string();
   try {
-    MujocoPlant probe(m);  // a missing file, MuJoCo's errors, unknown joints: reported now
+    const MujocoPlant probe(m);             // a missing file, MuJoCo's errors, unknown joints: reported now
+    m.effort_limit = probe.effort_limit();  // the file's, or the model's actuators'
   } catch (const std::exception& e) {
     rd.fail(section, "plant", e.what());
   }

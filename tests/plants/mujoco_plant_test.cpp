@@ -1,10 +1,12 @@
 // The MuJoCo plant against statics and free fall, and its errors.
 #include "mcnn/io/atomic_file.hpp"
 #include "../test_temp.hpp"
+#include "mcnn/io/yaml_reader.hpp"
 #include "mcnn/plants/mujoco_plant.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
@@ -233,6 +235,74 @@ TEST(MujocoPlant, InitialSpreadIsSeededAndHeldJointsFollowInitialTargetAndReleas
   EXPECT_EQ(settled(1), a);
   EXPECT_GT(std::abs(a - b), 1e-4);
   EXPECT_LT(std::abs(a - b), 0.08 + 0.01);
+}
+
+// Hinges about z without gravity: a box with two motors, one with a force-limited position servo, one
+// with an unbounded servo, one bare. Box inertia about z: m (0.4² + 0.1²) / 12.
+const char* kActuatedModel = R"(<mujoco>
+  <option timestep="0.001" integrator="RK4" gravity="0 0 0"/>
+  <worldbody>
+    <body name="a"><joint name="motorised" type="hinge" axis="0 0 1" damping="0.5"/>
+      <geom type="box" size="0.2 0.05 0.05" mass="1"/></body>
+    <body name="b" pos="1 0 0"><joint name="servoed" type="hinge" axis="0 0 1" damping="0.5"/>
+      <geom type="box" size="0.2 0.05 0.05" mass="1"/></body>
+    <body name="c" pos="2 0 0"><joint name="unbounded" type="hinge" axis="0 0 1" damping="0.5"/>
+      <geom type="box" size="0.2 0.05 0.05" mass="1"/></body>
+    <body name="d" pos="3 0 0"><joint name="bare" type="hinge" axis="0 0 1" damping="0.5"/>
+      <geom type="box" size="0.2 0.05 0.05" mass="1"/></body>
+  </worldbody>
+  <actuator>
+    <motor name="big" joint="motorised" gear="2" ctrllimited="true" ctrlrange="-8 6"/>
+    <motor name="small" joint="motorised" gear="1" ctrllimited="true" ctrlrange="-1 1"/>
+    <position name="servo" joint="servoed" kp="50" forcelimited="true" forcerange="-5 5"/>
+    <position name="stiff" joint="unbounded" kp="50"/>
+  </actuator>
+</mujoco>)";
+
+TEST(MujocoPlant, EffortLimitsComeFromTheModelsActuatorsWhichAreSwitchedOff) {
+  MujocoPlantParameters p;
+  p.model_path = write_model("actuated.xml", kActuatedModel);
+  p.joints = {"motorised", "servoed"};
+  MujocoPlant plant(p);
+  // Σ |gear| · bound: 2 · min(8, 6) + 1 · 1 = 13 on the motors' joint; the servo's forcerange 5.
+  ASSERT_EQ(plant.effort_limit().size(), 2);
+  EXPECT_DOUBLE_EQ(plant.effort_limit()[0], 13.0);
+  EXPECT_DOUBLE_EQ(plant.effort_limit()[1], 5.0);
+  // A command of 100 is clamped to the limits; with the actuators off only damping opposes it, so the
+  // speed settles at limit / damping (time constant I / c ≈ 0.03 s). A servo still acting at ctrl = 0
+  // would hold the joint near q = 5 / 50.
+  for (int k = 0; k < 100; ++k) plant.step(Eigen::Vector2d(100.0, 100.0), 0.01);
+  EXPECT_NEAR(plant.qdot()[0], 13.0 / 0.5, 1e-6);
+  EXPECT_NEAR(plant.qdot()[1], 5.0 / 0.5, 1e-6);
+  EXPECT_GT(plant.q()[1], 5.0);
+
+  p.effort_limit = Eigen::Vector2d(1.0, 2.0);  // the file's limits win
+  EXPECT_EQ(MujocoPlant(p).effort_limit(), Eigen::Vector2d(1.0, 2.0));
+
+  // From a plant section: the factory reports the model's limits to the controller.
+  const YAML::Node section = YAML::Load("{model: '" + p.model_path + "', joints: [servoed, motorised]}");
+  const PlantFactory f = MujocoPlant::from_yaml(io::YamlReader("plant.yaml"), section, "");
+  EXPECT_EQ(f.effort_limit, Eigen::Vector2d(5.0, 13.0));
+}
+
+TEST(MujocoPlant, ActuatorsThatBoundNoForceOrAJointWithoutOneAreErrorsNamingTheJoint) {
+  const auto message = [](const std::vector<std::string>& joints) {
+    MujocoPlantParameters p;
+    p.model_path = write_model("actuated.xml", kActuatedModel);
+    p.joints = joints;
+    try {
+      MujocoPlant plant(p);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string unbounded = message({"motorised", "unbounded"});
+  EXPECT_NE(unbounded.find("joint 'unbounded': its actuator 'stiff' bounds no force"), std::string::npos) << unbounded;
+  EXPECT_NE(unbounded.find("set plant.effort_limit"), std::string::npos) << unbounded;
+  const std::string bare = message({"servoed", "bare"});
+  EXPECT_NE(bare.find("joint 'bare' has no actuator in the model"), std::string::npos) << bare;
+  EXPECT_EQ(message({"bare"}), "(no error)") << "no controlled joint has an actuator: no limit, as before";
 }
 
 }  // namespace

@@ -2,10 +2,11 @@
 /// @file
 /// A plant simulated by MuJoCo (Debian's libmujoco-dev 2.2.2): any MJCF model, with named hinge or
 /// slide joints mapped to the controller's joints and torque-controlled (generalised force added to
-/// the joint, clamped to its effort limit, held for the control period), other joints held at a
-/// position by a stiff PD, the physics timestep and integrator from the configuration, seeded
-/// perturbations of the initial state, and a free body (a ball) dropped onto a target at a given time
-/// and again whenever it falls off.
+/// the joint, clamped to its effort limit, held for the control period; the model's own actuators on
+/// the joints mcnn drives are switched off, and their force bounds give the default effort limits),
+/// other joints held at a position by a stiff PD, the physics timestep and integrator from the
+/// configuration, seeded perturbations of the initial state, and a free body (a ball) dropped onto a
+/// target at a given time and again whenever it falls off.
 
 #include "mcnn/io/field_table.hpp"
 #include "mcnn/plants/plant.hpp"
@@ -26,7 +27,11 @@ namespace mcnn::plants {
 struct MujocoPlantParameters {
   std::string model_path;           ///< MJCF file
   std::vector<std::string> joints;  ///< controlled joints, in the controller's order
-  Eigen::VectorXd effort_limit;     ///< |τ_n| ≤ limit_n [N·m]; empty = no limit
+  /// |τ_n| ≤ limit_n [N·m or N]. Empty: the model's, from the actuators on each controlled joint (Σ |gear|
+  /// times the force bound of each: its two-sided forcerange, or |gain| times the ctrlrange of a
+  /// ctrl-limited motor); no limit when no controlled joint has an actuator; an error when some have
+  /// and one cannot be bounded.
+  Eigen::VectorXd effort_limit;
   /// Joints held by the PD τ = clamp(kp (q* − q) − kd q̇, ±effort) with q* = `position` from `start`
   /// seconds on; before `start` q* = `initial`, or the joint is free when `initial` is NaN. From
   /// `release` seconds on the PD is off (e.g. a controlled joint held in position mode until its
@@ -118,7 +123,8 @@ struct MujocoPlantParameters {
     return std::make_tuple(
         field("model", &P::model_path, "MJCF file"),
         field("joints", &P::joints, "controlled joints, in the controller's order"),
-        io::sized_field("effort_limit", &P::effort_limit, &P::joint_count, "|τ_n| limit per controlled joint", "N·m",
+        io::sized_field("effort_limit", &P::effort_limit, &P::joint_count,
+                        "|τ_n| limit per controlled joint (absent: the model's actuators' limits)", "N·m",
                         io::positive),
         field("held", &P::held,
               "joints held by a PD: list of {joint, position, kp, kd, start, initial, effort, release}"),
@@ -169,6 +175,8 @@ class MujocoPlant final : public Plant {
   bool inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
                         const Eigen::Ref<const Eigen::VectorXd>& qddot,
                         Eigen::Ref<Eigen::VectorXd> tau) noexcept override;
+  /// The effort limits in force: MujocoPlantParameters::effort_limit, or the model's (see there); empty = none.
+  const Eigen::VectorXd& effort_limit() const noexcept { return p_.effort_limit; }
   /// The physics step in use [s].
   double timestep() const noexcept;
   /// How often the dropped body was dropped since reset (the first drop included); 0 without one.
