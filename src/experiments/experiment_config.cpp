@@ -80,6 +80,15 @@ ExperimentConfig experiment_from_yaml(const YAML::Node& root, const std::string&
   if (!(x.duration / x.dt <= kMaxTicks))
     rd.fail(root["dt"], "dt",
             fmt::format("gives {:.3g} ticks over the duration (at most {:g})", x.duration / x.dt, kMaxTicks));
+  if (plant.physics_step > 0.0) {
+    // MuJoCo advances by whole physics steps: another period would run the plant's clock apart from the controller's.
+    const double steps = x.dt / plant.physics_step;
+    if (!(std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps)) || std::round(steps) < 1.0)
+      rd.fail(root["dt"], "dt",
+              fmt::format("must be a whole multiple of the plant's physics step {:g} s (the model's timestep, or "
+                          "plant.timestep); {:g} s is {:.4g} steps",
+                          plant.physics_step, x.dt, steps));
+  }
   if (x.repetitions < 1 || x.repetitions > kMaxRepetitions)
     rd.fail(root["repetitions"], "repetitions", fmt::format("must be in [1, {}]", kMaxRepetitions));
   x.reference = control::planner_from_yaml(rd, root["reference"], x.joints, dir);

@@ -434,15 +434,18 @@ PlantFactory MujocoPlant::from_yaml(const io::YamlReader& rd, const YAML::Node& 
   }
   if (!std::filesystem::path(m.model_path).is_absolute())
     m.model_path = (std::filesystem::path(dir) / m.model_path).string();
+  double physics_step = 0.0;
   try {
     const MujocoPlant probe(m);             // a missing file, MuJoCo's errors, unknown joints: reported now
     m.effort_limit = probe.effort_limit();  // the file's, or the model's actuators'
+    physics_step = probe.timestep();
   } catch (const std::exception& e) {
     rd.fail(section, "plant", e.what());
   }
   PlantFactory f;
   f.joints = static_cast<int>(m.joints.size());
   f.effort_limit = m.effort_limit;
+  f.physics_step = physics_step;
   f.make = [m]() -> std::unique_ptr<Plant> { return std::make_unique<MujocoPlant>(m); };
   return f;
 }

@@ -356,6 +356,15 @@ controller:
   io::write_file_atomically(temp("mujoco_bad.yaml"), bad);
   EXPECT_NE(error_of(temp("mujoco_bad.yaml")).find("no joint named 'elbow'"), std::string::npos)
       << error_of(temp("mujoco_bad.yaml"));
+  // A control period of 2.5 physics steps would run the plant's clock apart from the controller's.
+  io::write_file_atomically(temp("mujoco_dt.yaml"), yaml + "dt: 0.0025\n");
+  const std::string e = error_of(temp("mujoco_dt.yaml"));
+  EXPECT_NE(e.find("mujoco_dt.yaml:9: key 'dt': must be a whole multiple of the plant's physics step 0.001 s"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("0.0025 s is 2.5 steps"), std::string::npos) << e;
+  io::write_file_atomically(temp("mujoco_dt.yaml"), yaml + "dt: 0.003\n");  // 3 steps: accepted
+  EXPECT_EQ(load_experiment(temp("mujoco_dt.yaml")).dt, 0.003);
 }
 
 TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {

@@ -18,7 +18,10 @@ namespace mcnn::plants {
 
 struct PlantFactory {
   int joints = 0;
-  Eigen::VectorXd effort_limit;                  ///< |τ_n| limits the plant enforces; empty when it has none
+  Eigen::VectorXd effort_limit;  ///< |τ_n| limits the plant enforces; empty when it has none
+  /// The fixed integration step the plant advances by [s] (a MuJoCo model's), so that a control period
+  /// must be a whole number of them; 0 when the plant integrates any duration (the analytic plants).
+  double physics_step = 0.0;
   std::function<std::unique_ptr<Plant>()> make;  ///< a fresh plant with this configuration
 };
 
