@@ -367,6 +367,15 @@ controller:
   EXPECT_EQ(load_experiment(temp("mujoco_dt.yaml")).dt, 0.003);
 }
 
+TEST(ExperimentConfig, AMujocoModelsActuatorsGiveTheEffortLimitsTheControllerScalesBy) {
+  // models/scara_lift.xml: a 60 N motor on the lift, a 4 N·m motor with gear 2 on the shoulder, a servo
+  // with forcerange ±3 on the elbow; the file sets no effort_limit.
+  const ExperimentConfig x = load_experiment(kExamples + "mujoco_scara_lift.yaml");
+  EXPECT_EQ(x.effort_limit, Eigen::Vector3d(60.0, 8.0, 3.0));
+  ASSERT_TRUE(x.controller.automatic.has_value());
+  EXPECT_EQ(x.controller.automatic->effort_limit, Eigen::Vector3d(60.0, 8.0, 3.0));
+}
+
 TEST(Runner, SameFileAndSeedGiveTheSameSummaryExceptWallTime) {
   const ExperimentConfig x = load_experiment(
       variant("det.yaml", 12, {{"learn_start: 20", "learn_start: 2"}, {"correct_start: 28", "correct_start: 4"}}));
