@@ -56,14 +56,16 @@ void check(learning::LwprStatus s, std::int64_t row) {
 /// The columns the model reads and predicts, checked against each other.
 struct LearnData {
   std::vector<int> in_cols, out_cols;
+  std::vector<std::string> columns;  ///< the training file's header (empty without one)
   Eigen::MatrixXd X, Y;
 };
 
 LearnData read_training(const LearnOptions& o) {
   const io::NumericTable train = io::read_numeric_table(o.train);
   LearnData d;
-  d.in_cols = io::parse_column_selection(o.inputs, static_cast<int>(train.data.cols()));
-  d.out_cols = io::parse_column_selection(o.outputs, static_cast<int>(train.data.cols()));
+  d.columns = train.columns;
+  d.in_cols = io::parse_column_selection(o.inputs, static_cast<int>(train.data.cols()), train.columns);
+  d.out_cols = io::parse_column_selection(o.outputs, static_cast<int>(train.data.cols()), train.columns);
   for (const int c : d.out_cols) {  // a column the model is given cannot also be what it predicts
     if (std::find(d.in_cols.begin(), d.in_cols.end(), c) != d.in_cols.end())
       throw std::invalid_argument(
@@ -116,6 +118,8 @@ nlohmann::json train_and_test(Model& model, int epochs, const LearnOptions& o, c
   double predict_us = 0.0;
   if (!o.test.empty()) {
     const io::NumericTable test = io::read_numeric_table(o.test);
+    if (!test.columns.empty() && !d.columns.empty() && test.columns != d.columns)
+      throw std::invalid_argument(fmt::format("{}: its header differs from the training file's ({})", o.test, o.train));
     const Eigen::MatrixXd Xt = select(test, d.in_cols), Yt = select(test, d.out_cols);
     Eigen::VectorXd sse = Eigen::VectorXd::Zero(n_out);
     const auto t0 = Clock::now();
@@ -238,8 +242,10 @@ std::function<int()> add_learn_command(CLI::App& app) {
   cmd->add_option("--train", o->train, "Training file: whitespace- or comma-separated numbers, one sample per row")
       ->required();
   cmd->add_option("--test", o->test, "Test file, same columns");
-  cmd->add_option("--inputs", o->inputs, "Input columns, 1-based: '1-12' or '1,3,5-7'")->required();
-  cmd->add_option("--outputs", o->outputs, "Output columns, 1-based")->required();
+  cmd->add_option("--inputs", o->inputs,
+                  "Input columns, 1-based: '1-12' or '1,3,5-7', or names of the file's header row: 'x1,x2'")
+      ->required();
+  cmd->add_option("--outputs", o->outputs, "Output columns, 1-based or by name")->required();
   cmd->add_option("--model", o->model, "The regressor: lwpr (default) or rff_rls (random Fourier features + RLS)")
       ->check(CLI::IsMember({"lwpr", "rff_rls"}));
   cmd->add_option("--config", o->config,

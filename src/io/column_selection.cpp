@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 #include <string_view>
@@ -9,12 +10,13 @@
 namespace mcnn::io {
 
 namespace {
-int parse_index(std::string_view part, std::string_view whole, const std::string& text) {
+int parse_index(std::string_view part, std::string_view whole, const std::string& text, bool named) {
   int v = 0;
   const auto* end = part.data() + part.size();
   const auto [ptr, ec] = std::from_chars(part.data(), end, v);
   if (part.empty() || ec != std::errc() || ptr != end) {
-    throw std::invalid_argument(fmt::format("column selection '{}': '{}' is not a column number", text, whole));
+    throw std::invalid_argument(fmt::format("column selection '{}': '{}' is not a column number{}", text, whole,
+                                            named ? " or a name in the header" : ""));
   }
   if (v < 1)
     throw std::invalid_argument(fmt::format("column selection '{}': columns are numbered from 1 (got {})", text, v));
@@ -22,7 +24,7 @@ int parse_index(std::string_view part, std::string_view whole, const std::string
 }
 }  // namespace
 
-std::vector<int> parse_column_selection(const std::string& text, int n_columns) {
+std::vector<int> parse_column_selection(const std::string& text, int n_columns, const std::vector<std::string>& names) {
   std::vector<int> out;
   std::string_view rest(text);
   if (rest.empty()) throw std::invalid_argument("column selection is empty");
@@ -31,12 +33,16 @@ std::vector<int> parse_column_selection(const std::string& text, int n_columns) 
     const std::string_view part = rest.substr(0, comma);
     if (part.empty()) throw std::invalid_argument(fmt::format("column selection '{}': empty entry", text));
     const auto dash = part.find('-');
+    const auto name = std::find(names.begin(), names.end(), part);
+    const bool named = !names.empty();
     int lo, hi;
-    if (dash == std::string_view::npos) {
-      lo = hi = parse_index(part, part, text);
+    if (name != names.end()) {
+      lo = hi = static_cast<int>(name - names.begin()) + 1;
+    } else if (dash == std::string_view::npos) {
+      lo = hi = parse_index(part, part, text, named);
     } else {
-      lo = parse_index(part.substr(0, dash), part, text);
-      hi = parse_index(part.substr(dash + 1), part, text);
+      lo = parse_index(part.substr(0, dash), part, text, named);
+      hi = parse_index(part.substr(dash + 1), part, text, named);
       if (hi < lo)
         throw std::invalid_argument(fmt::format("column selection '{}': range '{}' is reversed", text, part));
     }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mcnn::io {
@@ -49,12 +51,20 @@ std::vector<std::string> split_fields(const std::string& line) {
   }
   return fields;
 }
+
+/// Whether field f is a number in strtod's syntax (finite or not).
+bool is_number(const std::string& f) {
+  char* end = nullptr;
+  (void)std::strtod(f.c_str(), &end);
+  return !f.empty() && end == f.c_str() + f.size();
+}
 }  // namespace
 
 NumericTable read_numeric_table(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
   std::vector<double> values;
+  std::vector<std::string> columns;
   std::size_t cols = 0, rows = 0, line_no = 0;
   std::string line;
   while (read_text_line(in, line)) {
@@ -63,10 +73,15 @@ NumericTable read_numeric_table(const std::string& path) {
     while (first < line.size() && is_blank(line[first])) ++first;
     if (first == line.size() || line[first] == '#') continue;
     const auto fields = split_fields(line);
-    if (rows == 0) cols = fields.size();
+    if (rows == 0 && columns.empty() && std::none_of(fields.begin(), fields.end(), is_number)) {
+      columns = fields;  // the header row
+      cols = fields.size();
+      continue;
+    }
+    if (rows == 0 && columns.empty()) cols = fields.size();
     if (fields.size() != cols) {
-      throw std::runtime_error(fmt::format("{}:{}: row has {} columns, expected {} (as in the first data row)", path,
-                                           line_no, fields.size(), cols));
+      throw std::runtime_error(fmt::format("{}:{}: row has {} columns, expected {} (as in the {})", path, line_no,
+                                           fields.size(), cols, columns.empty() ? "first data row" : "header"));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const std::string& f = fields[c];
@@ -90,6 +105,7 @@ NumericTable read_numeric_table(const std::string& path) {
   if (rows == 0) throw std::runtime_error(fmt::format("{}: no data rows", path));
   NumericTable t;
   t.path = path;
+  t.columns = std::move(columns);
   t.data.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < cols; ++c) {

@@ -11,6 +11,18 @@ TEST(ColumnSelection, RangesAndListsBecomeZeroBasedIndicesInOrder) {
   EXPECT_EQ(parse_column_selection("13"), (std::vector<int>{12}));
 }
 
+TEST(ColumnSelection, EntriesMayBeTheHeadersNames) {
+  const std::vector<std::string> names{"t", "q-1", "tau"};
+  EXPECT_EQ(parse_column_selection("tau,1,q-1", 3, names), (std::vector<int>{2, 0, 1}));
+  EXPECT_EQ(parse_column_selection("2-3", 3, names), (std::vector<int>{1, 2}));
+  try {
+    (void)parse_column_selection("qdot", 3, names);
+    ADD_FAILURE() << "an unknown name was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "column selection 'qdot': 'qdot' is not a column number or a name in the header");
+  }
+}
+
 TEST(ColumnSelection, BadSelectionsAreExplained) {
   const auto message = [](const std::string& s, int n) {
     try {

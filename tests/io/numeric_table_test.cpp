@@ -55,6 +55,19 @@ TEST(NumericTable, EveryLineEndingSeparatesRows) {
   EXPECT_EQ(error_of("1 2\r3 x\r"), "2: column 2: 'x' is not a number");
 }
 
+TEST(NumericTable, AFirstRowWithoutNumbersIsTheHeader) {
+  const auto t = read_numeric_table(write("mcnn_table_header.csv", "# made by pandas\nx1,x2,y\n1,2,3\n4,5,6\n"));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"x1", "x2", "y"}));
+  ASSERT_EQ(t.data.rows(), 2);
+  EXPECT_EQ(t.data(1, 2), 6.0);
+  EXPECT_TRUE(read_numeric_table(write("mcnn_table_plain.txt", "1 2\n")).columns.empty());
+  EXPECT_EQ(error_of("a b c\n1 2\n"), "2: row has 2 columns, expected 3 (as in the header)");
+  // A first row with one number is data with a typo, not a header; a second header is data too.
+  EXPECT_EQ(error_of("x1 2 y\n"), "1: column 1: 'x1' is not a number");
+  EXPECT_EQ(error_of("a b\n1 2\nc d\n"), "3: column 1: 'c' is not a number");
+  EXPECT_EQ(error_of("a b\n"), " no data rows");
+}
+
 TEST(NumericTable, ControlBytesInMessagesAreEscaped) {
   EXPECT_EQ(error_of("1 \x1b[31mred 3\n"), "1: column 2: '\\x1b[31mred' is not a number");
 }
