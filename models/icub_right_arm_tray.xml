@@ -48,6 +48,8 @@
   </visual>
   <worldbody>
     <light pos="0 0 2" dir="0 0 -1"/>
+    <!-- The view mcnn render uses by default: the tray from 0.95 m, azimuth 135°, elevation −35°. -->
+    <camera name="tray_view" pos="0.2303 -0.5203 1.3849" xyaxes="0.7071 0.7071 0 -0.4056 0.4056 0.8192"/>
     <geom name="floor" class="collide" type="plane" size="2 2 0.1" rgba="0.85 0.85 0.85 1"/>
     <body name="root" pos="0 0 0.63">
       <geom type="box" size="0.04 0.08 0.03" rgba="0.3 0.3 0.35 1"/>

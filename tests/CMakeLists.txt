@@ -190,6 +190,17 @@ if(TARGET mcnn_cli)
     add_test(NAME cli.render COMMAND mcnn_cli render ${PROJECT_SOURCE_DIR}/examples/icub/appendix_c/archIV_caseA.yaml
                                      --out ${CMAKE_CURRENT_BINARY_DIR}/render_out --from 5 --until 6 --fps 4 --width 160 --height 120)
     set_tests_properties(cli.render PROPERTIES PASS_REGULAR_EXPRESSION "5 frames of archIV_caseA \\(160 x 120.*animation: .*render_out/scene.gif")
+    # A model without cameras is framed as MuJoCo's viewer frames it; an unknown camera names the model's.
+    add_test(NAME cli.render_frames_a_model_without_cameras
+             COMMAND mcnn_cli render ${PROJECT_SOURCE_DIR}/examples/mujoco_scara_lift.yaml
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/render_scara --until 0.2 --fps 5 --width 160 --height 120)
+    set_tests_properties(cli.render_frames_a_model_without_cameras PROPERTIES
+      PASS_REGULAR_EXPRESSION "2 frames of mujoco_scara_lift \\(160 x 120")
+    add_test(NAME cli.render_unknown_camera_names_the_models
+             COMMAND mcnn_cli render ${PROJECT_SOURCE_DIR}/examples/icub/appendix_c/archIV_caseA.yaml
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/render_x --until 0.1 --camera top)
+    set_tests_properties(cli.render_unknown_camera_names_the_models PROPERTIES
+      PASS_REGULAR_EXPRESSION "no camera named 'top' \\(its cameras: 'tray_view'\\)")
   endif()
   # Figures recorded before the architecture change (tests/golden/recorded.json) must stay bit for bit:
   # demo-cross, learn on icubdyn, replay, reproduce appendix-c --reps 2. Release build only (the record is

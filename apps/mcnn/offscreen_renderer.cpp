@@ -100,11 +100,16 @@ void OffscreenRenderer::release() noexcept {
 const std::vector<std::uint8_t>& OffscreenRenderer::render(const mjData_* data, const CameraPose& pose) {
   mjvCamera camera;
   mjv_defaultCamera(&camera);
-  camera.type = mjCAMERA_FREE;
-  for (int k = 0; k < 3; ++k) camera.lookat[k] = pose.lookat[k];
-  camera.distance = pose.distance;
-  camera.azimuth = pose.azimuth;
-  camera.elevation = pose.elevation;
+  if (pose.fixed_camera >= 0) {
+    camera.type = mjCAMERA_FIXED;
+    camera.fixedcamid = pose.fixed_camera;
+  } else {
+    camera.type = mjCAMERA_FREE;
+    for (int k = 0; k < 3; ++k) camera.lookat[k] = pose.lookat[k];
+    camera.distance = pose.distance;
+    camera.azimuth = pose.azimuth;
+    camera.elevation = pose.elevation;
+  }
   // mjv_updateScene reads the model and data only; MuJoCo's signature is not const.
   mjv_updateScene(impl_->model, const_cast<mjData*>(data), &impl_->option, nullptr, &camera, mjCAT_ALL, &impl_->scene);
   const mjrRect viewport = {0, 0, width_, height_};

@@ -12,12 +12,14 @@ struct mjData_;
 
 namespace mcnn::apps {
 
-/// Where the camera looks from: a free camera orbiting `lookat` (MuJoCo's azimuth/elevation in degrees).
+/// Where the camera looks from: a free camera orbiting `lookat` (MuJoCo's azimuth/elevation in degrees),
+/// or, with `fixed_camera` ≥ 0, the model's camera of that id (the other fields unused).
 struct CameraPose {
   double lookat[3] = {0.0, 0.0, 0.0};
   double distance = 1.0;
   double azimuth = 90.0;
   double elevation = -30.0;
+  int fixed_camera = -1;
 };
 
 class OffscreenRenderer {
