@@ -73,7 +73,9 @@ NumericTable read_numeric_table(const std::string& path) {
     while (first < line.size() && is_blank(line[first])) ++first;
     if (first == line.size() || line[first] == '#') continue;
     const auto fields = split_fields(line);
-    if (rows == 0 && columns.empty() && std::none_of(fields.begin(), fields.end(), is_number)) {
+    const auto empty = [](const std::string& f) { return f.empty(); };
+    if (rows == 0 && columns.empty() && std::none_of(fields.begin(), fields.end(), is_number) &&
+        std::none_of(fields.begin(), fields.end(), empty)) {
       columns = fields;  // the header row
       cols = fields.size();
       continue;

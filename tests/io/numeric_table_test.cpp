@@ -66,6 +66,7 @@ TEST(NumericTable, AFirstRowWithoutNumbersIsTheHeader) {
   EXPECT_EQ(error_of("x1 2 y\n"), "1: column 1: 'x1' is not a number");
   EXPECT_EQ(error_of("a b\n1 2\nc d\n"), "3: column 1: 'c' is not a number");
   EXPECT_EQ(error_of("a b\n"), " no data rows");
+  EXPECT_EQ(error_of("a,,b\n1,2,3\n"), "1: column 1: 'a' is not a number") << "a header has no empty names";
 }
 
 TEST(NumericTable, ControlBytesInMessagesAreEscaped) {

@@ -19,7 +19,7 @@ struct NumericTable {
 
 /// Reads `path`. Fields are separated by spaces, tabs or commas (runs of blanks count as one; a
 /// comma between blanks is one separator). Empty lines and lines starting with '#' are skipped.
-/// A first row none of whose fields is a number (`x1,x2,y`, as spreadsheets and pandas write) is the
+/// A first row none of whose fields is a number or empty (`x1,x2,y`, as spreadsheets and pandas write) is the
 /// header: its names go to `columns`, and the data rows must have as many fields.
 /// Throws std::runtime_error "FILE:LINE: column C: ..." for a non-numeric or non-finite field or a
 /// row whose column count differs from the first row's; "FILE: no data rows" for an empty file.
